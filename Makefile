@@ -1,0 +1,53 @@
+# Set-up and the two commands of the README: `make run` and `make test`.
+# Each installs what is missing (Debian packages, a virtual environment, afnav itself), builds, then
+# runs the main job or every test. A second run only rebuilds what changed.
+SHELL := /bin/bash
+VENV ?= .venv
+PY := $(VENV)/bin/python
+PIP := $(VENV)/bin/pip
+OUT ?= out
+JOBS ?= $(shell nproc)
+APT_PACKAGES := g++ make libeigen3-dev libbox2d-dev libfcl-dev libgtest-dev libgmock-dev libkissfft-dev
+PY_PACKAGES := numpy matplotlib tqdm pytest hypothesis "dask[distributed]" pyarrow \
+               "scikit-build-core>=0.10" "pybind11>=2.12" pybind11-stubgen cmake ninja
+SOURCES := $(shell find cpp bindings python tests/cpp tests/consumer examples -type f 2>/dev/null) \
+           CMakeLists.txt pyproject.toml $(wildcard cmake/*) tests/CMakeLists.txt
+
+.PHONY: run test system venv install stubs clean
+.DEFAULT_GOAL := run
+
+system: .stamps/apt
+.stamps/apt: Makefile
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages: $$missing"; \
+	  SUDO=$$([ "$$(id -u)" = 0 ] || echo sudo); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+	@mkdir -p .stamps && touch $@
+
+venv: $(VENV)/.deps
+$(VENV)/.deps: Makefile | .stamps/apt
+	@[ -x $(PY) ] || python3 -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+	$(PIP) install -q $(PY_PACKAGES)
+	@touch $@
+
+install: $(VENV)/.installed
+$(VENV)/.installed: $(VENV)/.deps $(SOURCES)
+	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(PIP) install -q --no-build-isolation --no-deps .
+	@touch $@
+
+run: install
+	$(VENV)/bin/afnav plot flowlines --layout 2 --out $(OUT)/figures
+	$(VENV)/bin/afnav plot masks --layout 2 --out $(OUT)/figures
+	@echo "figures in $(OUT)/figures"
+
+test: install
+	ctest --test-dir build/py --output-on-failure -j $(JOBS)
+
+stubs: install
+	$(VENV)/bin/pybind11-stubgen afnav._core -o python --numpy-array-use-type-var
+
+clean:
+	rm -rf build .stamps $(VENV)/.installed

@@ -1,0 +1,42 @@
+"""afnav: adaptive acoustic-flow navigation with in-air 3D imaging sonar.
+
+Frames (everywhere): robot x forward, y left, z up; omega > 0 turns left. A sensor mount
+(alpha, beta, l) sits at l (cos alpha, sin alpha) and looks along delta = alpha + beta; its polar
+image (r, theta) has theta from boresight, positive to the left.
+"""
+
+from __future__ import annotations
+
+import os as _os
+
+# A development build outside a wheel puts _core in <build>/afnav_core (see bindings/CMakeLists.txt).
+if _os.environ.get("AFNAV_CORE_DIR"):
+    __path__.insert(0, _os.environ["AFNAV_CORE_DIR"])  # noqa: F821 (package __path__)
+
+from . import _core  # noqa: E402
+from ._core import (  # noqa: E402
+    Disc,
+    LateralLine,
+    PolarGrid,
+    Rectangle,
+    Region,
+    Sector,
+    SensorMount,
+    Trapezoid,
+)
+from . import flow, layouts  # noqa: E402
+from .masks import ternary_mask  # noqa: E402
+
+__all__ = [
+    "Disc",
+    "LateralLine",
+    "PolarGrid",
+    "Rectangle",
+    "Region",
+    "Sector",
+    "SensorMount",
+    "Trapezoid",
+    "flow",
+    "layouts",
+    "ternary_mask",
+]

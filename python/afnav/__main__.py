@@ -1,0 +1,5 @@
+import sys
+
+from afnav.cli import main
+
+sys.exit(main())

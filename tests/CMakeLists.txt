@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per area folder; new test files are picked up without editing this file.
+function(afnav_area_tests area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(afnav_${area}_tests ${sources})
+  target_link_libraries(afnav_${area}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main afnav_warnings)
+  target_compile_definitions(afnav_${area}_tests PRIVATE
+    AFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/python/afnav/data")
+  gtest_discover_tests(afnav_${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpp)
+endfunction()
+
+afnav_area_tests(control afnav::control)
+if(AFNAV_BUILD_SIM)
+  afnav_area_tests(sim afnav::sim)
+endif()
+
+# A separate C++ project that links the installed afnav::control through find_package(afnav).
+set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
+add_test(NAME install_afnav_control
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix}
+                 --component afnav_dev)
+add_test(NAME consumer_configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_CURRENT_BINARY_DIR}/consumer-build
+                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release)
+add_test(NAME consumer_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/afnav_consumer)
+set_tests_properties(install_afnav_control PROPERTIES FIXTURES_SETUP afnav_installed LABELS cpp)
+set_tests_properties(consumer_configure PROPERTIES FIXTURES_REQUIRED afnav_installed FIXTURES_SETUP consumer_configured LABELS cpp)
+set_tests_properties(consumer_build PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built LABELS cpp)
+set_tests_properties(consumer_run PROPERTIES FIXTURES_REQUIRED consumer_built LABELS cpp
+                     PASS_REGULAR_EXPRESSION "afnav consumer ok")
+
+# The Python suite, against the _core built here.
+if(AFNAV_BUILD_PYTHON)
+  add_test(NAME pytest COMMAND ${Python_EXECUTABLE} -m pytest ${CMAKE_CURRENT_SOURCE_DIR}/python -q
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(pytest PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;AFNAV_CORE_DIR=${PROJECT_BINARY_DIR}/afnav_core")
+endif()
