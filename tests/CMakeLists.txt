@@ -42,3 +42,6 @@ if(AFNAV_BUILD_PYTHON)
   set_tests_properties(pytest PROPERTIES LABELS python ENVIRONMENT
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;AFNAV_CORE_DIR=${PROJECT_BINARY_DIR}/afnav_core")
 endif()
+
+# Example programs (examples/*/), built against the installed package like the consumer above.
+include(${PROJECT_SOURCE_DIR}/examples/tests.cmake OPTIONAL)

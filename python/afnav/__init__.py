@@ -27,7 +27,22 @@ from ._core import (  # noqa: E402
 from . import flow, layouts  # noqa: E402
 from .masks import ternary_mask  # noqa: E402
 
+_LAZY_MODULES = {"sonar", "control", "world", "scenario", "experiment", "plots", "bench", "commands"}
+
+
+def __getattr__(name: str):
+    # Heavier parts load on first use: afnav.sonar, afnav.control, afnav.run_scenario, ...
+    import importlib
+
+    if name in _LAZY_MODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    if name == "run_scenario":
+        return importlib.import_module(f"{__name__}.scenario").run_scenario
+    raise AttributeError(f"module 'afnav' has no attribute {name!r}")
+
+
 __all__ = [
+    "run_scenario",
     "Disc",
     "LateralLine",
     "PolarGrid",
