@@ -1,0 +1,121 @@
+"""Control regions and their ternary masks (the paper's Fig. 6): the regions of every layer around
+the robot with the lateral distances of acoustic-flow following, then for every sensor each
+region's mask in that sensor's (theta, r) image (+1 left blue, -1 right red) and the AFF flow lines."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Circle, Polygon, Rectangle as RectPatch, Wedge
+
+from .. import flow, layouts
+from .._core import Disc, LateralLine, PolarGrid, Rectangle, Region, Sector, Trapezoid
+from ..masks import ternary_mask
+from . import _draw
+
+LAYER_COLOURS = {"CA": "tab:red", "OA": "tab:orange", "RCF": "tab:green", "AFF": "tab:blue"}
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--layout", default="2", help="layout name (Table I: 1..10) [default: 2]")
+    p.add_argument("--out", required=True, type=Path, help="output folder")
+
+
+def layer_regions():
+    """(regions by layer, AFF lateral distances [m]) of the controller's default parameters."""
+    ca = Disc(radius_m=0.45)
+    regions = {
+        "CA": Region(include=[ca]),
+        "OA": Region(include=[Trapezoid(x_near_m=0.0, x_far_m=1.2, half_width_near_m=0.3, half_width_far_m=0.45)],
+                     exclude=[ca]),
+        "RCF": Region(include=[Rectangle(x_min_m=0.0, x_max_m=1.6, y_min_m=0.3, y_max_m=1.2),
+                               Rectangle(x_min_m=0.0, x_max_m=1.6, y_min_m=-1.2, y_max_m=-0.3)], exclude=[ca]),
+    }
+    aff_d = [float(d) for d in np.round(np.r_[np.arange(-1.5, -0.25, 0.1), np.arange(0.3, 1.55, 0.1)], 2)]
+    return regions, aff_d
+
+
+def _draw_primitive(ax, prim, colour, hatch=None, fill=True):
+    kw = dict(fc=colour if fill else "none", ec=colour, alpha=0.25 if fill else 0.9, lw=1.2, hatch=hatch)
+    if isinstance(prim, Disc):
+        ax.add_patch(Circle((prim.center_x_m, prim.center_y_m), prim.radius_m, **kw))
+    elif isinstance(prim, Rectangle):
+        ax.add_patch(RectPatch((prim.x_min_m, prim.y_min_m), prim.x_max_m - prim.x_min_m, prim.y_max_m - prim.y_min_m,
+                               **kw))
+    elif isinstance(prim, Trapezoid):
+        c = prim.center_y_m
+        pts = [(prim.x_near_m, c - prim.half_width_near_m), (prim.x_far_m, c - prim.half_width_far_m),
+               (prim.x_far_m, c + prim.half_width_far_m), (prim.x_near_m, c + prim.half_width_near_m)]
+        ax.add_patch(Polygon(pts, closed=True, **kw))
+    elif isinstance(prim, Sector):
+        ax.add_patch(Wedge((0, 0), prim.r_max_m, math.degrees(prim.angle_min_rad), math.degrees(prim.angle_max_rad),
+                           width=prim.r_max_m - prim.r_min_m, **kw))
+    elif isinstance(prim, LateralLine):
+        x0 = max(prim.x_min_m, -5.0)
+        x1 = min(prim.x_max_m, 5.0)
+        ax.plot([x0, x1], [prim.d_m, prim.d_m], color=colour, lw=max(1.0, prim.width_m * 40), alpha=0.6)
+
+
+def draw_regions(ax, mounts, regions, aff_d):
+    for name, region in regions.items():
+        colour = LAYER_COLOURS.get(name, "0.4")
+        for prim in region.include:
+            _draw_primitive(ax, prim, colour)
+        for prim in region.exclude:
+            _draw_primitive(ax, prim, "white", fill=True)
+    for name, region in regions.items():  # outlines on top, so overlapping layers stay readable
+        for prim in region.include:
+            _draw_primitive(ax, prim, LAYER_COLOURS.get(name, "0.4"), fill=False)
+    for d in aff_d:
+        ax.axhline(d, color=LAYER_COLOURS["AFF"], lw=0.6, ls="--", alpha=0.7)
+    _draw.draw_robot(ax, mounts, fov_m=0.3)
+    handles = [plt.Line2D([], [], color=c, lw=6, alpha=0.5, label=n) for n, c in LAYER_COLOURS.items()]
+    ax.legend(handles=handles, loc="upper left", fontsize=8, title="layer regions", title_fontsize=8)
+
+
+def draw(mounts, out_path: Path, layout_name: str = "", regions=None, aff_d=None) -> Path:
+    if regions is None:
+        regions, aff_d = layer_regions()
+    grid = PolarGrid()
+    n, layers = len(mounts), list(regions)
+    fig = plt.figure(figsize=(5.0 + 2.6 * (len(layers) + 1), 2.9 * max(n, 2) + 0.6), layout="constrained")
+    gs = fig.add_gridspec(max(n, 2), len(layers) + 2, width_ratios=[2.0] + [1] * (len(layers) + 1))
+    ax0 = fig.add_subplot(gs[:, 0])
+    draw_regions(ax0, mounts, regions, aff_d)
+    ax0.set_xlim(-2.0, 3.0)
+    ax0.set_ylim(-2.2, 2.2)
+    ax0.grid(alpha=0.3)
+    ax0.set_title(f"layout {layout_name}: control regions (robot frame)\n"
+                  + "\n".join(_draw.mount_label(j, m) for j, m in enumerate(mounts)), fontsize=8, loc="left")
+    extent = _draw.image_extent(grid)
+    th = grid.azimuths_rad
+    for j, m in enumerate(mounts):
+        for c, name in enumerate(layers):
+            ax = fig.add_subplot(gs[j, c + 1])
+            mask = ternary_mask(regions[name], m, grid)
+            ax.imshow(mask, origin="lower", extent=extent, aspect="auto", cmap=_draw.MASK_CMAP, vmin=-1, vmax=1,
+                      interpolation="nearest")
+            _draw.image_axes(ax, grid, f"sensor {j + 1}: M_{name}")
+            ax.set_xlim(extent[1], extent[0])
+            if c:
+                ax.set_ylabel("")
+        ax = fig.add_subplot(gs[j, len(layers) + 1])
+        for d in aff_d:
+            r = flow.lateral_flowline(m, d_m=d, grid=grid)
+            ax.plot(np.degrees(th), r, color="#1f77b4" if d >= 0 else "#d62728", lw=1.0)
+        _draw.image_axes(ax, grid, f"sensor {j + 1}: AFF flow lines F_d")
+        ax.set_ylabel("")
+    fig.suptitle("Control regions and their ternary masks per sensor (blue +1: left of the robot, red -1: right)",
+                 fontsize=10)
+    return _draw.save(fig, out_path)
+
+
+def main(args) -> int:
+    mounts = layouts.load(args.layout)
+    args.out.mkdir(parents=True, exist_ok=True)
+    path = draw(mounts, args.out / f"masks_layout{args.layout}.png", str(args.layout))
+    print(path)
+    return 0
