@@ -47,7 +47,8 @@ test: install
 	ctest --test-dir build/py --output-on-failure -j $(JOBS)
 
 stubs: install
-	$(VENV)/bin/pybind11-stubgen afnav._core -o python --numpy-array-use-type-var
+	rm -rf python/afnav/_core
+	AFNAV_CORE_DIR=build/py/afnav_core PYTHONPATH=python $(PY) -m pybind11_stubgen afnav._core -o python
 
 clean:
 	rm -rf build .stamps $(VENV)/.installed

@@ -1,0 +1,23 @@
+"""
+Acoustic flow model (C++ kernels; use afnav.flow).
+"""
+from __future__ import annotations
+import afnav._core
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['integrate_flowline', 'invariant_arrays', 'invariant_of_lateral_distance', 'lateral_distance', 'lateral_flowline', 'linear_range_arrays', 'velocity_arrays']
+def integrate_flowline(mount: afnav._core.SensorMount, r0_m: typing.SupportsFloat | typing.SupportsIndex, theta0_rad: typing.SupportsFloat | typing.SupportsIndex, v_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_rad_s: typing.SupportsFloat | typing.SupportsIndex, duration_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, r_stop_min_m: typing.SupportsFloat | typing.SupportsIndex, r_stop_max_m: typing.SupportsFloat | typing.SupportsIndex, theta_stop_rad: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
+    ...
+def invariant_arrays(mount: afnav._core.SensorMount, r_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], theta_rad: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def invariant_of_lateral_distance(mount: afnav._core.SensorMount, d_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    ...
+def lateral_distance(mount: afnav._core.SensorMount, c_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    ...
+def lateral_flowline(mount: afnav._core.SensorMount, d_m: typing.SupportsFloat | typing.SupportsIndex, grid: afnav._core.PolarGrid) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def linear_range_arrays(mount: afnav._core.SensorMount, c_m: typing.SupportsFloat | typing.SupportsIndex, theta_rad: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def velocity_arrays(mount: afnav._core.SensorMount, r_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], theta_rad: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], v_m_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], omega_rad_s: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple:
+    ...
