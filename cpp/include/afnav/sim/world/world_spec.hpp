@@ -1,0 +1,50 @@
+#pragma once
+// The geometry a World is built from, in the world frame [m]: static walls (segments; polygons,
+// boxes and free-standing walls become their counter-clockwise edge segments, see builders.hpp),
+// static circles (pillars, bins) and moving agents. Plain data; validate() names the bad element.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "afnav/sim/scene.hpp"
+
+namespace afnav::sim {
+
+struct StaticWall {
+  WallSegment segment;        // a -> b; zero thickness; collides on both sides
+  std::string label = "wall";  // what a collision event names ("corridor wall", "door 2", ...)
+};
+
+struct StaticCircle {
+  CircleObstacle circle;
+  std::string label = "circle";
+};
+
+enum class AgentShape { kCircle, kBox };
+
+// A moving object (person, AGV) that follows its own waypoint loop at its own speed. It is a
+// kinematic Box2D body: it pushes the robot (a contact, counted as a collision) and does not yield.
+struct AgentSpec {
+  std::string label = "agent";
+  AgentShape shape = AgentShape::kCircle;
+  double radius_m = 0.25;              // circle radius [m] (kCircle)
+  double length_m = 0.8;               // box extent along its direction of travel [m] (kBox)
+  double width_m = 0.5;                // box extent across it [m] (kBox)
+  double speed_m_s = 1.0;              // walking / driving speed [m/s], > 0
+  double turn_rate_rad_s = 3.0;        // how fast a box turns onto its next leg [rad/s], > 0
+  double start_delay_s = 0.0;          // stands still at waypoints_m[0] until then [s], >= 0
+  bool loop = true;                    // after the last waypoint go back to the first; else stop
+  double reflectivity = 1.0;           // in [0, 1]
+  std::vector<Eigen::Vector2d> waypoints_m;  // >= 2 points; the agent starts at the first
+  void validate() const;  // throws afnav::InvalidArgument naming the field and value
+};
+
+struct WorldSpec {
+  std::vector<StaticWall> walls;
+  std::vector<StaticCircle> circles;
+  std::vector<AgentSpec> agents;
+  void validate() const;  // throws afnav::InvalidArgument("WorldSpec.walls[3]: ...")
+};
+
+}  // namespace afnav::sim

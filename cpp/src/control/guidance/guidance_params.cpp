@@ -1,0 +1,17 @@
+#include "afnav/control/guidance/guidance_params.hpp"
+
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+
+void GuidanceParams::validate() const {
+  require_positive("GuidanceParams", "v_max_m_s", v_max_m_s);
+  require_positive("GuidanceParams", "omega_max_rad_s", omega_max_rad_s);
+  require_positive("GuidanceParams", "accel_max_m_s2", accel_max_m_s2);
+  require_positive("GuidanceParams", "angular_accel_max_rad_s2", angular_accel_max_rad_s2);
+  require_positive("GuidanceParams", "acceptance_radius_m", acceptance_radius_m);
+  require_positive("GuidanceParams", "gamma_1_s", gamma_1_s);
+  require_positive("GuidanceParams", "k_1_s", k_1_s);
+}
+
+}  // namespace afnav

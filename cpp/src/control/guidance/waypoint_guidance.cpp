@@ -1,0 +1,76 @@
+#include "afnav/control/guidance/waypoint_guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap_angle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+double approach(double current, double target, double max_step) {
+  return current + std::clamp(target - current, -max_step, max_step);
+}
+}  // namespace
+
+WaypointGuidance::WaypointGuidance(std::vector<Eigen::Vector2d> waypoints_m, const GuidanceParams& params)
+    : waypoints_(std::move(waypoints_m)), params_(params) {
+  params_.validate();
+  if (waypoints_.empty()) fail_argument("WaypointGuidance", "waypoints_m.size()", 0, "must be >= 1");
+  for (std::size_t i = 0; i < waypoints_.size(); ++i)
+    for (int k = 0; k < 2; ++k)
+      require_finite("WaypointGuidance", "waypoints_m[" + std::to_string(i) + "][" + std::to_string(k) + "]",
+                     waypoints_[i][k]);
+  rest_length_m_.assign(waypoints_.size(), 0.0);
+  for (int i = static_cast<int>(waypoints_.size()) - 2; i >= 0; --i)
+    rest_length_m_[i] = rest_length_m_[i + 1] + (waypoints_[i + 1] - waypoints_[i]).norm();
+}
+
+void WaypointGuidance::reset() {
+  index_ = 0;
+  v_m_s_ = 0.0;
+  omega_rad_s_ = 0.0;
+}
+
+GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad, double dt_s) {
+  const GuidanceParams& p = params_;
+  const int n = static_cast<int>(waypoints_.size());
+  const bool pose_ok = std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(heading_rad);
+  const double dt = (std::isfinite(dt_s) && dt_s > 0.0) ? dt_s : 0.0;
+  const Eigen::Vector2d pos(x_m, y_m);
+  while (pose_ok && index_ < n && (waypoints_[index_] - pos).norm() <= p.acceptance_radius_m) ++index_;
+
+  double v_target = 0.0, omega_target = 0.0;
+  if (pose_ok && index_ < n) {
+    const Eigen::Vector2d to_wp = waypoints_[index_] - pos;
+    const double e = to_wp.norm();  // > acceptance radius > 0
+    const double alpha = wrap_angle(std::atan2(to_wp.y(), to_wp.x()) - heading_rad);
+    const double s = e + rest_length_m_[index_];
+    v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
+    const double sin_abs = std::abs(std::sin(alpha));
+    if (sin_abs > 0.0) v_target = std::min(v_target, 0.5 * p.omega_max_rad_s * e / sin_abs);
+    omega_target = std::clamp(p.k_1_s * alpha + v_target * std::sin(alpha) / e, -p.omega_max_rad_s,
+                              p.omega_max_rad_s);
+  }
+  v_m_s_ = std::clamp(approach(v_m_s_, v_target, p.accel_max_m_s2 * dt), 0.0, p.v_max_m_s);
+  omega_rad_s_ = std::clamp(approach(omega_rad_s_, omega_target, p.angular_accel_max_rad_s2 * dt),
+                            -p.omega_max_rad_s, p.omega_max_rad_s);
+  GuidanceOutput out;
+  out.v_m_s = v_m_s_;
+  out.omega_rad_s = omega_rad_s_;
+  out.waypoint_index = index_;
+  out.reached_count = index_;
+  out.finished = index_ >= n;
+  return out;
+}
+
+}  // namespace afnav

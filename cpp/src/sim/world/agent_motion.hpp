@@ -1,0 +1,44 @@
+#pragma once
+// Private to world.cpp: how an agent walks its waypoint loop, one physics step at a time.
+#include <Eigen/Core>
+
+#include "afnav/sim/world/world_spec.hpp"
+
+namespace afnav::sim::detail {
+
+struct AgentMotion {
+  int target = 1;        // index of the waypoint it walks to
+  bool stopped = false;  // reached the last waypoint of a non-looping path
+};
+
+// The velocity [m/s] that carries the agent speed_m_s * dt_s along its path in one step of dt_s
+// from position p_m at time t_s, turning at waypoints within the step (their corners are cut by
+// the straight step). Advances m.target past the waypoints the step reaches.
+inline Eigen::Vector2d agent_velocity(const AgentSpec& spec, AgentMotion& m, const Eigen::Vector2d& p_m, double t_s,
+                                      double dt_s) {
+  if (m.stopped || t_s < spec.start_delay_s) return Eigen::Vector2d::Zero();
+  const int n = static_cast<int>(spec.waypoints_m.size());
+  double left_m = spec.speed_m_s * dt_s;
+  Eigen::Vector2d q = p_m;
+  for (int guard = 0; guard < n + 1; ++guard) {
+    const Eigen::Vector2d to_target = spec.waypoints_m[m.target] - q;
+    const double dist = to_target.norm();
+    if (dist > left_m) {
+      q += (left_m / dist) * to_target;
+      break;
+    }
+    q = spec.waypoints_m[m.target];
+    left_m -= dist;
+    if (m.target + 1 < n) {
+      ++m.target;
+    } else if (spec.loop) {
+      m.target = 0;
+    } else {
+      m.stopped = true;
+      break;
+    }
+  }
+  return (q - p_m) / dt_s;
+}
+
+}  // namespace afnav::sim::detail
