@@ -1,0 +1,73 @@
+"""Experiment metrics on hand-built trajectories: deadlocks, stalls, path length, layer shares."""
+
+import numpy as np
+import pytest
+
+from afnav.experiment.metrics import DeadlockRule, deadlock_episodes, path_length_m, run_metrics
+from afnav.experiment.plan import make_plan
+from afnav.experiment.report import group_figures, summarise
+
+
+def series(t, x, y, layer="input", clearance=1.0):
+    n = len(t)
+    return {"t_s": t, "x_m": x, "y_m": y, "clearance_m": np.full(n, clearance),
+            "layer": np.array([layer] * n if isinstance(layer, str) else layer)}
+
+
+def test_straight_drive_has_no_deadlock_and_exact_length():
+    t = np.arange(0, 60, 0.1)
+    x, y = 0.3 * t, np.zeros_like(t)
+    assert path_length_m(x, y) == pytest.approx(0.3 * t[-1])
+    m = run_metrics(series(t, x, y), [20.0, 59.0], 2, 0, "reached")
+    assert not m["deadlock"] and not m["stalled"]
+    assert m["waypoints_reached"] == 2 and m["share_input"] == 1.0
+
+
+def test_oscillating_in_place_for_40_s_is_a_deadlock():
+    t = np.arange(0, 100, 0.1)
+    x = np.where(t < 30, 0.3 * t, 9.0 + 0.2 * np.sin(t))  # arrives at x = 9 m, then wiggles in place
+    x = np.where(t > 70, 9.0 + 0.3 * (t - 70), x)          # and gets free at t = 70 s
+    y = 0.1 * np.cos(3 * t) * (t > 30)
+    episodes = deadlock_episodes(t, x, y, DeadlockRule())
+    assert len(episodes) == 1
+    start, end = episodes[0]
+    assert 29 <= start <= 33 and 69 <= end <= 73
+    assert run_metrics(series(t, x, y), [95.0], 1, 0, "reached")["deadlock"]
+
+
+def test_short_stop_is_not_a_deadlock():
+    t = np.arange(0, 60, 0.1)
+    x = np.where(t < 20, 0.3 * t, np.where(t < 40, 6.0, 6.0 + 0.3 * (t - 40)))  # stands 20 s < 30 s
+    assert deadlock_episodes(t, x, np.zeros_like(t), DeadlockRule()) == []
+
+
+def test_circling_without_reaching_a_waypoint_is_a_stall_not_a_deadlock():
+    t = np.arange(0, 400, 0.1)
+    x, y = 2 * np.cos(0.15 * t), 2 * np.sin(0.15 * t)  # 2 m circle at 0.3 m/s
+    m = run_metrics(series(t, x, y, layer="AFF_corridor"), [], 3, 0, "timeout")
+    assert not m["deadlock"] and m["stalled"] and m["outcome"] == "timeout"
+    assert m["share_AFF"] == 1.0
+
+
+def test_plan_and_summary_counts():
+    plan = make_plan(layouts=["1", "2"], runs_per_layout=3)
+    assert len(plan) == 2 * 3 + 2 * 3
+    assert len({s.key for s in plan}) == len(plan)
+    with pytest.raises(ValueError, match="runs_per_layout = 0"):
+        make_plan(runs_per_layout=0)
+    rec = lambda lay, seed, coll, wp: {"spec": {"variant": "paper", "layout": lay, "seed": seed}, "key": f"{lay}/{seed}",
+                                      "outcome": "reached" if wp == 4 else "timeout", "collisions": coll,
+                                      "min_clearance_m": 0.1 + seed / 100, "mean_clearance_m": 0.5,
+                                      "waypoints_reached": wp, "waypoints_total": 4, "time_s": 100.0,
+                                      "path_length_m": 30.0, "deadlock": False, "stalled": False,
+                                      "share_CA": 0.0, "share_OA": 0.1, "share_RCF": 0.2, "share_AFF": 0.3,
+                                      "share_input": 0.4, "collision_events": []}
+    records = [rec("1", 1, 0, 4), rec("1", 2, 2, 4), rec("2", 1, 0, 3)]
+    g = group_figures(records)
+    assert g["runs"] == 3 and g["runs_with_collision"] == 1 and g["collisions"] == 2 and g["timeouts"] == 1
+    assert g["waypoints_reached_fraction"] == pytest.approx(11 / 12)
+    assert g["min_clearance_m"] == pytest.approx(0.11)
+    s = summarise(records, {"scenario": "x"})
+    assert [p["layout"] for p in s["per_layout"]] == ["1", "2"]
+    assert s["per_layout"][0]["collisions"] == 2
+    assert {f["key"] for f in s["failing_runs"]} == {"1/2", "2/1"}
