@@ -35,7 +35,8 @@ $(VENV)/.deps: Makefile | .stamps/apt
 
 install: $(VENV)/.installed
 $(VENV)/.installed: $(VENV)/.deps $(SOURCES)
-	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(PIP) install -q --no-build-isolation --no-deps .
+	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(PIP) install -q --no-build-isolation --no-deps \
+	  --config-settings=cmake.define.AFNAV_BUILD_TESTS=ON .
 	@touch $@
 
 run: install
