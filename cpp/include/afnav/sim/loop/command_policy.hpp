@@ -1,0 +1,31 @@
+#pragma once
+// What turns the sonars' energyscapes and the guidance input (V_i, omega_i) into the robot's command
+// each tick: the layered controller (see layered_policy.hpp) or, as a baseline, the input alone.
+#include <cstdint>
+
+namespace afnav::sim {
+
+struct PolicyCommand {
+  double v_m_s = 0.0;
+  double omega_rad_s = 0.0;
+  int layer = 0;  // which layer acted (afnav::ActiveLayer as an integer; 0 = the input)
+};
+
+class CommandPolicy {
+ public:
+  virtual ~CommandPolicy() = default;
+  virtual void reset() {}  // called at the start of every run
+  // energyscapes[j], j < n_sensors: sensor j's image this tick.
+  virtual PolicyCommand step(const float* const* energyscapes, int n_sensors, double v_in_m_s,
+                             double omega_in_rad_s) = 0;
+};
+
+// The guidance law alone: the input passes through (layer 0), the sonars are ignored.
+class InputPolicy final : public CommandPolicy {
+ public:
+  PolicyCommand step(const float* const*, int, double v_in_m_s, double omega_in_rad_s) override {
+    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0};
+  }
+};
+
+}  // namespace afnav::sim

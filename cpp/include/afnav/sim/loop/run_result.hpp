@@ -1,0 +1,48 @@
+#pragma once
+// What a closed-loop run returns: one row per control tick, the collision events, the waypoints
+// reached, the outcome; optionally the energyscapes of some ticks.
+#include <cstdint>
+#include <vector>
+
+#include "afnav/sim/scene.hpp"
+#include "afnav/sim/world/collision_event.hpp"
+
+namespace afnav::sim {
+
+enum class Outcome { kReached, kTimeout, kCollision };
+const char* to_string(Outcome outcome);
+
+struct WaypointReached {
+  int index = 0;
+  double t_s = 0.0;
+};
+
+struct RunResult {
+  // One row per tick, at its start (the command then holds for the tick).
+  std::vector<double> t_s, x_m, y_m, heading_rad;
+  std::vector<double> v_m_s, omega_rad_s;            // what the wheels did at the tick's start
+  std::vector<double> v_cmd_m_s, omega_cmd_rad_s;    // the policy's command
+  std::vector<double> v_in_m_s, omega_in_rad_s;      // the guidance input
+  std::vector<int> layer;                            // the layer that acted (0 = input)
+  std::vector<int> waypoint_index;                   // the waypoint steered to
+  std::vector<double> clearance_m;                   // smallest over the tick's physics steps
+  std::vector<double> agent_x_m, agent_y_m, agent_heading_rad;  // [tick * n_agents + i]
+  int n_agents = 0;
+
+  std::vector<CollisionEvent> collisions;
+  std::vector<WaypointReached> waypoints_reached;
+  Outcome outcome = Outcome::kTimeout;
+  Pose2D start;
+  Pose2D end;
+  double duration_s = 0.0;           // simulated time at the end [s]
+  double min_clearance_m = 0.0;      // over every physics step
+  double mean_clearance_m = 0.0;     // over every physics step
+  double path_length_m = 0.0;        // robot centre, summed over physics steps
+
+  // Recorded energyscapes: frames[((f * n_sensors + j) * frame_ranges + i) * frame_azimuths + k].
+  std::vector<int> frame_ticks;
+  std::vector<float> frames;
+  int frame_sensors = 0, frame_ranges = 0, frame_azimuths = 0;
+};
+
+}  // namespace afnav::sim

@@ -1,0 +1,166 @@
+#include "afnav/sim/loop/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "afnav/control/error.hpp"
+#include "afnav/control/guidance/waypoint_guidance.hpp"
+#include "afnav/sim/loop/seeding.hpp"
+#include "afnav/sim/world/clearance.hpp"
+#include "afnav/sim/world/world.hpp"
+
+namespace afnav::sim {
+
+const char* to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kReached: return "reached";
+    case Outcome::kTimeout: return "timeout";
+    case Outcome::kCollision: return "collision";
+  }
+  return "unknown";
+}
+
+Pose2D draw_start_pose(const StartZone& zone, const WorldSpec& world, double robot_radius_m, std::uint64_t seed) {
+  zone.validate();
+  const Clearance clearance(world);
+  std::vector<Pose2D> agent_starts;
+  for (const AgentSpec& a : world.agents) {
+    const Eigen::Vector2d d = a.waypoints_m[1] - a.waypoints_m[0];
+    agent_starts.push_back(Pose2D{a.waypoints_m[0].x(), a.waypoints_m[0].y(), std::atan2(d.y(), d.x())});
+  }
+  for (std::uint64_t attempt = 0; attempt < 1000; ++attempt) {
+    const std::uint64_t base = derive_seed(seed, 0x5354415254ull, attempt);  // "START"
+    const double ux = unit_interval(splitmix64(base ^ 1)), uy = unit_interval(splitmix64(base ^ 2)),
+                 uh = unit_interval(splitmix64(base ^ 3));
+    Pose2D p{zone.x_min_m + ux * (zone.x_max_m - zone.x_min_m), zone.y_min_m + uy * (zone.y_max_m - zone.y_min_m),
+             zone.heading_min_rad + uh * (zone.heading_max_rad - zone.heading_min_rad)};
+    if (clearance.distance_m({p.x_m, p.y_m}, robot_radius_m, agent_starts) >= zone.min_clearance_m) return p;
+  }
+  fail_argument("StartZone", "x_min_m..y_max_m", zone.x_min_m,
+                "leaves no pose with min_clearance_m to the obstacles in 1000 draws");
+}
+
+Pose2D sensor_pose_world(const Pose2D& robot_pose, const SensorMount& mount) {
+  const Eigen::Vector2d m = mount.position_m();
+  const double c = std::cos(robot_pose.heading_rad), s = std::sin(robot_pose.heading_rad);
+  return Pose2D{robot_pose.x_m + c * m.x() - s * m.y(), robot_pose.y_m + s * m.x() + c * m.y(),
+                robot_pose.heading_rad + mount.delta_rad()};
+}
+
+namespace {
+void record_frame(RunResult& r, int tick, const std::vector<std::vector<float>>& images, const PolarGrid& grid,
+                  int pool) {
+  const int n_r = (grid.n_ranges + pool - 1) / pool, n_a = grid.n_azimuths;
+  r.frame_sensors = static_cast<int>(images.size());
+  r.frame_ranges = n_r;
+  r.frame_azimuths = n_a;
+  r.frame_ticks.push_back(tick);
+  for (const auto& img : images) {
+    for (int i = 0; i < n_r; ++i) {
+      for (int k = 0; k < n_a; ++k) {
+        float best = 0.0f;
+        for (int q = i * pool; q < std::min(grid.n_ranges, (i + 1) * pool); ++q)
+          best = std::max(best, img[grid.index(q, k)]);
+        r.frames.push_back(best);
+      }
+    }
+  }
+}
+}  // namespace
+
+RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, EnergyscapeSource* source,
+                          CommandPolicy& policy) {
+  setup.validate();
+  const int n_sensors = static_cast<int>(setup.sensors.size());
+  if (n_sensors > 0 && source == nullptr)
+    fail_argument("run_closed_loop", "source", "null", "is needed for " + std::to_string(n_sensors) + " sensors");
+  const LoopParams& lp = setup.loop;
+  WorldParams wp;
+  wp.physics_dt_s = lp.tick_s / lp.physics_substeps;
+
+  RunResult r;
+  r.start = draw_start_pose(setup.start_zone, setup.world, setup.robot.radius_m, seed);
+  World world(setup.world, setup.robot, r.start, wp);
+  WaypointGuidance guidance(setup.waypoints_m, setup.guidance);
+  policy.reset();
+
+  const PolarGrid grid = source ? source->grid() : PolarGrid{};
+  std::vector<std::vector<float>> images(static_cast<std::size_t>(n_sensors), std::vector<float>(grid.size(), 0.0f));
+  std::vector<const float*> image_ptrs(static_cast<std::size_t>(n_sensors));
+  for (int j = 0; j < n_sensors; ++j) image_ptrs[j] = images[j].data();
+  Scene scene;
+  r.n_agents = static_cast<int>(setup.world.agents.size());
+
+  const long max_ticks = static_cast<long>(std::ceil(lp.timeout_s / lp.tick_s - 1e-9));
+  double clearance_sum = 0.0;
+  long clearance_count = 0;
+  double min_clearance = world.clearance_m();
+  int reached = 0;
+  r.outcome = Outcome::kTimeout;
+  for (long tick = 0; tick < max_ticks; ++tick) {
+    const double t = static_cast<double>(tick) * lp.tick_s;
+    const Pose2D pose = world.robot_pose();
+    const GuidanceOutput g = guidance.step(pose.x_m, pose.y_m, pose.heading_rad, lp.tick_s);
+    for (; reached < g.reached_count; ++reached) r.waypoints_reached.push_back(WaypointReached{reached, t});
+    if (g.finished) {
+      r.outcome = Outcome::kReached;
+      break;
+    }
+    if (n_sensors > 0) {
+      world.fill_scene(scene);
+      for (int j = 0; j < n_sensors; ++j)
+        source->render(scene, sensor_pose_world(pose, setup.sensors[j]), derive_seed(seed, tick, j), images[j].data());
+      if (lp.record_every_ticks > 0 && tick % lp.record_every_ticks == 0)
+        record_frame(r, static_cast<int>(tick), images, grid, lp.record_range_pool);
+    }
+    const PolicyCommand cmd = policy.step(image_ptrs.data(), n_sensors, g.v_m_s, g.omega_rad_s);
+
+    const DriveState drive = world.robot_drive();
+    r.t_s.push_back(t);
+    r.x_m.push_back(pose.x_m);
+    r.y_m.push_back(pose.y_m);
+    r.heading_rad.push_back(pose.heading_rad);
+    r.v_m_s.push_back(drive.v_m_s);
+    r.omega_rad_s.push_back(drive.omega_rad_s);
+    r.v_cmd_m_s.push_back(cmd.v_m_s);
+    r.omega_cmd_rad_s.push_back(cmd.omega_rad_s);
+    r.v_in_m_s.push_back(g.v_m_s);
+    r.omega_in_rad_s.push_back(g.omega_rad_s);
+    r.layer.push_back(cmd.layer);
+    r.waypoint_index.push_back(g.waypoint_index);
+    for (const Pose2D& a : world.agent_poses()) {
+      r.agent_x_m.push_back(a.x_m);
+      r.agent_y_m.push_back(a.y_m);
+      r.agent_heading_rad.push_back(a.heading_rad);
+    }
+
+    double tick_min = std::numeric_limits<double>::infinity();
+    Pose2D prev = pose;
+    for (int s = 0; s < lp.physics_substeps; ++s) {
+      world.step(DriveState{cmd.v_m_s, cmd.omega_rad_s});
+      const double c = world.clearance_m();
+      tick_min = std::min(tick_min, c);
+      clearance_sum += c;
+      ++clearance_count;
+      const Pose2D now = world.robot_pose();
+      r.path_length_m += std::hypot(now.x_m - prev.x_m, now.y_m - prev.y_m);
+      prev = now;
+    }
+    min_clearance = std::min(min_clearance, tick_min);
+    r.clearance_m.push_back(tick_min);
+    if (lp.stop_on_collision && !world.collisions().empty()) {
+      r.outcome = Outcome::kCollision;
+      break;
+    }
+  }
+  r.collisions = world.collisions();
+  r.end = world.robot_pose();
+  r.duration_s = world.time_s();
+  r.min_clearance_m = min_clearance;
+  r.mean_clearance_m = clearance_count > 0 ? clearance_sum / static_cast<double>(clearance_count) : world.clearance_m();
+  return r;
+}
+
+}  // namespace afnav::sim
