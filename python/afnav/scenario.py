@@ -1,0 +1,562 @@
+"""Scenario files (TOML) and ``run_scenario``: one seeded closed-loop run, in C++.
+
+A scenario names the world (walls, corridors with doors, free-standing walls, boxes, polygons,
+circles), the moving agents, the start zone (the start pose is drawn from the run's seed), the
+waypoints, the robot, the sensor layout (a Table I name or explicit mounts), and the guidance, run,
+sonar and controller parameters. The format is in docs/world.md. Every error names the file, the key
+path and the bad value: ``ScenarioError: corridor.toml: world.corridors[0].width_m = -2: must be > 0``.
+
+``run_scenario(scenario, seed=...)`` takes a path, the name of a shipped scenario
+(``afnav.scenario.names()``) or a loaded ``Scenario``; the result is a ``RunResult`` of numpy arrays
+(picklable, so it crosses process boundaries). The same seed gives bit-identical results.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import layouts as _layouts
+from . import world as _world
+
+# afnav::ActiveLayer, in order (layer ids of RunResult.layer_id).
+LAYER_NAMES = ("input", "CA", "OA", "RCF", "AFF_single", "AFF_corridor", "blind")
+
+
+class ScenarioError(ValueError):
+    """A malformed scenario: the message names the file, the key path and the bad value."""
+
+
+# --- reading values ----------------------------------------------------------------------------------------------
+
+class _Reader:
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, path: str, value: Any, what: str):
+        shown = f" = {value!r}" if value is not _MISSING else ""
+        raise ScenarioError(f"{self.source}: {path}{shown}: {what}")
+
+    def table(self, parent: dict, key: str, path: str, required: bool = False) -> dict:
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            if required:
+                self.fail(path, _MISSING, "missing")
+            return {}
+        if not isinstance(v, dict):
+            self.fail(path, v, "must be a table")
+        return v
+
+    def array(self, parent: dict, key: str, path: str, required: bool = False) -> list:
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            if required:
+                self.fail(path, _MISSING, "missing")
+            return []
+        if not isinstance(v, list):
+            self.fail(path, v, "must be an array")
+        return v
+
+    def number(self, parent: dict, key: str, path: str, default: Any = None, *,
+               required: bool = False, positive: bool = False, non_negative: bool = False) -> float | None:
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            if required:
+                self.fail(path, _MISSING, "missing")
+            return default
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            self.fail(path, v, "must be a finite number")
+        if positive and not v > 0:
+            self.fail(path, v, "must be > 0")
+        if non_negative and not v >= 0:
+            self.fail(path, v, "must be >= 0")
+        return float(v)
+
+    def integer(self, parent: dict, key: str, path: str, default=None, minimum: int | None = None):
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            return default
+        if isinstance(v, bool) or not isinstance(v, int):
+            self.fail(path, v, "must be an integer")
+        if minimum is not None and v < minimum:
+            self.fail(path, v, f"must be >= {minimum}")
+        return v
+
+    def boolean(self, parent: dict, key: str, path: str, default=None):
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            return default
+        if not isinstance(v, bool):
+            self.fail(path, v, "must be true or false")
+        return v
+
+    def string(self, parent: dict, key: str, path: str, default=None, choices=None, required=False):
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            if required:
+                self.fail(path, _MISSING, "missing")
+            return default
+        if not isinstance(v, str):
+            self.fail(path, v, "must be a string")
+        if choices is not None and v not in choices:
+            self.fail(path, v, f"must be one of {', '.join(map(repr, choices))}")
+        return v
+
+    def point(self, parent: dict, key: str, path: str, required: bool = True):
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            if required:
+                self.fail(path, _MISSING, "missing")
+            return None
+        if (not isinstance(v, list) or len(v) != 2
+                or any(isinstance(c, bool) or not isinstance(c, (int, float)) or not math.isfinite(c) for c in v)):
+            self.fail(path, v, "must be a point [x_m, y_m] of two finite numbers")
+        return (float(v[0]), float(v[1]))
+
+    def points(self, parent: dict, key: str, path: str, minimum: int = 1) -> list:
+        arr = self.array(parent, key, path, required=True)
+        if len(arr) < minimum:
+            self.fail(path, arr, f"needs at least {minimum} points")
+        return [self.point({"p": p}, "p", f"{path}[{i}]") for i, p in enumerate(arr)]
+
+    def range_pair(self, parent: dict, key: str, path: str):
+        v = parent.get(key, _MISSING)
+        if v is _MISSING:
+            self.fail(path, _MISSING, "missing")
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            v = [v, v]
+        if (not isinstance(v, list) or len(v) != 2
+                or any(isinstance(c, bool) or not isinstance(c, (int, float)) or not math.isfinite(c) for c in v)):
+            self.fail(path, v, "must be a number or a range [min, max] of two finite numbers")
+        if v[1] < v[0]:
+            self.fail(path, v, "must have min <= max")
+        return (float(v[0]), float(v[1]))
+
+    def no_unknown(self, table: dict, known: set, path: str):
+        for k in table:
+            if k not in known:
+                self.fail(f"{path}.{k}" if path else k, table[k], f"unknown key (expected one of {', '.join(sorted(known))})")
+
+
+class _Missing:
+    def __repr__(self):
+        return "<missing>"
+
+
+_MISSING = _Missing()
+
+_SURFACE = {"reflectivity", "roughness", "label"}
+_ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel_max_m_s2",
+                 "angular_accel_max_rad_s2", "mass_kg")
+_GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
+                    "acceptance_radius_m", "gamma_1_s", "k_1_s")
+_TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
+             "sonar", "controller"}
+
+
+# --- the scenario object -----------------------------------------------------------------------------------------
+
+@dataclass
+class Scenario:
+    """A parsed, validated scenario: plain data (picklable). Build its C++ parts with the methods."""
+
+    name: str
+    source: str
+    data: dict = field(repr=False)
+
+    # -- parts --
+    def world_spec(self) -> _world.WorldSpec:
+        return _build_world(_Reader(self.source), self.data)
+
+    def robot_params(self) -> _world.RobotParams:
+        return _fill(_Reader(self.source), _world.RobotParams(), self.data.get("robot", {}), _ROBOT_FIELDS, "robot")
+
+    def guidance_params(self) -> _world.GuidanceParams:
+        g = _fill(_Reader(self.source), _world.GuidanceParams(), self.data.get("guidance", {}), _GUIDANCE_FIELDS,
+                  "guidance")
+        r = self.robot_params()
+        # Unless given, the guidance shares the robot's limits.
+        for k in ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2"):
+            if k not in self.data.get("guidance", {}):
+                setattr(g, k, getattr(r, k))
+        return g
+
+    def start_zone(self) -> _world.StartZone:
+        rd = _Reader(self.source)
+        st = rd.table(self.data, "start", "start", required=True)
+        z = _world.StartZone()
+        z.x_min_m, z.x_max_m = rd.range_pair(st, "x_m", "start.x_m")
+        z.y_min_m, z.y_max_m = rd.range_pair(st, "y_m", "start.y_m")
+        h = rd.range_pair(st, "heading_deg", "start.heading_deg") if "heading_deg" in st else (0.0, 0.0)
+        z.heading_min_rad, z.heading_max_rad = math.radians(h[0]), math.radians(h[1])
+        z.min_clearance_m = rd.number(st, "min_clearance_m", "start.min_clearance_m", 0.05, non_negative=True)
+        return z
+
+    @property
+    def waypoints_m(self) -> np.ndarray:
+        return np.array(_Reader(self.source).points(self.data, "waypoints", "waypoints"), dtype=float)
+
+    def loop_params(self) -> _world.LoopParams:
+        rd = _Reader(self.source)
+        run = self.data.get("run", {})
+        p = _world.LoopParams()
+        p.tick_s = rd.number(run, "tick_s", "run.tick_s", p.tick_s, positive=True)
+        p.physics_substeps = rd.integer(run, "physics_substeps", "run.physics_substeps", p.physics_substeps, 1)
+        p.timeout_s = rd.number(run, "timeout_s", "run.timeout_s", p.timeout_s, positive=True)
+        p.stop_on_collision = rd.boolean(run, "stop_on_collision", "run.stop_on_collision", p.stop_on_collision)
+        return p
+
+    @property
+    def sonar_mode(self) -> str:
+        return _Reader(self.source).string(self.data.get("run", {}), "sonar", "run.sonar", "full", ("full", "fast"))
+
+    @property
+    def layout_name(self) -> str:
+        s = self.data.get("sensors", {})
+        return str(s["layout"]) if "layout" in s else "explicit"
+
+    def sensors(self, layout=None) -> list:
+        """The sensor mounts: ``layout`` (a Table I name, or a list of SensorMounts) overrides the file."""
+        if layout is not None:
+            if isinstance(layout, (list, tuple)):
+                return list(layout)
+            if str(layout) == "none":
+                return []
+            return _layouts.load(str(layout))
+        return _sensors(_Reader(self.source), self.data)
+
+    @property
+    def sonar_params(self) -> dict:
+        return copy.deepcopy(self.data.get("sonar", {}))
+
+    @property
+    def controller_params(self) -> dict:
+        return copy.deepcopy(self.data.get("controller", {}))
+
+
+def _fill(rd: _Reader, obj, table: dict, fields, path: str):
+    if not isinstance(table, dict):
+        rd.fail(path, table, "must be a table")
+    rd.no_unknown(table, set(fields), path)
+    for k in fields:
+        v = rd.number(table, k, f"{path}.{k}")
+        if v is not None:
+            setattr(obj, k, v)
+    try:
+        obj.validate()
+    except ValueError as e:
+        # C++ names the field and value ("RobotParams: v_max_m_s = -1 must be > 0").
+        msg = str(e)
+        key = next((k for k in fields if f" {k} = " in msg), None)
+        where = f"{path}.{key}" + (f" = {table[key]!r}" if key in table else f" = {getattr(obj, key)!r}") if key else path
+        raise ScenarioError(f"{rd.source}: {where}: {msg}") from None
+    return obj
+
+
+def _surface(rd: _Reader, t: dict, path: str, default_label: str) -> dict:
+    out = {"label": rd.string(t, "label", f"{path}.label", default_label)}
+    refl = rd.number(t, "reflectivity", f"{path}.reflectivity", 1.0, non_negative=True)
+    if refl > 1:
+        rd.fail(f"{path}.reflectivity", t["reflectivity"], "must be <= 1")
+    out["reflectivity"] = refl
+    out["roughness"] = rd.number(t, "roughness", f"{path}.roughness", 1.0, non_negative=True)
+    return out
+
+
+def _items(rd: _Reader, world: dict, key: str) -> list:
+    arr = rd.array(world, key, f"world.{key}")
+    for i, t in enumerate(arr):
+        if not isinstance(t, dict):
+            rd.fail(f"world.{key}[{i}]", t, "must be a table")
+    return arr
+
+
+def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
+    w = rd.table(data, "world", "world", required=True)
+    rd.no_unknown(w, {"walls", "corridors", "thick_walls", "boxes", "polygons", "circles"}, "world")
+    spec = _world.WorldSpec()
+    for i, t in enumerate(_items(rd, w, "walls")):
+        p = f"world.walls[{i}]"
+        rd.no_unknown(t, {"a", "b"} | _SURFACE, p)
+        a, b = rd.point(t, "a", f"{p}.a"), rd.point(t, "b", f"{p}.b")
+        if a == b:
+            rd.fail(f"{p}.b", t["b"], "must differ from a")
+        spec.add_wall(a, b, **_surface(rd, t, p, "wall"))
+    for i, t in enumerate(_items(rd, w, "corridors")):
+        p = f"world.corridors[{i}]"
+        rd.no_unknown(t, {"start", "end", "width_m", "doors", "closed_start", "closed_end"} | _SURFACE, p)
+        start, end = rd.point(t, "start", f"{p}.start"), rd.point(t, "end", f"{p}.end")
+        if start == end:
+            rd.fail(f"{p}.end", t["end"], "must differ from start")
+        width = rd.number(t, "width_m", f"{p}.width_m", required=True, positive=True)
+        doors = []
+        for j, d in enumerate(rd.array(t, "doors", f"{p}.doors")):
+            q = f"{p}.doors[{j}]"
+            if not isinstance(d, dict):
+                rd.fail(q, d, "must be a table")
+            rd.no_unknown(d, {"side", "at_m", "width_m", "depth_m"}, q)
+            doors.append(_world.Door(rd.string(d, "side", f"{q}.side", required=True, choices=("left", "right")),
+                                     rd.number(d, "at_m", f"{q}.at_m", required=True),
+                                     rd.number(d, "width_m", f"{q}.width_m", required=True, positive=True),
+                                     rd.number(d, "depth_m", f"{q}.depth_m", 0.0, non_negative=True)))
+        surf = _surface(rd, t, p, "corridor wall")
+        try:
+            _world.corridor(spec, start, end, width, doors, rd.boolean(t, "closed_start", f"{p}.closed_start", False),
+                            rd.boolean(t, "closed_end", f"{p}.closed_end", False), **surf)
+        except ValueError as e:
+            raise ScenarioError(f"{rd.source}: {p}.doors = {t.get('doors')!r}: {e}") from None
+    for i, t in enumerate(_items(rd, w, "thick_walls")):
+        p = f"world.thick_walls[{i}]"
+        rd.no_unknown(t, {"a", "b", "thickness_m"} | _SURFACE, p)
+        a, b = rd.point(t, "a", f"{p}.a"), rd.point(t, "b", f"{p}.b")
+        if a == b:
+            rd.fail(f"{p}.b", t["b"], "must differ from a")
+        spec.add_thick_wall(a, b, rd.number(t, "thickness_m", f"{p}.thickness_m", 0.1, positive=True),
+                            **_surface(rd, t, p, "single wall"))
+    for i, t in enumerate(_items(rd, w, "boxes")):
+        p = f"world.boxes[{i}]"
+        rd.no_unknown(t, {"center", "length_m", "width_m", "heading_deg"} | _SURFACE, p)
+        spec.add_box(rd.point(t, "center", f"{p}.center"), rd.number(t, "length_m", f"{p}.length_m", required=True,
+                                                                      positive=True),
+                     rd.number(t, "width_m", f"{p}.width_m", required=True, positive=True),
+                     math.radians(rd.number(t, "heading_deg", f"{p}.heading_deg", 0.0)), **_surface(rd, t, p, "box"))
+    for i, t in enumerate(_items(rd, w, "polygons")):
+        p = f"world.polygons[{i}]"
+        rd.no_unknown(t, {"vertices"} | _SURFACE, p)
+        v = rd.points(t, "vertices", f"{p}.vertices", minimum=3)
+        try:
+            spec.add_polygon(np.array(v), **_surface(rd, t, p, "polygon"))
+        except ValueError as e:
+            raise ScenarioError(f"{rd.source}: {p}.vertices = {t['vertices']!r}: {e}") from None
+    for i, t in enumerate(_items(rd, w, "circles")):
+        p = f"world.circles[{i}]"
+        rd.no_unknown(t, {"center", "radius_m", "reflectivity", "label"}, p)
+        s = _surface(rd, t, p, "circle")
+        spec.add_circle(rd.point(t, "center", f"{p}.center"),
+                        rd.number(t, "radius_m", f"{p}.radius_m", required=True, positive=True), s["label"],
+                        s["reflectivity"])
+    for i, t in enumerate(rd.array(data, "agents", "agents")):
+        p = f"agents[{i}]"
+        if not isinstance(t, dict):
+            rd.fail(p, t, "must be a table")
+        rd.no_unknown(t, {"label", "shape", "waypoints", "speed_m_s", "radius_m", "length_m", "width_m",
+                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity"}, p)
+        wps = rd.points(t, "waypoints", f"{p}.waypoints", minimum=2)
+        for j in range(len(wps)):
+            if wps[j] == wps[(j + 1) % len(wps)]:
+                rd.fail(f"{p}.waypoints[{(j + 1) % len(wps)}]", t["waypoints"][(j + 1) % len(wps)],
+                        "repeats the waypoint before it")
+        refl = rd.number(t, "reflectivity", f"{p}.reflectivity", 1.0, non_negative=True)
+        if refl > 1:
+            rd.fail(f"{p}.reflectivity", t["reflectivity"], "must be <= 1")
+        spec.add_agent(_world.AgentSpec(
+            label=rd.string(t, "label", f"{p}.label", f"agent {i}"),
+            shape=rd.string(t, "shape", f"{p}.shape", "circle", ("circle", "box")), waypoints_m=np.array(wps),
+            speed_m_s=rd.number(t, "speed_m_s", f"{p}.speed_m_s", 1.0, positive=True),
+            radius_m=rd.number(t, "radius_m", f"{p}.radius_m", 0.25, positive=True),
+            length_m=rd.number(t, "length_m", f"{p}.length_m", 0.8, positive=True),
+            width_m=rd.number(t, "width_m", f"{p}.width_m", 0.5, positive=True),
+            turn_rate_rad_s=rd.number(t, "turn_rate_rad_s", f"{p}.turn_rate_rad_s", 3.0, positive=True),
+            start_delay_s=rd.number(t, "start_delay_s", f"{p}.start_delay_s", 0.0, non_negative=True),
+            loop=rd.boolean(t, "loop", f"{p}.loop", True), reflectivity=refl))
+    return spec
+
+
+def _sensors(rd: _Reader, data: dict) -> list:
+    s = rd.table(data, "sensors", "sensors", required=True)
+    rd.no_unknown(s, {"layout", "mounts"}, "sensors")
+    if ("layout" in s) == ("mounts" in s):
+        rd.fail("sensors", s, "give exactly one of layout (a Table I name) or mounts (explicit)")
+    if "layout" in s:
+        name = s["layout"]
+        if isinstance(name, bool) or not isinstance(name, (str, int)):
+            rd.fail("sensors.layout", name, "must be a layout name such as \"4\"")
+        if str(name) not in _layouts.names():
+            rd.fail("sensors.layout", name, f"no such layout (known: {', '.join(_layouts.names())})")
+        return _layouts.load(str(name))
+    try:
+        return _layouts.mounts_from_table(s["mounts"], "sensors.mounts")
+    except ValueError as e:
+        raise ScenarioError(f"{rd.source}: {e}") from None
+
+
+# --- loading -----------------------------------------------------------------------------------------------------
+
+def names() -> list[str]:
+    """The shipped scenarios (python/afnav/scenarios/*.toml)."""
+    return sorted(p.name[:-5] for p in resources.files("afnav.scenarios").iterdir() if p.name.endswith(".toml"))
+
+
+def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
+    """Validate a scenario given as the dict a TOML file parses to."""
+    rd = _Reader(source)
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{source}: the scenario must be a table, got {data!r}")
+    rd.no_unknown(data, _TOP_KEYS, "")
+    name = rd.string(data, "name", "name", Path(source).stem)
+    sc = Scenario(name=name, source=source, data=copy.deepcopy(data))
+    spec = sc.world_spec()
+    try:
+        spec.validate()
+    except ValueError as e:
+        raise ScenarioError(f"{source}: world: {e}") from None
+    sc.robot_params(), sc.guidance_params(), sc.loop_params(), sc.sonar_mode
+    wps = sc.waypoints_m
+    zone = sc.start_zone()
+    try:
+        _world.draw_start_pose(zone, spec, sc.robot_params().radius_m, 0)
+    except ValueError as e:
+        raise ScenarioError(f"{source}: start = {data['start']!r}: {e}") from None
+    sc.sensors()
+    for k in ("sonar", "controller"):
+        rd.table(data, k, k)
+    del wps
+    return sc
+
+
+def load_scenario(scenario) -> Scenario:
+    """A Scenario from a path, the name of a shipped scenario, a dict, or a Scenario (returned as is)."""
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, dict):
+        return parse_scenario(scenario)
+    text = str(scenario)
+    path = Path(text)
+    if not path.suffix and not path.exists():
+        if text not in names():
+            raise ScenarioError(f"{text}: no such scenario file or shipped scenario (shipped: {', '.join(names())})")
+        res = resources.files("afnav.scenarios").joinpath(f"{text}.toml")
+        source = f"afnav/scenarios/{text}.toml"
+        raw = res.read_bytes()
+    else:
+        source = str(path)
+        raw = path.read_bytes()
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{source}: not valid TOML: {e}") from None
+    return parse_scenario(data, source)
+
+
+# --- running -----------------------------------------------------------------------------------------------------
+
+@dataclass
+class RunResult:
+    """One run: per-tick arrays (``series()``), collisions, reached waypoints, outcome (``summary()``)."""
+
+    scenario: str
+    seed: int
+    layout: str
+    sonar: str          # "full", "fast" or "none"
+    reactive: bool
+    sensors: list       # (alpha_rad, beta_rad, l_m) per sensor
+    waypoints_m: np.ndarray
+    raw: dict = field(repr=False)
+
+    def __getattr__(self, name):
+        raw = self.__dict__.get("raw")
+        if raw is not None and name in raw:
+            return raw[name]
+        raise AttributeError(name)
+
+    def __getstate__(self):
+        return self.__dict__
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+
+    @property
+    def layer(self) -> np.ndarray:
+        return np.array([LAYER_NAMES[i] if 0 <= i < len(LAYER_NAMES) else str(i) for i in self.raw["layer_id"]])
+
+    def series(self) -> dict:
+        """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
+        keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
+                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "clearance_m")
+        out = {k: np.asarray(self.raw[k]) for k in keys}
+        out["layer"] = self.layer
+        return out
+
+    def summary(self) -> dict:
+        """JSON-ready: outcome, collisions, reached waypoints, clearance, time, path length."""
+        r = self.raw
+        return {
+            "scenario": self.scenario, "seed": self.seed, "layout": self.layout, "sonar": self.sonar,
+            "reactive": self.reactive, "outcome": r["outcome"], "collisions": list(r["collisions"]),
+            "reached_waypoints": list(r["reached_waypoints"]), "waypoints_total": int(len(self.waypoints_m)),
+            "waypoints_m": self.waypoints_m.tolist(), "start": list(r["start"]), "end": list(r["end"]),
+            "duration_s": r["duration_s"], "min_clearance_m": r["min_clearance_m"],
+            "mean_clearance_m": r["mean_clearance_m"], "path_length_m": r["path_length_m"],
+            "sensors": [list(s) for s in self.sensors],
+        }
+
+
+def _make_sonar(scenario: Scenario, mode: str, sensors: list):
+    """The eRTIS simulator for the scenario's [sonar] table (issue 3's binding)."""
+    from . import sonar as _sonar  # lazy: its module may not exist in every build
+
+    make = getattr(_sonar, "for_closed_loop", None)
+    if make is None:
+        raise ScenarioError(f"{scenario.source}: the sonar simulator's Python binding (afnav.sonar) has no "
+                            f"closed-loop source yet; run with reactive=False")
+    return make(scenario.sonar_params, mode=mode)
+
+
+def _make_controller(scenario: Scenario, sensors: list):
+    from . import control as _control
+
+    make = getattr(_control, "for_closed_loop", None)
+    if make is None:
+        raise ScenarioError(f"{scenario.source}: the layered controller's Python binding (afnav.control) has no "
+                            f"closed-loop entry yet; run with reactive=False")
+    return make(sensors, scenario.controller_params)
+
+
+def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,
+                 timeout_s: float | None = None, stop_on_collision: bool | None = None,
+                 record_every_ticks: int = 0, record_range_pool: int = 8) -> RunResult:
+    """One closed-loop run of ``scenario`` (path, shipped name, dict or Scenario) from ``seed``.
+
+    fast: the sonar's fast path instead of the full chain (default: the scenario's run.sonar).
+    layout: a Table I name (or list of SensorMounts, or "none") replacing the scenario's sensors.
+    reactive: False runs the guidance law alone (no sonar, no layers: the baseline).
+    timeout_s, stop_on_collision: override the scenario's [run] table.
+    record_every_ticks: keep every n-th tick's energyscapes (max-pooled over record_range_pool range
+    bins) in ``result.frames`` for videos.
+    """
+    sc = load_scenario(scenario)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"run_scenario: seed = {seed!r}: must be an integer >= 0")
+    sensors = sc.sensors(layout)
+    loop = sc.loop_params()
+    if timeout_s is not None:
+        loop.timeout_s = float(timeout_s)
+    if stop_on_collision is not None:
+        loop.stop_on_collision = bool(stop_on_collision)
+    loop.record_every_ticks = int(record_every_ticks)
+    loop.record_range_pool = int(record_range_pool)
+    mode = ("fast" if fast else "full") if fast is not None else sc.sonar_mode
+    sonar = controller = None
+    if reactive and sensors:
+        sonar = _make_sonar(sc, mode, sensors)
+        controller = _make_controller(sc, sensors)
+    run_sensors = sensors if (reactive and sensors) else []
+    raw = _world.run_closed_loop(sc.world_spec(), sc.robot_params(), sc.start_zone(), sc.waypoints_m,
+                                 sc.guidance_params(), run_sensors, loop, int(seed), sonar, controller)
+    if layout is None:
+        layout_name = sc.layout_name
+    elif isinstance(layout, (list, tuple)):
+        layout_name = "explicit"
+    else:
+        layout_name = str(layout)
+    return RunResult(scenario=sc.name, seed=int(seed), layout=layout_name if reactive else "none",
+                     sonar=mode if run_sensors else "none", reactive=bool(reactive and sensors),
+                     sensors=[(m.alpha_rad, m.beta_rad, m.l_m) for m in run_sensors],
+                     waypoints_m=sc.waypoints_m, raw=raw)

@@ -1,0 +1,94 @@
+"""Scenario files: the shipped ones load; malformed ones fail naming file, key path and value;
+guidance-only runs are reproducible and picklable."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import afnav
+from afnav import scenario as S
+
+GOOD = """
+waypoints = [[5.0, 0.0]]
+[world]
+corridors = [{ start = [0.0, 0.0], end = [8.0, 0.0], width_m = 2.0, closed_start = true }]
+[start]
+x_m = [0.5, 1.0]
+y_m = [-0.2, 0.2]
+heading_deg = [-10, 10]
+[sensors]
+layout = "4"
+"""
+
+
+def write(tmp_path, text, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_shipped_scenarios_load():
+    names = S.names()
+    for required in ("straight_corridor", "t_junction", "doors_corridor", "single_wall", "pillars",
+                     "people_corridor"):
+        assert required in names
+    for n in names:
+        sc = S.load_scenario(n)
+        assert len(sc.waypoints_m) >= 1
+        assert sc.sensors()
+        sc.world_spec().validate()
+
+
+@pytest.mark.parametrize("edit, key, value", [
+    (("width_m = 2.0", "width_m = -2.0"), "world.corridors[0].width_m", "-2.0"),
+    (("x_m = [0.5, 1.0]", "x_m = [1.0, 0.5]"), "start.x_m", "[1.0, 0.5]"),
+    (('layout = "4"', 'layout = "42"'), "sensors.layout", "'42'"),
+    (("[sensors]", "[robot]\nv_max_m_s = -0.3\n[sensors]"), "robot.v_max_m_s", "-0.3"),
+    (("[sensors]", "[robot]\nspeed = 1\n[sensors]"), "robot.speed", "1"),
+    (("waypoints = [[5.0, 0.0]]", "waypoints = [[5.0, \"a\"]]"), "waypoints[0]", "[5.0, 'a']"),
+    (("[sensors]", "[[agents]]\nwaypoints = [[1.0, 0.0], [2.0, 0.0]]\nspeed_m_s = 0\n[sensors]"),
+     "agents[0].speed_m_s", "0"),
+    (("closed_start = true", "closed_start = true, doors = [{ side = \"up\", at_m = 2.0, width_m = 1.0 }]"),
+     "world.corridors[0].doors[0].side", "'up'"),
+    (("[sensors]", "[run]\nsonar = \"slow\"\n[sensors]"), "run.sonar", "'slow'"),
+])
+def test_malformed_scenario_names_file_key_and_value(tmp_path, edit, key, value):
+    p = write(tmp_path, GOOD.replace(*edit), "bad.toml")
+    with pytest.raises(S.ScenarioError) as err:
+        S.load_scenario(p)
+    msg = str(err.value)
+    assert msg.startswith(f"{p}: {key} = {value}"), msg
+
+
+def test_missing_and_unparsable(tmp_path):
+    with pytest.raises(S.ScenarioError, match=r"bad\.toml: start: missing"):
+        S.load_scenario(write(tmp_path, GOOD.replace("[start]\nx_m = [0.5, 1.0]\ny_m = [-0.2, 0.2]\n"
+                                                     "heading_deg = [-10, 10]\n", ""), "bad.toml"))
+    with pytest.raises(S.ScenarioError, match=r"bad\.toml: elsewhere = .*unknown key"):
+        S.load_scenario(write(tmp_path, GOOD.replace("[start]", "[elsewhere]"), "bad.toml"))
+    with pytest.raises(S.ScenarioError, match="not valid TOML"):
+        S.load_scenario(write(tmp_path, "waypoints = [", "broken.toml"))
+    with pytest.raises(S.ScenarioError, match="no such scenario"):
+        S.load_scenario("no_such_scenario")
+    p = write(tmp_path, GOOD.replace("y_m = [-0.2, 0.2]", "y_m = [0.95, 1.0]"), "blocked.toml")
+    with pytest.raises(S.ScenarioError, match=r"blocked\.toml: start = "):
+        S.load_scenario(p)
+
+
+def test_guidance_only_runs_are_reproducible_and_picklable(tmp_path):
+    sc = S.load_scenario(write(tmp_path, GOOD))
+    a = afnav.run_scenario(sc, seed=3, reactive=False)
+    b = afnav.run_scenario(str(tmp_path / "s.toml"), seed=3, reactive=False)
+    c = afnav.run_scenario(sc, seed=4, reactive=False)
+    assert a.outcome == "reached" and not a.collisions
+    for k, v in a.series().items():
+        assert np.array_equal(v, b.series()[k]), k
+    assert a.start != c.start
+    r = pickle.loads(pickle.dumps(a))
+    assert np.array_equal(r.series()["x_m"], a.series()["x_m"]) and r.summary() == a.summary()
+    assert pickle.loads(pickle.dumps(sc)).world_spec().walls_m.shape == sc.world_spec().walls_m.shape
+    s = a.series()
+    assert len({len(v) for v in s.values()}) == 1
+    assert set(s["layer"]) == {"input"}
+    assert a.summary()["waypoints_total"] == 1
