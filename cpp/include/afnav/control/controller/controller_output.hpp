@@ -1,0 +1,79 @@
+#pragma once
+// What one controller tick returns: the command, the layer that acted, and the diagnostics a person
+// needs to understand it. Fixed size (no heap), copyable.
+#include <array>
+#include <cstdint>
+
+#include "afnav/control/controller/capacity.hpp"
+#include "afnav/control/controller/region_sums.hpp"
+#include "afnav/control/controller/wall_peaks.hpp"
+
+namespace afnav {
+
+enum class ActiveLayer : std::uint8_t {
+  input = 0,            // no layer active: the input velocities (limited) pass through
+  collision_avoidance,  // CA
+  obstacle_avoidance,   // OA
+  reactive_corridor,    // RCF
+  flow_single_wall,     // AFF, single wall law
+  flow_corridor,        // AFF, corridor law
+  blind,                // no usable sensor this tick
+};
+const char* to_string(ActiveLayer layer);
+
+// The firmware's result code of a tick.
+enum class StepStatus : std::uint8_t {
+  ok = 0,    // every sensor used
+  degraded,  // some sensors missing or stale; the others were used
+  blind,     // no sensor usable: stopped (or input passed through, see stop_when_blind)
+};
+const char* to_string(StepStatus status);
+
+struct LayerReport {
+  bool active = false;  // peak > threshold (for the AFF layers: see peaks)
+  RegionSums sums;      // fused over the sensors used
+};
+
+struct ControllerOutput {
+  double v_m_s = 0.0;        // commanded linear velocity [m/s], within the limits
+  double omega_rad_s = 0.0;  // commanded angular velocity [rad/s], + left, within the limits
+  ActiveLayer layer = ActiveLayer::input;
+  StepStatus status = StepStatus::ok;
+
+  double v_in_m_s = 0.0;          // the input as used (non-finite input -> 0)
+  double omega_in_rad_s = 0.0;
+  bool input_sanitised = false;   // v_in or omega_in was not finite
+  bool v_limited = false;         // the layer's V was outside [v_min, v_max]
+  bool omega_limited = false;     // the layer's |omega| exceeded omega_max
+
+  LayerReport ca, ca_rear, oa, rcf;
+  int ca_consecutive = 0;         // consecutive ticks CA has acted, this one included
+  int ca_turn_sign = 0;           // direction CA turns (+1 left, -1 right), 0 when CA is idle
+
+  // Fused Gamma(d) [amplitude sqrt(m)] at the controller's lateral distances (n_lateral of them,
+  // LayeredController::lateral_distance_m(i)); lines no used sensor sees are 0.
+  int n_lateral = 0;
+  std::array<double, kMaxLateralDistances> gamma{};
+  WallPeaks peaks;                // on each side, the best Gamma peak (refined d)
+  bool has_d_s = false;           // AFF single wall acted on d_s
+  double d_s_m = 0.0;             // signed lateral distance of the followed wall [m]
+  bool has_d_p = false;           // d_p was usable (so the single-wall law added rotation)
+  double d_p_m = 0.0;             // previous wall distance used [m]
+  bool has_corridor = false;      // AFF corridor acted on d_l, d_r
+  double d_l_m = 0.0;             // distance to the left wall [m], >= 0
+  double d_r_m = 0.0;             // distance to the right wall [m], >= 0
+
+  std::uint32_t sensors_used = 0;  // bit j set: sensor j contributed
+  int n_sensors_used = 0;
+  int n_sensors_missing = 0;       // nullptr or marked stale
+  std::uint32_t sanitised_cells = 0;  // masked cell reads that were NaN, negative, or above the cap
+};
+
+// Time spent in the parts of a tick (LayeredController::step_profiled), for the benchmark.
+struct TickProfile {
+  double regions_us = 0.0;  // CA, rear guard, OA, RCF region sums over all sensors
+  double lines_us = 0.0;    // AFF flow-line sums over all sensors
+  double decide_us = 0.0;   // fusion, peaks, laws, limits
+};
+
+}  // namespace afnav

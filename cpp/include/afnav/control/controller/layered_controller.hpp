@@ -1,0 +1,81 @@
+#pragma once
+// The paper's layered control system (CA > OA > RCF > AFF > input), fused over any sensor layout.
+//
+//   afnav::LayeredController controller(layout, afnav::PolarGrid{}, afnav::ControllerParams{});
+//   const float* scapes[3] = {front, left, nullptr};       // nullptr: sensor missing this tick
+//   afnav::ControllerOutput out = controller.step(scapes, v_in_m_s, omega_in_rad_s);
+//   drive(out.v_m_s, out.omega_rad_s);
+//
+// Construction validates everything (throws afnav::InvalidArgument) and precomputes all masks; step()
+// never throws and never allocates. Energyscapes: float32, row-major [range, azimuth] over the grid.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "afnav/control/controller/controller_output.hpp"
+#include "afnav/control/controller/params.hpp"
+#include "afnav/control/controller/sparse_mask.hpp"
+#include "afnav/control/polar_grid.hpp"
+#include "afnav/control/sensor_mount.hpp"
+
+namespace afnav {
+
+// How many cells and runs a sensor's masks have (where a tick's time goes).
+struct MaskStatistics {
+  std::size_t ca_cells = 0, ca_rear_cells = 0, oa_cells = 0, rcf_cells = 0, aff_cells = 0;
+  std::size_t region_runs = 0;  // runs of all four region masks
+  int aff_lines_seen = 0;       // lateral distances whose line this sensor sees
+};
+
+class LayeredController {
+ public:
+  // 1..kMaxSensors mounts. Throws InvalidArgument on an invalid layout, grid or parameters.
+  LayeredController(std::vector<SensorMount> layout, PolarGrid grid = {}, ControllerParams params = {});
+
+  // One tick. energyscapes[j] for j < sensor_count(): sensor j's energyscape, or nullptr when it is
+  // missing this tick. v_in / omega_in: the input velocities [m/s], [rad/s].
+  ControllerOutput step(const float* const* energyscapes, double v_in_m_s, double omega_in_rad_s);
+  // The same, also timing its parts.
+  ControllerOutput step_profiled(const float* const* energyscapes, double v_in_m_s,
+                                 double omega_in_rad_s, TickProfile& profile);
+
+  // A stale sensor is ignored until marked fresh again. Returns false for an index out of range.
+  bool set_stale(int sensor, bool stale);
+  bool stale(int sensor) const;
+  // Forgets the CA count, the CA direction and d_p; stale marks stay.
+  void reset();
+
+  int sensor_count() const { return static_cast<int>(layout_.size()); }
+  const std::vector<SensorMount>& layout() const { return layout_; }
+  const PolarGrid& grid() const { return grid_; }
+  const ControllerParams& params() const { return params_; }
+  int lateral_distance_count() const { return n_lateral_; }
+  double lateral_distance_m(int i) const { return lateral_m_[static_cast<std::size_t>(i)]; }
+  MaskStatistics mask_statistics(int sensor) const;
+  const SensorMasks& masks(int sensor) const { return masks_[static_cast<std::size_t>(sensor)]; }
+
+  // State carried between ticks.
+  int ca_consecutive() const { return ca_consecutive_; }
+  bool has_previous_wall() const { return has_d_p_; }
+  double previous_wall_m() const { return d_p_m_; }
+
+ private:
+  template <typename Clock>
+  ControllerOutput step_impl(const float* const* energyscapes, double v_in, double omega_in,
+                             TickProfile* profile);
+
+  std::vector<SensorMount> layout_;
+  PolarGrid grid_;
+  ControllerParams params_;
+  std::vector<SensorMasks> masks_;
+  int n_lateral_ = 0;
+  std::array<double, kMaxLateralDistances> lateral_m_{};
+  std::array<bool, kMaxSensors> stale_{};
+  // State (paper: consecutive CA activations, previous wall distance d_p).
+  int ca_consecutive_ = 0;
+  int ca_turn_sign_ = 1;
+  bool has_d_p_ = false;
+  double d_p_m_ = 0.0;
+};
+
+}  // namespace afnav

@@ -1,0 +1,85 @@
+#pragma once
+// Parameters of the layered controller: plain structs with in-class defaults (the paper's values
+// where it gives them) and validate(), which throws afnav::InvalidArgument naming field and value.
+// The same defaults are shipped as data in python/afnav/presets/controller.toml (tested equal).
+//
+// Energy scale (every threshold): energyscape amplitude units in which an ideal point reflector of
+// strength 1 at 1 m on boresight peaks at 1.0 (1/R^2 spreading: ~4 at 0.5 m, 0.25 at 2 m); wall
+// scatterers are ~0.02-0.3 per cell, the noise floor ~1e-3. Why each value: docs/controller.md.
+#include <limits>
+#include <optional>
+
+#include "afnav/control/controller/capacity.hpp"
+#include "afnav/control/controller/layer_regions.hpp"
+
+namespace afnav {
+
+// What the robot may be commanded. Every output is clamped into these limits.
+struct RobotLimits {
+  double v_min_m_s = -0.1;       // most negative linear velocity [m/s] (CA reverses at -0.1 m/s)
+  double v_max_m_s = 0.3;        // top linear velocity [m/s] (paper's robot)
+  double omega_max_rad_s = 1.0;  // |omega| limit [rad/s]
+  void validate() const;
+};
+
+// Collision avoidance (paper Eq. 12 and text).
+struct CollisionAvoidanceParams {
+  double threshold = 0.1;          // T_CA: peak amplitude of one cell in the CA region
+  double omega_rad_s = 0.5;        // fixed rotation rate away from the closest side [rad/s] (paper)
+  double reverse_v_m_s = -0.1;     // linear velocity once CA has acted reverse_after_ticks times [m/s] (paper)
+  int reverse_after_ticks = 4;     // consecutive CA ticks before reversing (paper: four or more)
+  bool rear_guard = true;          // do not reverse while the rear CA region is occupied (> threshold)
+  void validate() const;
+};
+
+// Obstacle avoidance (Eq. 13): omega = omega_i - lambda sum(E M / r^2) / sum(E |M|),
+// V = V_i clamp(1 - mu sum(E |M|), 0, 1).
+struct ObstacleAvoidanceParams {
+  double threshold = 0.05;         // T_OA: peak amplitude of one cell in the OA region
+  double lambda_rad_m2_s = 1.0;    // lambda_OA [rad m^2 / s] (paper: 1)
+  double mu_per_amplitude = 0.005;  // mu_OA [1 / (amplitude x cell)] (paper: 1 on its own scale)
+  void validate() const;
+};
+
+// Reactive corridor following (Eq. 14): omega = omega_i - lambda sum(E M / r^2) / sum(E |M|), V = V_i.
+struct ReactiveCorridorParams {
+  double threshold = 0.05;        // T_RCF: peak amplitude of one cell in the RCF region
+  double lambda_rad_m2_s = 1.0;   // lambda_RCF [rad m^2 / s] (paper: 1)
+  void validate() const;
+};
+
+// Acoustic flow following (Eqs. 15-17): Gamma(d) over lateral distances d = +-(d_min, d_min + d_step,
+// ..., d_max), the flow line of each d one grid cell wide at every azimuth (the paper's F_{d,j}).
+struct FlowFollowingParams {
+  double threshold_single = 0.02;      // T_AF,single on Gamma [amplitude sqrt(m)]
+  double threshold_corridor = 0.015;  // T_AF,corr on Gamma, both walls [amplitude sqrt(m)]
+  double lambda_rad_per_m_s = 1.0;     // lambda_AFF [rad / (m s)] (paper: 1)
+  double d_min_m = 0.3;                // nearest lateral distance [m]
+  double d_max_m = 2.0;                // farthest lateral distance [m]
+  double d_step_m = 0.05;              // spacing of lateral distances [m]
+  double line_x_min_m = -std::numeric_limits<double>::infinity();  // flow lines from this x [m]
+  double line_x_max_m = std::numeric_limits<double>::infinity();   // to this x [m]
+  int line_halfwidth_bins = 0;         // extra range cells each side of the line's nearest cell
+  int min_line_cells = 10;             // a sensor that sees fewer cells of a line ignores that line
+  // The single-wall law uses d_p only if it is on the same side and within this distance of d_s [m].
+  double max_wall_jump_m = 0.2;
+  void validate() const;
+  int lateral_distance_count() const;  // 2 x the number of d in [d_min, d_max]
+};
+
+struct ControllerParams {
+  RobotLimits limits;
+  CollisionAvoidanceParams ca;
+  ObstacleAvoidanceParams oa;
+  ReactiveCorridorParams rcf;
+  FlowFollowingParams aff;
+  RegionGeometry geometry;                         // builds the default regions
+  std::optional<ControllerRegions> custom_regions;  // replaces them when set
+  double energy_cap = 1000.0;  // cells above this (and +inf) count as this amplitude
+  bool stop_when_blind = true;  // no usable sensor: V = 0, omega = 0 (else pass the input through)
+
+  ControllerRegions regions() const { return custom_regions ? *custom_regions : default_regions(geometry); }
+  void validate() const;  // every sub-struct, the regions, and CA's rates within the limits
+};
+
+}  // namespace afnav

@@ -1,0 +1,229 @@
+#include "afnav/control/controller/layered_controller.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "afnav/control/controller/layer_laws.hpp"
+#include "afnav/control/controller/wall_peaks.hpp"
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+namespace {
+void validate_layout(const std::vector<SensorMount>& layout) {
+  const int n = static_cast<int>(layout.size());
+  if (n < 1 || n > kMaxSensors)
+    fail_argument("LayeredController", "layout size", n, "must be in [1, " + std::to_string(kMaxSensors) + "]");
+  for (int j = 0; j < n; ++j) {
+    try {
+      layout[static_cast<std::size_t>(j)].validate();
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("LayeredController: layout[" + std::to_string(j) + "]: " + e.what());
+    }
+  }
+}
+
+void validate_grid_size(const PolarGrid& grid) {
+  grid.validate();
+  if (grid.n_azimuths > 65535) fail_argument("LayeredController", "grid.n_azimuths", grid.n_azimuths, "must be <= 65535");
+  if (static_cast<double>(grid.n_ranges) * grid.n_azimuths > 4.0e9)
+    fail_argument("LayeredController", "grid.n_ranges", grid.n_ranges, "makes more than 4e9 cells");
+}
+
+// No timing (the firmware path) or steady_clock timing (the benchmark path).
+struct NoClock {
+  using time_point = int;
+  static time_point now() { return 0; }
+  static double micros(time_point, time_point) { return 0.0; }
+};
+struct SteadyClock {
+  using time_point = std::chrono::steady_clock::time_point;
+  static time_point now() { return std::chrono::steady_clock::now(); }
+  static double micros(time_point a, time_point b) {
+    return std::chrono::duration<double, std::micro>(b - a).count();
+  }
+};
+}  // namespace
+
+LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid grid, ControllerParams params)
+    : layout_(std::move(layout)), grid_(grid), params_(std::move(params)) {
+  validate_layout(layout_);
+  validate_grid_size(grid_);
+  params_.validate();
+  const FlowFollowingParams& aff = params_.aff;
+  const int per_side = aff.lateral_distance_count() / 2;
+  n_lateral_ = 2 * per_side;
+  for (int q = 0; q < per_side; ++q) {
+    const double d = aff.d_min_m + q * aff.d_step_m;
+    lateral_m_[static_cast<std::size_t>(per_side - 1 - q)] = -d;  // right side, ascending
+    lateral_m_[static_cast<std::size_t>(per_side + q)] = d;       // left side, ascending
+  }
+  const ControllerRegions regions = params_.regions();
+  masks_.reserve(layout_.size());
+  for (const SensorMount& mount : layout_)
+    masks_.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_, aff));
+}
+
+bool LayeredController::set_stale(int sensor, bool stale) {
+  if (sensor < 0 || sensor >= sensor_count()) return false;
+  stale_[static_cast<std::size_t>(sensor)] = stale;
+  return true;
+}
+
+bool LayeredController::stale(int sensor) const {
+  return sensor >= 0 && sensor < sensor_count() && stale_[static_cast<std::size_t>(sensor)];
+}
+
+void LayeredController::reset() {
+  ca_consecutive_ = 0;
+  ca_turn_sign_ = 1;
+  has_d_p_ = false;
+  d_p_m_ = 0.0;
+}
+
+MaskStatistics LayeredController::mask_statistics(int sensor) const {
+  MaskStatistics s;
+  if (sensor < 0 || sensor >= sensor_count()) return s;
+  const SensorMasks& m = masks_[static_cast<std::size_t>(sensor)];
+  s.ca_cells = m.ca.cells;
+  s.ca_rear_cells = m.ca_rear.cells;
+  s.oa_cells = m.oa.cells;
+  s.rcf_cells = m.rcf.cells;
+  s.aff_cells = m.aff.cell.size();
+  s.region_runs = m.ca.runs.size() + m.ca_rear.runs.size() + m.oa.runs.size() + m.rcf.runs.size();
+  for (int n = 0; n < m.aff.lines(); ++n) s.aff_lines_seen += m.aff.count(n) > 0 ? 1 : 0;
+  return s;
+}
+
+ControllerOutput LayeredController::step(const float* const* energyscapes, double v_in_m_s,
+                                         double omega_in_rad_s) {
+  return step_impl<NoClock>(energyscapes, v_in_m_s, omega_in_rad_s, nullptr);
+}
+
+ControllerOutput LayeredController::step_profiled(const float* const* energyscapes, double v_in_m_s,
+                                                  double omega_in_rad_s, TickProfile& profile) {
+  return step_impl<SteadyClock>(energyscapes, v_in_m_s, omega_in_rad_s, &profile);
+}
+
+template <typename Clock>
+ControllerOutput LayeredController::step_impl(const float* const* energyscapes, double v_in,
+                                              double omega_in, TickProfile* profile) {
+  const ControllerParams& p = params_;
+  const float cap = static_cast<float>(p.energy_cap);
+  ControllerOutput out;
+  out.n_lateral = n_lateral_;
+
+  // Input: a non-finite request is treated as 0 (stop / no turn).
+  out.input_sanitised = !std::isfinite(v_in) || !std::isfinite(omega_in);
+  const Command input{std::isfinite(v_in) ? v_in : 0.0, std::isfinite(omega_in) ? omega_in : 0.0};
+  out.v_in_m_s = input.v_m_s;
+  out.omega_in_rad_s = input.omega_rad_s;
+
+  // Region sums, fused over the sensors used (the paper's sum over j).
+  const auto t0 = Clock::now();
+  const int n_sensors = sensor_count();
+  std::array<bool, kMaxSensors> use{};
+  for (int j = 0; j < n_sensors; ++j) {
+    use[static_cast<std::size_t>(j)] =
+        energyscapes != nullptr && energyscapes[j] != nullptr && !stale_[static_cast<std::size_t>(j)];
+    if (!use[static_cast<std::size_t>(j)]) {
+      ++out.n_sensors_missing;
+      continue;
+    }
+    ++out.n_sensors_used;
+    out.sensors_used |= 1u << j;
+    const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
+    const float* e = energyscapes[j];
+    out.ca.sums.add(scan_region(m.ca, e, cap));
+    out.ca_rear.sums.add(scan_region(m.ca_rear, e, cap));
+    out.oa.sums.add(scan_region(m.oa, e, cap));
+    out.rcf.sums.add(scan_region(m.rcf, e, cap));
+  }
+  const auto t1 = Clock::now();
+
+  // Gamma(d) = sum_j Gamma_j(d).
+  std::array<double, kMaxLateralDistances> gamma_j{};
+  std::array<bool, kMaxLateralDistances> visible_j{};
+  std::uint32_t line_sanitised = 0;
+  for (int j = 0; j < n_sensors; ++j) {
+    if (!use[static_cast<std::size_t>(j)]) continue;
+    scan_flow_lines(masks_[static_cast<std::size_t>(j)].aff, energyscapes[j], cap, gamma_j.data(),
+                    visible_j.data(), &line_sanitised);
+    for (int n = 0; n < n_lateral_; ++n) out.gamma[static_cast<std::size_t>(n)] += gamma_j[static_cast<std::size_t>(n)];
+  }
+  const auto t2 = Clock::now();
+
+  out.sanitised_cells = out.ca.sums.sanitised + out.ca_rear.sums.sanitised + out.oa.sums.sanitised +
+                        out.rcf.sums.sanitised + line_sanitised;
+  out.ca.active = out.ca.sums.peak > p.ca.threshold;
+  out.ca_rear.active = out.ca_rear.sums.peak > p.ca.threshold;
+  out.oa.active = out.oa.sums.peak > p.oa.threshold;
+  out.rcf.active = out.rcf.sums.peak > p.rcf.threshold;
+  out.peaks = find_wall_peaks(lateral_m_.data(), out.gamma.data(), n_lateral_);
+  out.status = out.n_sensors_missing == 0 ? StepStatus::ok : StepStatus::degraded;
+
+  Command command = input;
+  bool single_wall_acted = false;
+  if (out.n_sensors_used == 0) {
+    out.status = StepStatus::blind;
+    out.layer = ActiveLayer::blind;
+    command = p.stop_when_blind ? Command{0.0, 0.0} : input;
+    ca_consecutive_ = 0;
+  } else if (out.ca.active) {
+    if (ca_consecutive_ == 0) ca_turn_sign_ = collision_turn_sign(out.ca.sums, ca_turn_sign_);
+    if (ca_consecutive_ < 1000000) ++ca_consecutive_;
+    out.layer = ActiveLayer::collision_avoidance;
+    out.ca_turn_sign = ca_turn_sign_;
+    command = collision_avoidance(ca_consecutive_, ca_turn_sign_, out.ca_rear.active, p.ca);
+  } else {
+    ca_consecutive_ = 0;
+    const WallPeak& l = out.peaks.left;
+    const WallPeak& r = out.peaks.right;
+    if (out.oa.active) {
+      out.layer = ActiveLayer::obstacle_avoidance;
+      command = obstacle_avoidance(out.oa.sums, p.oa, input);
+    } else if (out.rcf.active) {
+      out.layer = ActiveLayer::reactive_corridor;
+      command = reactive_corridor(out.rcf.sums, p.rcf, input);
+    } else if (l.found && r.found && l.gamma > p.aff.threshold_corridor && r.gamma > p.aff.threshold_corridor) {
+      out.layer = ActiveLayer::flow_corridor;
+      out.has_corridor = true;
+      out.d_l_m = std::abs(l.d_m);
+      out.d_r_m = std::abs(r.d_m);
+      command = flow_corridor(out.d_l_m, out.d_r_m, p.aff, input);
+    } else {
+      const WallPeak* best = nullptr;
+      if (l.found && l.gamma > p.aff.threshold_single) best = &l;
+      if (r.found && r.gamma > p.aff.threshold_single && (best == nullptr || r.gamma > best->gamma)) best = &r;
+      if (best != nullptr) {
+        out.layer = ActiveLayer::flow_single_wall;
+        out.has_d_s = true;
+        out.d_s_m = best->d_m;
+        const bool same_side = has_d_p_ && ((d_p_m_ > 0.0) == (best->d_m > 0.0));
+        out.has_d_p = same_side && std::abs(best->d_m - d_p_m_) <= p.aff.max_wall_jump_m;
+        out.d_p_m = out.has_d_p ? d_p_m_ : 0.0;
+        command = flow_single_wall(best->d_m, out.has_d_p, d_p_m_, p.aff, input);
+        d_p_m_ = best->d_m;
+        single_wall_acted = true;
+      }
+    }
+  }
+  if (!single_wall_acted) has_d_p_ = false;
+  else has_d_p_ = true;
+  out.ca_consecutive = ca_consecutive_;
+
+  const LimitedCommand limited = limit_command(command, p.limits);
+  out.v_m_s = limited.command.v_m_s;
+  out.omega_rad_s = limited.command.omega_rad_s;
+  out.v_limited = limited.v_limited;
+  out.omega_limited = limited.omega_limited;
+  const auto t3 = Clock::now();
+  if (profile != nullptr) {
+    profile->regions_us += Clock::micros(t0, t1);
+    profile->lines_us += Clock::micros(t1, t2);
+    profile->decide_us += Clock::micros(t2, t3);
+  }
+  return out;
+}
+
+}  // namespace afnav

@@ -1,0 +1,88 @@
+#include "afnav/control/controller/params.hpp"
+
+#include <cmath>
+
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+
+void RobotLimits::validate() const {
+  const char* where = "RobotLimits";
+  require_finite(where, "v_min_m_s", v_min_m_s);
+  if (v_min_m_s > 0.0) fail_argument(where, "v_min_m_s", v_min_m_s, "must be <= 0 (the robot must be able to stop)");
+  require_positive(where, "v_max_m_s", v_max_m_s);
+  require_positive(where, "omega_max_rad_s", omega_max_rad_s);
+}
+
+void CollisionAvoidanceParams::validate() const {
+  const char* where = "CollisionAvoidanceParams";
+  require_positive(where, "threshold", threshold);
+  require_positive(where, "omega_rad_s", omega_rad_s);
+  require_finite(where, "reverse_v_m_s", reverse_v_m_s);
+  if (reverse_v_m_s > 0.0) fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be <= 0");
+  if (reverse_after_ticks < 1) fail_argument(where, "reverse_after_ticks", reverse_after_ticks, "must be >= 1");
+}
+
+void ObstacleAvoidanceParams::validate() const {
+  const char* where = "ObstacleAvoidanceParams";
+  require_positive(where, "threshold", threshold);
+  require_non_negative(where, "lambda_rad_m2_s", lambda_rad_m2_s);
+  require_non_negative(where, "mu_per_amplitude", mu_per_amplitude);
+}
+
+void ReactiveCorridorParams::validate() const {
+  const char* where = "ReactiveCorridorParams";
+  require_positive(where, "threshold", threshold);
+  require_non_negative(where, "lambda_rad_m2_s", lambda_rad_m2_s);
+}
+
+int FlowFollowingParams::lateral_distance_count() const {
+  if (!(d_step_m > 0.0) || !(d_max_m >= d_min_m) || !std::isfinite(d_max_m - d_min_m)) return 0;
+  const double per_side = std::floor((d_max_m - d_min_m) / d_step_m + 1e-9) + 1.0;
+  return per_side > kMaxLateralDistances ? 2 * kMaxLateralDistances : 2 * static_cast<int>(per_side);
+}
+
+void FlowFollowingParams::validate() const {
+  const char* where = "FlowFollowingParams";
+  require_positive(where, "threshold_single", threshold_single);
+  require_positive(where, "threshold_corridor", threshold_corridor);
+  require_non_negative(where, "lambda_rad_per_m_s", lambda_rad_per_m_s);
+  require_positive(where, "d_min_m", d_min_m);
+  require_finite(where, "d_max_m", d_max_m);
+  if (!(d_max_m >= d_min_m)) fail_argument(where, "d_max_m", d_max_m, "must be >= d_min_m = " + detail::to_text(d_min_m));
+  require_positive(where, "d_step_m", d_step_m);
+  const int n = lateral_distance_count();
+  if (n < 6 || n > kMaxLateralDistances)
+    fail_argument(where, "d_step_m", d_step_m,
+                  "gives " + detail::to_text(n) + " lateral distances; need 3.." +
+                      detail::to_text(kMaxLateralDistances / 2) + " per side");
+  if (std::isnan(line_x_min_m)) fail_argument(where, "line_x_min_m", line_x_min_m, "must not be NaN");
+  if (std::isnan(line_x_max_m)) fail_argument(where, "line_x_max_m", line_x_max_m, "must not be NaN");
+  if (!(line_x_max_m > line_x_min_m))
+    fail_argument(where, "line_x_max_m", line_x_max_m, "must be > line_x_min_m = " + detail::to_text(line_x_min_m));
+  if (line_halfwidth_bins < 0 || line_halfwidth_bins > 50)
+    fail_argument(where, "line_halfwidth_bins", line_halfwidth_bins, "must be in [0, 50]");
+  if (min_line_cells < 1) fail_argument(where, "min_line_cells", min_line_cells, "must be >= 1");
+  require_positive(where, "max_wall_jump_m", max_wall_jump_m);
+}
+
+void ControllerParams::validate() const {
+  limits.validate();
+  ca.validate();
+  oa.validate();
+  rcf.validate();
+  aff.validate();
+  geometry.validate();
+  if (custom_regions) custom_regions->validate();
+  const char* where = "ControllerParams";
+  require_positive(where, "energy_cap", energy_cap);
+  if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");
+  if (ca.omega_rad_s > limits.omega_max_rad_s)
+    fail_argument(where, "ca.omega_rad_s", ca.omega_rad_s,
+                  "must be <= limits.omega_max_rad_s = " + detail::to_text(limits.omega_max_rad_s));
+  if (ca.reverse_v_m_s < limits.v_min_m_s)
+    fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
+                  "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
+}
+
+}  // namespace afnav
