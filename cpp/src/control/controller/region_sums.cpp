@@ -1,6 +1,7 @@
 #include "afnav/control/controller/region_sums.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace afnav {
 
@@ -20,44 +21,73 @@ double RegionSums::steering_ratio_per_m2() const {
 }
 
 namespace {
-// Sum, max and count of sanitised cells of one contiguous run. Eight independent lanes let the
-// compiler keep the reductions in SIMD registers without reassociating the float sums itself.
+// Sum, max and count of sanitised cells of one contiguous run.
 struct RunTotals {
   float sum = 0.f;
   float peak = 0.f;
   std::uint32_t sanitised = 0;
 };
 
+inline void add_cell(float raw, float cap, RunTotals& t) {
+  t.sanitised += (raw >= 0.f && raw <= cap) ? 0u : 1u;
+  const float v = sanitise_amplitude(raw, cap);
+  t.sum += v;
+  t.peak = v > t.peak ? v : t.peak;
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+// Four lanes with GCC/Clang vector extensions (SSE2 on x86-64, NEON on AArch64), two accumulators.
+typedef float v4f __attribute__((vector_size(16)));
+typedef int v4i __attribute__((vector_size(16)));
+
 inline RunTotals sum_run(const float* e, int n, float cap) {
-  constexpr int kLanes = 8;
-  float s[kLanes] = {0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f};
-  float m[kLanes] = {0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f};
-  std::uint32_t bad[kLanes] = {0, 0, 0, 0, 0, 0, 0, 0};
+  const v4f zero = {0.f, 0.f, 0.f, 0.f};
+  const v4f capv = {cap, cap, cap, cap};
+  v4f s0 = zero, s1 = zero, m0 = zero, m1 = zero;
+  v4i ok = {0, 0, 0, 0};  // -1 per valid cell
+  auto lane = [&](v4f x, v4f& s, v4f& m) {
+    const v4i ge = x >= zero;                                   // false for NaN and negatives
+    ok += ge & (x <= capv);
+    v4f v = (v4f)((v4i)x & ge);                                 // NaN, negative -> 0
+    const v4i le = v <= capv;
+    v = (v4f)(((v4i)v & le) | ((v4i)capv & ~le));              // above the cap, +inf -> cap
+    s += v;
+    const v4i gt = v > m;
+    m = (v4f)(((v4i)v & gt) | ((v4i)m & ~gt));
+  };
   int k = 0;
-  for (; k + kLanes <= n; k += kLanes) {
-    for (int l = 0; l < kLanes; ++l) {
-      const float raw = e[k + l];
-      bad[l] += !(raw >= 0.f && raw <= cap);
-      const float v = sanitise_amplitude(raw, cap);
-      s[l] += v;
-      m[l] = v > m[l] ? v : m[l];
-    }
+  for (; k + 8 <= n; k += 8) {
+    v4f a, b;
+    std::memcpy(&a, e + k, sizeof a);
+    std::memcpy(&b, e + k + 4, sizeof b);
+    lane(a, s0, m0);
+    lane(b, s1, m1);
   }
-  for (; k < n; ++k) {
-    const float raw = e[k];
-    bad[0] += !(raw >= 0.f && raw <= cap);
-    const float v = sanitise_amplitude(raw, cap);
-    s[0] += v;
-    m[0] = v > m[0] ? v : m[0];
+  for (; k + 4 <= n; k += 4) {
+    v4f a;
+    std::memcpy(&a, e + k, sizeof a);
+    lane(a, s0, m0);
   }
   RunTotals t;
-  for (int l = 0; l < kLanes; ++l) {
-    t.sum += s[l];
-    t.peak = m[l] > t.peak ? m[l] : t.peak;
-    t.sanitised += bad[l];
+  s0 += s1;
+  int valid = 0;
+  for (int l = 0; l < 4; ++l) {
+    t.sum += s0[l];
+    const float m = m0[l] > m1[l] ? m0[l] : m1[l];
+    t.peak = m > t.peak ? m : t.peak;
+    valid -= ok[l];
   }
+  t.sanitised = static_cast<std::uint32_t>(k - valid);
+  for (; k < n; ++k) add_cell(e[k], cap, t);
   return t;
 }
+#else
+inline RunTotals sum_run(const float* e, int n, float cap) {
+  RunTotals t;
+  for (int k = 0; k < n; ++k) add_cell(e[k], cap, t);
+  return t;
+}
+#endif
 }  // namespace
 
 RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap) {

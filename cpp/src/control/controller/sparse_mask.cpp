@@ -1,6 +1,8 @@
 #include "afnav/control/controller/sparse_mask.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <variant>
 
@@ -62,6 +64,14 @@ LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const
     if (out.cell.size() - first < static_cast<std::size_t>(aff.min_line_cells)) {
       out.cell.resize(first);
       out.sqrt_r.resize(first);
+    }
+    // Memory order within the line: the tick's reads then walk the energyscape forwards.
+    std::vector<std::pair<std::uint32_t, float>> order;
+    for (std::size_t q = first; q < out.cell.size(); ++q) order.emplace_back(out.cell[q], out.sqrt_r[q]);
+    std::sort(order.begin(), order.end());
+    for (std::size_t q = first; q < out.cell.size(); ++q) {
+      out.cell[q] = order[q - first].first;
+      out.sqrt_r[q] = order[q - first].second;
     }
     out.begin.push_back(static_cast<std::uint32_t>(out.cell.size()));
   }
