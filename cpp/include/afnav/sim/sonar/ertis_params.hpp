@@ -1,0 +1,46 @@
+#pragma once
+// Everything an ErtisSimulator is built from, with eRTIS defaults (see docs/sonar.md for sources).
+#include "afnav/control/polar_grid.hpp"
+#include "afnav/sim/sonar/array.hpp"
+#include "afnav/sim/sonar/call.hpp"
+#include "afnav/sim/sonar/medium.hpp"
+#include "afnav/sim/sonar/scene_reflectors.hpp"
+
+namespace afnav::sim {
+
+struct ProcessingParams {
+  PolarGrid grid;                        // energyscape grid (default 1181 x 181, 0.5..5 m, -90..90 deg)
+  // Echo-domain synthesis (full chain): each echo's matched-filter pulse is kept over
+  // +-pulse_half_length_samples (192 at 450 kHz keeps its range sidelobes down to about -40 dB).
+  int pulse_half_length_samples = 192;
+  int fractional_delay_steps = 16;       // sub-sample delay resolution of the pulse table (1/16 sample)
+  double pulse_table_path_step_m = 0.2;  // two-way path spacing of the absorption table [m]
+  int range_block_bins = 96;             // cache block of the beamformer [range bins]
+  std::size_t max_reflectors = 4096;     // most reflectors per energyscape; more are dropped
+  void validate() const;
+};
+
+struct FastPathParams {
+  double du = 0.005;                     // PSF table step in u = sin(azimuth)
+  int half_length_samples = 64;          // PSF range extent, +- samples at fs (64 = +-2.4 cm)
+  // Ranges [m] at which the PSF is measured (near-field focusing and absorption change with range);
+  // each reflector uses the nearest one (in log range).
+  double psf_ranges_m[6] = {0.5, 0.75, 1.2, 2.0, 3.2, 5.0};
+  void validate() const;
+};
+
+struct ErtisParams {
+  ArrayParams array;
+  CallParams call;
+  MediumParams medium;
+  ReflectorModelParams reflectors;
+  ProcessingParams processing;
+  FastPathParams fast_path;
+  // Standard deviation of white noise on every microphone sample, in the amplitude units of the
+  // echoes (a strength-1 reflector at 1 m on boresight gives an echo of peak amplitude about 1).
+  double noise_std = 0.01;
+  // Throws InvalidArgument naming the part, field and value (e.g. "CallParams: fs_hz = ...").
+  void validate() const;
+};
+
+}  // namespace afnav::sim

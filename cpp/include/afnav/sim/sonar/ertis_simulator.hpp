@@ -1,0 +1,93 @@
+#pragma once
+// The eRTIS sonar simulator: reflectors (from a Scene, with occlusion, or given) -> 32 microphone
+// signals -> energyscape, and the same processing for recorded microphone data.
+//
+// Energy scale: amplitude units in which an ideal point reflector of strength 1 at 1 m on
+// boresight, without noise, gives an energyscape peak of 1.0 after the full chain
+// (calibration() is the factor that makes it so). The fast path uses the same scale.
+//
+// energyscape() does not allocate after construction (for scenes with at most as many segments
+// as seen before) and is meant to be called every tick for every sonar.
+#include <complex>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "afnav/sim/scene.hpp"
+#include "afnav/sim/sonar/beamformer.hpp"
+#include "afnav/sim/sonar/echo_synthesis.hpp"
+#include "afnav/sim/sonar/ertis_params.hpp"
+#include "afnav/sim/sonar/fast_path.hpp"
+#include "afnav/sim/sonar/matched_filter.hpp"
+#include "afnav/sim/sonar/mic_synthesis.hpp"
+#include "afnav/sim/sonar/pulse_table.hpp"
+#include "afnav/sim/sonar/reflector.hpp"
+#include "afnav/sim/sonar/scene_reflectors.hpp"
+
+namespace afnav::sim {
+
+enum class SonarMode : std::uint8_t {
+  full_chain = 0,  // matched-filtered channels synthesised echo by echo, delay-and-sum, envelope
+  fast_path = 1,   // reflectors placed with the array's measured point-spread function
+};
+
+class ErtisSimulator {
+ public:
+  // Validates params (throws InvalidArgument naming the field) and builds every table.
+  explicit ErtisSimulator(const ErtisParams& params);
+
+  const ErtisParams& params() const { return params_; }
+  const PolarGrid& grid() const { return params_.processing.grid; }
+  int n_mics() const { return static_cast<int>(params_.array.mic_positions_m.rows()); }
+  int recording_samples() const { return mic_.n_samples(); }  // samples per channel of mic_signals()
+  const std::vector<float>& call() const { return call_; }     // the emitted call, at fs
+  // Factor from raw |sum over microphones| to the energy scale (see the header comment).
+  double calibration() const { return calibration_; }
+  std::size_t memory_bytes() const;  // tables and buffers held
+
+  // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
+  // the sensor frame; valid until the next call that takes a Scene.
+  const std::vector<PointReflector>& reflectors(const Scene& scene_world, const Pose2D& sensor_pose_world);
+  std::size_t dropped_reflectors() const { return extractor_.dropped(); }
+
+  // Energyscape [range][azimuth] (grid().size() floats, row-major) of a scene from a pose.
+  void energyscape(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out,
+                   SonarMode mode = SonarMode::full_chain);
+  // Same, from reflectors given in the sensor frame.
+  void energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out,
+                   SonarMode mode = SonarMode::full_chain);
+
+  // Time-domain microphone signals out[m * recording_samples() + t] (n_mics() channels).
+  void mic_signals(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out);
+  void mic_signals(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out);
+
+  // Processes a recording recording[m * samples + t] (channels must equal n_mics(), sampled at
+  // call.fs_hz, t = 0 at emission) into an energyscape on grid(). Throws InvalidArgument on a
+  // wrong channel count or too few samples.
+  void process(const float* recording, int channels, int samples, float* out);
+  // Same, beamformed to any directions (azimuth, elevation) [rad]: out[range * n_dirs + dir].
+  void process_directions(const float* recording, int channels, int samples,
+                          const std::vector<Eigen::Vector2d>& azimuth_elevation_rad, float* out);
+
+ private:
+  void check_recording(int channels, int samples) const;
+  MatchedFilter& matched_filter(int samples, int window_end);
+
+  ErtisParams params_;
+  std::vector<float> call_;
+  PulseTable pulses_;
+  Beamformer beamformer_;
+  std::unique_ptr<NoiseBank> noise_;
+  SceneReflectors extractor_;
+  MicSynthesizer mic_;
+  double calibration_ = 1.0;
+  std::unique_ptr<FastPath> fast_;
+  std::unique_ptr<MatchedFilter> matched_;
+};
+
+// Unit steering vector of (azimuth from boresight, + left; elevation, + up) [rad].
+Eigen::Vector3d steering_vector(double azimuth_rad, double elevation_rad);
+
+}  // namespace afnav::sim

@@ -1,0 +1,62 @@
+#pragma once
+// The fast path: an energyscape straight from reflectors with the array's point-spread function,
+// no microphone signals. The PSF is measured from the full chain at construction: a unit
+// reflector on boresight at each of a few ranges, synthesised by the echo-domain synthesis and
+// beamformed (complex) to steering offsets du = sin(az_steer) - sin(az_reflector) in [-2, 2] and
+// to every sample of +-H around its echo. It is kept in baseband (carrier removed), so a reflector
+// at any (r, az) is placed by shifting the PSF in time and in u = sin(az) and restoring the
+// carrier phase exactly; echoes add coherently. Assumes shift invariance in u (exact in the far
+// field for an array in the y-z plane) and uses the nearest measured range for the pulse shape
+// (absorption) and near-field focus; levels (spreading, absorption, directivity) are exact.
+#include <complex>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "afnav/control/polar_grid.hpp"
+#include "afnav/sim/sonar/array.hpp"
+#include "afnav/sim/sonar/beamformer.hpp"
+#include "afnav/sim/sonar/ertis_params.hpp"
+#include "afnav/sim/sonar/medium.hpp"
+#include "afnav/sim/sonar/pulse_table.hpp"
+#include "afnav/sim/sonar/reflector.hpp"
+
+namespace afnav::sim {
+
+class NoiseBank;
+
+class FastPath {
+ public:
+  // noise: if not null, a complex noise image is made from it through the full chain; each
+  // render adds it at a seeded random circular range shift and phase.
+  FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise);
+
+  // out[range][azimuth] = scale * |sum of PSFs + noise_std * noise|.
+  void render(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+              float scale, float* out);
+  std::size_t memory_bytes() const;
+  // The measured PSF magnitude at the slice nearest range_m: [du index][sample offset + H].
+  int n_du() const { return n_du_; }
+  int half_length() const { return half_; }
+
+ private:
+  ArrayParams array_;
+  MediumParams medium_;
+  PolarGrid grid_;
+  const PulseTable* pulses_;
+  double fs_hz_, carrier_hz_, du_;
+  int nearest_slice(double r_m) const;
+  int tap_address(int tap) const { return (tap % dec_) * n_sub_ + tap / dec_; }
+  int half_, n_du_, n_slices_;
+  int dec_ = 1, n_sub_ = 1, row_len_ = 1;  // polyphase layout of a PSF row
+  double slice_log_r_[6];
+  double ref_peak_[6];
+  std::vector<std::complex<float>> psf_;     // [slice][du][row_len_] (polyphase taps), baseband, normalised
+  std::vector<double> bin_samples_;          // n_i (rounded, as the full chain) per range bin
+  std::vector<double> u_;                    // sin(azimuth) per grid azimuth
+  std::vector<std::complex<float>> acc_;     // [azimuth][range]
+  std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
+  std::vector<std::complex<float>> noise_img_;  // [azimuth][range], empty without noise
+};
+
+}  // namespace afnav::sim

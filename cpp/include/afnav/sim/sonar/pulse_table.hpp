@@ -1,0 +1,42 @@
+#pragma once
+// The analytic matched-filter output of one echo, tabulated for the echo-domain synthesis of the
+// full chain. An echo x(t) = A h_R(t - tau) (the call after two-way path R of air absorption)
+// gives z(t) = A p_R(t - tau) after the matched filter and the analytic signal, with
+//   p_R(t) = IFT{ 2 |C(f)|^2 10^(-alpha(f) R / 20) for f > 0, 0 for f <= 0 }(t),
+// exactly what process() computes from microphone data (same FFT normalisation). The table holds
+// p_R at samples (l - H - f / F) / fs, l = 0..2H-1, for paths R = j dR and sub-sample offsets f / F.
+#include <complex>
+#include <vector>
+
+#include "afnav/sim/sonar/call.hpp"
+#include "afnav/sim/sonar/medium.hpp"
+
+namespace afnav::sim {
+
+class PulseTable {
+ public:
+  PulseTable(const std::vector<float>& call_samples, const CallParams& call, const MediumParams& medium,
+             double max_path_m, double path_step_m, int fractional_steps, int half_length_samples);
+
+  struct Entry {
+    const std::complex<float>* pulse;  // 2H samples; pulse[l] belongs to sample n_first + l
+    int n_first;                       // first sample index
+    float level;                       // peak correction for the exact path (table uses the nearest)
+  };
+  // The pulse of an echo whose delay is delay_samples (at fs) after a two-way path of path_m.
+  Entry entry(double path_m, double delay_samples) const;
+
+  int half_length() const { return half_; }
+  int length() const { return 2 * half_; }
+  // |p_R(0)|: the matched-filter peak of an echo of amplitude 1 after path_m (interpolated).
+  double peak(double path_m) const;
+  std::size_t memory_bytes() const { return table_.size() * sizeof(std::complex<float>); }
+
+ private:
+  int half_, frac_steps_, n_paths_;
+  double path_step_m_;
+  std::vector<std::complex<float>> table_;  // [path][frac][2H]
+  std::vector<double> peak_;                // [path]
+};
+
+}  // namespace afnav::sim

@@ -1,0 +1,160 @@
+#include "afnav/sim/sonar/ertis_simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "afnav/control/error.hpp"
+
+namespace afnav::sim {
+
+Eigen::Vector3d steering_vector(double azimuth_rad, double elevation_rad) {
+  return {std::cos(elevation_rad) * std::cos(azimuth_rad), std::cos(elevation_rad) * std::sin(azimuth_rad),
+          std::sin(elevation_rad)};
+}
+
+namespace {
+const ErtisParams& validated(const ErtisParams& p) {
+  p.validate();
+  return p;
+}
+
+std::vector<double> grid_ranges(const PolarGrid& g) {
+  std::vector<double> r(static_cast<std::size_t>(g.n_ranges));
+  for (int i = 0; i < g.n_ranges; ++i) r[i] = g.range_m(i);
+  return r;
+}
+
+std::vector<Eigen::Vector3d> grid_directions(const PolarGrid& g) {
+  std::vector<Eigen::Vector3d> d(static_cast<std::size_t>(g.n_azimuths));
+  for (int k = 0; k < g.n_azimuths; ++k) d[k] = steering_vector(g.azimuth_rad(k), 0.0);
+  return d;
+}
+
+// Largest distance of a transducer from the array origin [m].
+double aperture_radius_m(const ArrayParams& a) {
+  double r = a.emitter_position_m.norm();
+  for (Eigen::Index m = 0; m < a.mic_positions_m.rows(); ++m) r = std::max(r, a.mic_positions_m.row(m).norm());
+  return r;
+}
+
+double max_path_m(const ErtisParams& p) {
+  return 2.0 * std::max(p.reflectors.max_range_m, p.processing.grid.r_max_m) + 2.0 * aperture_radius_m(p.array) + 0.5;
+}
+
+int recording_length(const ErtisParams& p, int n_call) {
+  const double t = (2.0 * (p.processing.grid.r_max_m + 0.2) + 2.0 * aperture_radius_m(p.array)) /
+                   p.medium.speed_of_sound_m_s;
+  return static_cast<int>(std::ceil(t * p.call.fs_hz)) + n_call + 64;
+}
+}  // namespace
+
+ErtisSimulator::ErtisSimulator(const ErtisParams& params)
+    : params_(validated(params)),
+      call_(hyperbolic_call(params_.call)),
+      pulses_(call_, params_.call, params_.medium, max_path_m(params_), params_.processing.pulse_table_path_step_m,
+              params_.processing.fractional_delay_steps, params_.processing.pulse_half_length_samples),
+      beamformer_(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz,
+                  grid_ranges(params_.processing.grid), grid_directions(params_.processing.grid),
+                  params_.processing.range_block_bins),
+      extractor_(params_.reflectors, params_.processing.max_reflectors),
+      mic_(params_.array, params_.call, params_.medium, call_, recording_length(params_, static_cast<int>(call_.size())),
+           max_path_m(params_) / params_.medium.speed_of_sound_m_s) {
+  if (params_.noise_std > 0.0)
+    noise_ = std::make_unique<NoiseBank>(call_, n_mics(), beamformer_.window_length());
+
+  // Calibration: the reference reflector (strength 1, 1 m, boresight) through the same synthesis
+  // and beamformer, sampled at every sample around its echo; its envelope peak becomes 1.
+  const double c = params_.medium.speed_of_sound_m_s, fs = params_.call.fs_hz;
+  std::vector<double> ranges;
+  for (int n = static_cast<int>(2.0 * 0.97 * fs / c); n <= static_cast<int>(2.0 * 1.03 * fs / c); ++n)
+    ranges.push_back(c * n / (2.0 * fs));
+  Beamformer ref(params_.array, c, fs, ranges, {Eigen::Vector3d(1.0, 0.0, 0.0)}, 1024);
+  PointReflector unit;
+  add_echoes(params_.array, params_.medium, fs, pulses_, &unit, 1, ref);
+  std::vector<std::complex<float>> beam(ranges.size());
+  ref.run_complex(beam.data());
+  double peak = 0.0;
+  for (const auto& b : beam) peak = std::max(peak, static_cast<double>(std::abs(b)));
+  if (!(peak > 0.0)) throw InvalidArgument("ErtisSimulator: the reference reflector gives no echo (check the array)");
+  calibration_ = 1.0 / peak;
+
+  fast_ = std::make_unique<FastPath>(params_, pulses_, noise_.get());
+}
+
+std::size_t ErtisSimulator::memory_bytes() const {
+  return pulses_.memory_bytes() + beamformer_.memory_bytes() + (noise_ ? noise_->memory_bytes() : 0) +
+         fast_->memory_bytes() + call_.size() * sizeof(float);
+}
+
+const std::vector<PointReflector>& ErtisSimulator::reflectors(const Scene& scene, const Pose2D& pose) {
+  return extractor_.extract(scene, pose);
+}
+
+void ErtisSimulator::energyscape(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out, SonarMode mode) {
+  const auto& r = extractor_.extract(scene, pose);
+  energyscape(r.data(), r.size(), seed, out, mode);
+}
+
+void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float* out,
+                                 SonarMode mode) {
+  n = std::min(n, params_.processing.max_reflectors);
+  const float sigma = static_cast<float>(params_.noise_std);
+  if (mode == SonarMode::fast_path) {
+    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out);
+    return;
+  }
+  beamformer_.clear_channels();
+  if (noise_) noise_->add(seed, sigma, beamformer_);
+  add_echoes(params_.array, params_.medium, params_.call.fs_hz, pulses_, reflectors, n, beamformer_);
+  beamformer_.run(static_cast<float>(calibration_), out);
+}
+
+void ErtisSimulator::mic_signals(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out) {
+  const auto& r = extractor_.extract(scene, pose);
+  mic_signals(r.data(), r.size(), seed, out);
+}
+
+void ErtisSimulator::mic_signals(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float* out) {
+  mic_.synthesize(reflectors, n, seed, static_cast<float>(params_.noise_std), out);
+}
+
+void ErtisSimulator::check_recording(int channels, int samples) const {
+  if (channels != n_mics())
+    fail_argument("ErtisSimulator.process", "channels", channels,
+                  "must equal the array's microphone count (" + std::to_string(n_mics()) + ")");
+  if (samples < static_cast<int>(call_.size()))
+    fail_argument("ErtisSimulator.process", "samples", samples,
+                  "must be at least the call's length (" + std::to_string(call_.size()) + ")");
+}
+
+MatchedFilter& ErtisSimulator::matched_filter(int samples, int window_end) {
+  if (!matched_ || matched_->n_samples() != samples) matched_ = std::make_unique<MatchedFilter>(call_, samples, window_end);
+  return *matched_;
+}
+
+void ErtisSimulator::process(const float* recording, int channels, int samples, float* out) {
+  check_recording(channels, samples);
+  const int window_end = beamformer_.window_start() + beamformer_.window_length();
+  matched_filter(samples, window_end).apply(recording, beamformer_);
+  beamformer_.run(static_cast<float>(calibration_), out);
+}
+
+void ErtisSimulator::process_directions(const float* recording, int channels, int samples,
+                                        const std::vector<Eigen::Vector2d>& az_el, float* out) {
+  check_recording(channels, samples);
+  if (az_el.empty()) fail_argument("ErtisSimulator.process_directions", "directions", 0, "must not be empty");
+  std::vector<Eigen::Vector3d> dirs;
+  dirs.reserve(az_el.size());
+  for (std::size_t i = 0; i < az_el.size(); ++i) {
+    require_finite("ErtisSimulator.process_directions", "azimuth_rad[" + std::to_string(i) + "]", az_el[i].x());
+    require_finite("ErtisSimulator.process_directions", "elevation_rad[" + std::to_string(i) + "]", az_el[i].y());
+    dirs.push_back(steering_vector(az_el[i].x(), az_el[i].y()));
+  }
+  Beamformer bf(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz, grid_ranges(grid()), dirs,
+                params_.processing.range_block_bins);
+  MatchedFilter mf(call_, samples, bf.window_start() + bf.window_length());
+  mf.apply(recording, bf);
+  bf.run(static_cast<float>(calibration_), out);
+}
+
+}  // namespace afnav::sim
