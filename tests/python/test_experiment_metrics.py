@@ -61,7 +61,8 @@ def test_plan_and_summary_counts():
                                       "waypoints_reached": wp, "waypoints_total": 4, "time_s": 100.0,
                                       "path_length_m": 30.0, "deadlock": False, "stalled": False,
                                       "share_CA": 0.0, "share_OA": 0.1, "share_RCF": 0.2, "share_AFF": 0.3,
-                                      "share_input": 0.4, "collision_events": []}
+                                      "share_input": 0.4, "share_blind": 0.0,
+                                      "collision_events": []}
     records = [rec("1", 1, 0, 4), rec("1", 2, 2, 4), rec("2", 1, 0, 3)]
     g = group_figures(records)
     assert g["runs"] == 3 and g["runs_with_collision"] == 1 and g["collisions"] == 2 and g["timeouts"] == 1

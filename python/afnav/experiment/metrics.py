@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-LAYERS = ("CA", "OA", "RCF", "AFF", "input")
+LAYERS = ("CA", "OA", "RCF", "AFF", "input", "blind")
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,7 @@ def layer_shares(layer: np.ndarray) -> dict[str, float]:
     layer = np.asarray(layer).astype(str)
     n = max(len(layer), 1)
     groups = {"CA": ("CA",), "OA": ("OA",), "RCF": ("RCF",), "AFF": ("AFF", "AFF_single", "AFF_corridor"),
-              "input": ("input", "none", "INPUT")}
+              "input": ("input",), "blind": ("blind",)}
     return {k: float(np.isin(layer, v).sum() / n) for k, v in groups.items()}
 
 

@@ -13,7 +13,7 @@ from .plan import PAPER
 
 RUN_COLUMNS = ["variant", "layout", "seed", "outcome", "collisions", "min_clearance_m", "mean_clearance_m",
                "waypoints_reached", "waypoints_total", "time_s", "path_length_m", "deadlock", "stalled",
-               "share_CA", "share_OA", "share_RCF", "share_AFF", "share_input"]
+               "share_CA", "share_OA", "share_RCF", "share_AFF", "share_input", "share_blind"]
 
 
 def run_rows(records: list[dict]) -> list[dict]:
@@ -41,7 +41,7 @@ def group_figures(records: list[dict]) -> dict:
         "mean_time_s": float(np.mean([r["time_s"] for r in records])) if n else float("nan"),
         "mean_path_length_m": float(np.mean([r["path_length_m"] for r in records])) if n else float("nan"),
         **{f"mean_share_{k}": float(np.mean([r[f"share_{k}"] for r in records])) if n else float("nan")
-           for k in ("CA", "OA", "RCF", "AFF", "input")},
+           for k in ("CA", "OA", "RCF", "AFF", "input", "blind")},
     }
 
 
@@ -74,7 +74,7 @@ def markdown_table(rows: list[dict], columns: list[str]) -> str:
 LAYOUT_COLUMNS = ["layout", "runs", "runs_with_collision", "collisions", "deadlocks", "timeouts",
                   "waypoints_reached_fraction", "min_clearance_m", "mean_clearance_m", "mean_time_s",
                   "mean_path_length_m", "mean_share_CA", "mean_share_OA", "mean_share_RCF", "mean_share_AFF",
-                  "mean_share_input"]
+                  "mean_share_input", "mean_share_blind"]
 
 
 def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path]:

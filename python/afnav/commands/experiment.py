@@ -1,0 +1,54 @@
+"""Reproduce the paper's experiment: every Table I layout, 15 seeded runs each, plus baselines.
+
+Writes to --out: runs/<variant>/layout-N/seed-XXXX.{parquet,json} (every run's time series and
+record), runs.csv (per-run table), per_layout.md, summary.json, and figures (heat map of all
+trajectories, one trajectory figure per layout, a comparison of the layouts' metrics). Resumable:
+runs already in --out are not run again. Runs on every core by default, or on a Dask cluster."""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from pathlib import Path
+
+
+def add_arguments(p) -> None:
+    p.add_argument("name", nargs="?", default="paper", choices=["paper"], help="which experiment [paper]")
+    p.add_argument("--out", required=True, type=Path, help="output folder (resumable)")
+    p.add_argument("--scenario", default="office", help="scenario name or TOML path [office]")
+    p.add_argument("--layouts", default="1,2,3,4,5,6,7,8,9,10", help="comma-separated layout names [Table I]")
+    p.add_argument("--runs", type=int, default=15, help="runs per layout [15]")
+    p.add_argument("--first-seed", type=int, default=1, help="seed of the first run; run k uses first-seed + k [1]")
+    p.add_argument("--seeds", default=None, help="explicit comma-separated seeds (overrides --runs/--first-seed)")
+    p.add_argument("--fast", action="store_true", help="fast sonar path instead of the full chain")
+    p.add_argument("--no-baselines", action="store_true", help="skip the single-sensor and guidance-only baselines")
+    p.add_argument("--workers", type=int, default=None, help=f"local worker processes [all cores: {os.cpu_count()}]")
+    p.add_argument("--scheduler", default=None, help="Dask scheduler address (tcp://host:port): run there instead")
+    p.add_argument("--no-figures", action="store_true", help="write tables only")
+
+
+def main(args) -> int:
+    from ..experiment import make_plan, run_plan
+    from ..experiment.figures import write_figures
+    from ..experiment.report import summarise, write_tables
+    from ..scenario import load_scenario
+
+    seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else None
+    plan = make_plan(layouts=[s.strip() for s in args.layouts.split(",") if s.strip()], runs_per_layout=args.runs,
+                     first_seed=args.first_seed, seeds=seeds, baselines=not args.no_baselines, fast=args.fast)
+    scenario = load_scenario(args.scenario)
+    args.out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    records = run_plan(plan, scenario, args.out, workers=args.workers, scheduler=args.scheduler)
+    wall_s = time.perf_counter() - t0
+    meta = {"scenario": str(args.scenario), "sonar": "fast path" if args.fast else "full chain",
+            "wall_clock_s_this_invocation": wall_s, "runs_in_plan": len(plan)}
+    summary = summarise(records, meta)
+    written = write_tables(records, summary, args.out)
+    if not args.no_figures:
+        written += write_figures(records, scenario, args.out)
+    print(json.dumps({k: summary[k] for k in ("runs", "runs_with_collision", "collisions", "deadlocks", "timeouts",
+                                               "waypoints_reached_fraction", "min_clearance_m")}, indent=1))
+    print(f"{len(plan)} runs in the plan; this invocation took {wall_s:.1f} s; wrote {len(written)} files to {args.out}")
+    return 0
