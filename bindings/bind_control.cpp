@@ -1,5 +1,280 @@
+// The layered controller: parameters, output and LayeredController (use afnav.control).
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/error.hpp"
 #include "bind.hpp"
 
+namespace py = pybind11;
+
 namespace afnav::bindings {
-void bind_control(pybind11::module_& /*m*/) {}
+namespace {
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// Energyscapes from Python: a sequence with one entry per sensor, each None or a [range, azimuth]
+// array (converted to C-contiguous float32). Keeps the converted arrays alive in `keep`.
+std::vector<const float*> energyscape_pointers(const LayeredController& c, const py::sequence& scapes,
+                                               std::vector<FloatArray>& keep) {
+  const auto n = static_cast<std::size_t>(py::len(scapes));
+  if (static_cast<int>(n) != c.sensor_count())
+    throw InvalidArgument("LayeredController.step: energyscapes has " + std::to_string(n) +
+                          " entries, the layout has " + std::to_string(c.sensor_count()) + " sensors");
+  std::vector<const float*> ptr(n, nullptr);
+  keep.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    py::object item = scapes[j];
+    if (item.is_none()) continue;
+    FloatArray a = FloatArray::ensure(item);
+    if (!a) throw InvalidArgument("LayeredController.step: energyscapes[" + std::to_string(j) + "] is not an array");
+    const PolarGrid& g = c.grid();
+    if (a.ndim() != 2 || a.shape(0) != g.n_ranges || a.shape(1) != g.n_azimuths) {
+      std::string shape = "(";
+      for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
+      throw InvalidArgument("LayeredController.step: energyscapes[" + std::to_string(j) + "] has shape " + shape +
+                            "), expected (" + std::to_string(g.n_ranges) + ", " + std::to_string(g.n_azimuths) +
+                            ") = (n_ranges, n_azimuths)");
+    }
+    keep.push_back(a);
+    ptr[j] = keep.back().data();
+  }
+  return ptr;
+}
+
+py::dict mask_statistics_dict(const MaskStatistics& s) {
+  py::dict d;
+  d["ca_cells"] = s.ca_cells;
+  d["ca_rear_cells"] = s.ca_rear_cells;
+  d["oa_cells"] = s.oa_cells;
+  d["rcf_cells"] = s.rcf_cells;
+  d["aff_cells"] = s.aff_cells;
+  d["region_runs"] = s.region_runs;
+  d["aff_lines_seen"] = s.aff_lines_seen;
+  return d;
+}
+
+// n ticks on the same energyscapes: per-tick wall time [us] and the profile of the parts [us].
+py::dict bench_ticks(LayeredController& c, const py::sequence& scapes, double v, double w, int n) {
+  if (n < 1) fail_argument("LayeredController._bench", "n_ticks", n, "must be >= 1");
+  std::vector<FloatArray> keep;
+  const std::vector<const float*> ptr = energyscape_pointers(c, scapes, keep);
+  py::array_t<double> tick_us(n);
+  TickProfile profile;
+  double* out = tick_us.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (int i = 0; i < n; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const ControllerOutput o = c.step(ptr.data(), v, w);
+      const auto t1 = std::chrono::steady_clock::now();
+      out[i] = std::chrono::duration<double, std::micro>(t1 - t0).count() + 0.0 * o.v_m_s;
+    }
+    for (int i = 0; i < n; ++i) c.step_profiled(ptr.data(), v, w, profile);
+  }
+  py::dict d;
+  d["tick_us"] = tick_us;
+  d["regions_us"] = profile.regions_us / n;
+  d["lines_us"] = profile.lines_us / n;
+  d["decide_us"] = profile.decide_us / n;
+  return d;
+}
+
+template <typename T>
+py::class_<T> params_class(py::module_& m, const char* name, const char* doc) {
+  return py::class_<T>(m, name, doc)
+      .def(py::init<>())
+      .def("validate", &T::validate, "Throws ValueError naming the field and value.")
+      .def(py::pickle([](const T& t) { return py::bytes(reinterpret_cast<const char*>(&t), sizeof(T)); },
+                      [](const py::bytes& b) {
+                        T t;
+                        const std::string s = b;
+                        std::memcpy(&t, s.data(), sizeof(T));
+                        return t;
+                      }));
+}
+}  // namespace
+
+void bind_control(py::module_& parent) {
+  py::module_ m = parent.def_submodule("control", "Layered controller (C++ core; use afnav.control).");
+  m.attr("MAX_SENSORS") = kMaxSensors;
+  m.attr("MAX_LATERAL_DISTANCES") = kMaxLateralDistances;
+
+  params_class<RobotLimits>(m, "RobotLimits", "Command limits; every output is clamped into them.")
+      .def_readwrite("v_min_m_s", &RobotLimits::v_min_m_s, "most negative linear velocity [m/s]")
+      .def_readwrite("v_max_m_s", &RobotLimits::v_max_m_s, "top linear velocity [m/s]")
+      .def_readwrite("omega_max_rad_s", &RobotLimits::omega_max_rad_s, "|omega| limit [rad/s]");
+  params_class<CollisionAvoidanceParams>(m, "CollisionAvoidanceParams", "CA layer (paper Eq. 12).")
+      .def_readwrite("threshold", &CollisionAvoidanceParams::threshold, "T_CA: peak cell amplitude")
+      .def_readwrite("omega_rad_s", &CollisionAvoidanceParams::omega_rad_s, "fixed rotation rate [rad/s]")
+      .def_readwrite("reverse_v_m_s", &CollisionAvoidanceParams::reverse_v_m_s, "reverse velocity [m/s]")
+      .def_readwrite("reverse_after_ticks", &CollisionAvoidanceParams::reverse_after_ticks,
+                     "consecutive CA ticks before reversing")
+      .def_readwrite("rear_guard", &CollisionAvoidanceParams::rear_guard,
+                     "no reversing while the rear CA region is occupied");
+  params_class<ObstacleAvoidanceParams>(m, "ObstacleAvoidanceParams", "OA layer (paper Eq. 13).")
+      .def_readwrite("threshold", &ObstacleAvoidanceParams::threshold, "T_OA: peak cell amplitude")
+      .def_readwrite("lambda_rad_m2_s", &ObstacleAvoidanceParams::lambda_rad_m2_s, "lambda_OA [rad m^2/s]")
+      .def_readwrite("mu_per_amplitude", &ObstacleAvoidanceParams::mu_per_amplitude,
+                     "mu_OA [1/(amplitude x cell)]");
+  params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
+      .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
+      .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");
+  params_class<FlowFollowingParams>(m, "FlowFollowingParams", "AFF layer (paper Eqs. 15-17).")
+      .def_readwrite("threshold_single", &FlowFollowingParams::threshold_single, "T_AF,single [amplitude sqrt(m)]")
+      .def_readwrite("threshold_corridor", &FlowFollowingParams::threshold_corridor, "T_AF,corr [amplitude sqrt(m)]")
+      .def_readwrite("lambda_rad_per_m_s", &FlowFollowingParams::lambda_rad_per_m_s, "lambda_AFF [rad/(m s)]")
+      .def_readwrite("d_min_m", &FlowFollowingParams::d_min_m, "nearest lateral distance [m]")
+      .def_readwrite("d_max_m", &FlowFollowingParams::d_max_m, "farthest lateral distance [m]")
+      .def_readwrite("d_step_m", &FlowFollowingParams::d_step_m, "spacing of lateral distances [m]")
+      .def_readwrite("line_x_min_m", &FlowFollowingParams::line_x_min_m, "flow lines from this x [m]")
+      .def_readwrite("line_x_max_m", &FlowFollowingParams::line_x_max_m, "flow lines to this x [m]")
+      .def_readwrite("line_halfwidth_bins", &FlowFollowingParams::line_halfwidth_bins,
+                     "extra range cells each side of a line's nearest cell")
+      .def_readwrite("min_line_cells", &FlowFollowingParams::min_line_cells,
+                     "a sensor seeing fewer cells of a line ignores it")
+      .def_readwrite("max_wall_jump_m", &FlowFollowingParams::max_wall_jump_m,
+                     "largest |d_s - d_p| the single-wall law uses [m]")
+      .def_property_readonly("lateral_distance_count", &FlowFollowingParams::lateral_distance_count);
+  params_class<RegionGeometry>(m, "RegionGeometry", "The numbers the default control regions are built from [m].")
+      .def_readwrite("robot_radius_m", &RegionGeometry::robot_radius_m)
+      .def_readwrite("lateral_margin_m", &RegionGeometry::lateral_margin_m)
+      .def_readwrite("ca_radius_m", &RegionGeometry::ca_radius_m)
+      .def_readwrite("oa_length_m", &RegionGeometry::oa_length_m)
+      .def_readwrite("rcf_x_min_m", &RegionGeometry::rcf_x_min_m)
+      .def_readwrite("rcf_length_m", &RegionGeometry::rcf_length_m)
+      .def_readwrite("rcf_outer_m", &RegionGeometry::rcf_outer_m);
+
+  py::class_<ControllerRegions>(m, "ControllerRegions", "The control regions of CA, the CA rear guard, OA and RCF.")
+      .def(py::init([](Region ca, Region ca_rear, Region oa, Region rcf) {
+             ControllerRegions r{std::move(ca), std::move(ca_rear), std::move(oa), std::move(rcf)};
+             r.validate();
+             return r;
+           }),
+           py::arg("ca"), py::arg("ca_rear"), py::arg("oa"), py::arg("rcf"))
+      .def_readwrite("ca", &ControllerRegions::ca)
+      .def_readwrite("ca_rear", &ControllerRegions::ca_rear)
+      .def_readwrite("oa", &ControllerRegions::oa)
+      .def_readwrite("rcf", &ControllerRegions::rcf)
+      .def("validate", &ControllerRegions::validate);
+  m.def("default_regions", &default_regions, py::arg("geometry") = RegionGeometry{},
+        "The default control regions built from a RegionGeometry.");
+
+  py::class_<ControllerParams>(m, "ControllerParams", "All parameters of the layered controller.")
+      .def(py::init<>())
+      .def_readwrite("limits", &ControllerParams::limits)
+      .def_readwrite("ca", &ControllerParams::ca)
+      .def_readwrite("oa", &ControllerParams::oa)
+      .def_readwrite("rcf", &ControllerParams::rcf)
+      .def_readwrite("aff", &ControllerParams::aff)
+      .def_readwrite("geometry", &ControllerParams::geometry)
+      .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
+      .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
+      .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
+                     "no usable sensor: stop (else pass the input through)")
+      .def("regions", &ControllerParams::regions, "The regions in effect.")
+      .def("validate", &ControllerParams::validate, "Throws ValueError naming the field and value.");
+
+  py::enum_<ActiveLayer>(m, "ActiveLayer")
+      .value("input", ActiveLayer::input)
+      .value("collision_avoidance", ActiveLayer::collision_avoidance)
+      .value("obstacle_avoidance", ActiveLayer::obstacle_avoidance)
+      .value("reactive_corridor", ActiveLayer::reactive_corridor)
+      .value("flow_single_wall", ActiveLayer::flow_single_wall)
+      .value("flow_corridor", ActiveLayer::flow_corridor)
+      .value("blind", ActiveLayer::blind);
+  py::enum_<StepStatus>(m, "StepStatus")
+      .value("ok", StepStatus::ok)
+      .value("degraded", StepStatus::degraded)
+      .value("blind", StepStatus::blind);
+
+  py::class_<RegionSums>(m, "RegionSums", "A region layer's sums, fused over the sensors used.")
+      .def_readonly("peak", &RegionSums::peak, "largest cell amplitude")
+      .def_readonly("sum", &RegionSums::sum, "sum E |M|")
+      .def_readonly("signed_sum", &RegionSums::signed_sum, "sum E M (+ left)")
+      .def_readonly("signed_inv_r2", &RegionSums::signed_inv_r2, "sum E M / r^2 [1/m^2]")
+      .def_readonly("cells", &RegionSums::cells)
+      .def_readonly("sanitised", &RegionSums::sanitised)
+      .def_property_readonly("steering_ratio_per_m2", &RegionSums::steering_ratio_per_m2);
+  py::class_<LayerReport>(m, "LayerReport")
+      .def_readonly("active", &LayerReport::active)
+      .def_readonly("sums", &LayerReport::sums);
+  py::class_<WallPeak>(m, "WallPeak")
+      .def_readonly("found", &WallPeak::found)
+      .def_readonly("index", &WallPeak::index)
+      .def_readonly("d_m", &WallPeak::d_m)
+      .def_readonly("gamma", &WallPeak::gamma);
+  py::class_<ControllerOutput>(m, "ControllerOutput", "One tick's command and diagnostics.")
+      .def_readonly("v_m_s", &ControllerOutput::v_m_s)
+      .def_readonly("omega_rad_s", &ControllerOutput::omega_rad_s)
+      .def_readonly("layer", &ControllerOutput::layer)
+      .def_readonly("status", &ControllerOutput::status)
+      .def_readonly("v_in_m_s", &ControllerOutput::v_in_m_s)
+      .def_readonly("omega_in_rad_s", &ControllerOutput::omega_in_rad_s)
+      .def_readonly("input_sanitised", &ControllerOutput::input_sanitised)
+      .def_readonly("v_limited", &ControllerOutput::v_limited)
+      .def_readonly("omega_limited", &ControllerOutput::omega_limited)
+      .def_readonly("ca", &ControllerOutput::ca)
+      .def_readonly("ca_rear", &ControllerOutput::ca_rear)
+      .def_readonly("oa", &ControllerOutput::oa)
+      .def_readonly("rcf", &ControllerOutput::rcf)
+      .def_readonly("ca_consecutive", &ControllerOutput::ca_consecutive)
+      .def_readonly("ca_turn_sign", &ControllerOutput::ca_turn_sign)
+      .def_property_readonly("gamma", [](const ControllerOutput& o) {
+            py::array_t<double> a(o.n_lateral);
+            std::copy(o.gamma.begin(), o.gamma.begin() + o.n_lateral, a.mutable_data());
+            return a;
+          }, "fused Gamma(d) at the lateral distances [amplitude sqrt(m)]")
+      .def_property_readonly("peak_left", [](const ControllerOutput& o) { return o.peaks.left; })
+      .def_property_readonly("peak_right", [](const ControllerOutput& o) { return o.peaks.right; })
+      .def_readonly("has_d_s", &ControllerOutput::has_d_s)
+      .def_readonly("d_s_m", &ControllerOutput::d_s_m)
+      .def_readonly("has_d_p", &ControllerOutput::has_d_p)
+      .def_readonly("d_p_m", &ControllerOutput::d_p_m)
+      .def_readonly("has_corridor", &ControllerOutput::has_corridor)
+      .def_readonly("d_l_m", &ControllerOutput::d_l_m)
+      .def_readonly("d_r_m", &ControllerOutput::d_r_m)
+      .def_readonly("sensors_used", &ControllerOutput::sensors_used)
+      .def_readonly("n_sensors_used", &ControllerOutput::n_sensors_used)
+      .def_readonly("n_sensors_missing", &ControllerOutput::n_sensors_missing)
+      .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells);
+
+  py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
+      .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),
+           py::arg("grid") = PolarGrid{}, py::arg("params") = ControllerParams{})
+      .def("step",
+           [](LayeredController& c, const py::sequence& energyscapes, double v_in_m_s, double omega_in_rad_s) {
+             std::vector<FloatArray> keep;
+             const std::vector<const float*> ptr = energyscape_pointers(c, energyscapes, keep);
+             py::gil_scoped_release release;
+             return c.step(ptr.data(), v_in_m_s, omega_in_rad_s);
+           },
+           py::arg("energyscapes"), py::arg("v_in_m_s"), py::arg("omega_in_rad_s"))
+      .def("set_stale", &LayeredController::set_stale, py::arg("sensor"), py::arg("stale"))
+      .def("stale", &LayeredController::stale, py::arg("sensor"))
+      .def("reset", &LayeredController::reset)
+      .def_property_readonly("sensor_count", &LayeredController::sensor_count)
+      .def_property_readonly("layout", &LayeredController::layout)
+      .def_property_readonly("grid", &LayeredController::grid)
+      .def_property_readonly("params", &LayeredController::params)
+      .def_property_readonly("lateral_distances_m", [](const LayeredController& c) {
+            py::array_t<double> a(c.lateral_distance_count());
+            for (int i = 0; i < c.lateral_distance_count(); ++i) a.mutable_data()[i] = c.lateral_distance_m(i);
+            return a;
+          })
+      .def("mask_statistics", [](const LayeredController& c, int sensor) {
+            if (sensor < 0 || sensor >= c.sensor_count()) fail_argument("LayeredController.mask_statistics", "sensor", sensor, "out of range");
+            return mask_statistics_dict(c.mask_statistics(sensor));
+          }, py::arg("sensor"))
+      .def_property_readonly("ca_consecutive", &LayeredController::ca_consecutive)
+      .def_property_readonly("has_previous_wall", &LayeredController::has_previous_wall)
+      .def_property_readonly("previous_wall_m", &LayeredController::previous_wall_m)
+      .def("_bench", &bench_ticks, py::arg("energyscapes"), py::arg("v_in_m_s"), py::arg("omega_in_rad_s"),
+           py::arg("n_ticks"));
+}
+
 }  // namespace afnav::bindings
