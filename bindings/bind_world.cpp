@@ -14,6 +14,8 @@
 #include "bind.hpp"
 #include "afnav/sim/loop/command_policy.hpp"
 #include "afnav/sim/loop/energyscape_source.hpp"
+#include "afnav/sim/loop/ertis_source.hpp"
+#include "afnav/sim/loop/layered_policy.hpp"
 
 namespace py = pybind11;
 
@@ -131,19 +133,48 @@ py::dict result_dict(const RunResult& r) {
   d["frame_ticks"] = ft;
   return d;
 }
-// The energyscape source and command policy for the Python objects handed to run_closed_loop.
-std::unique_ptr<EnergyscapeSource> make_source(const pybind11::object& sonar,
-                                                           const std::vector<SensorMount>& /*sensors*/) {
-  if (sonar.is_none()) return nullptr;
-  throw InvalidArgument("run_closed_loop: sonar = " + std::string(pybind11::str(sonar)) +
-                        " is not a supported energyscape source");
-}
+// The sonar simulator, controller, and their closed-loop adapters of one run. Bound objects of the
+// sonar and controller bindings are used when given; otherwise the defaults are built here.
+struct ReactiveParts {
+  std::unique_ptr<ErtisSimulator> own_sim;
+  std::unique_ptr<LayeredController> own_ctrl;
+  std::unique_ptr<ErtisSource> source;
+  std::unique_ptr<CommandPolicy> policy;
+};
 
-std::unique_ptr<CommandPolicy> make_policy(const pybind11::object& controller,
-                                                       const std::vector<SensorMount>& /*sensors*/) {
-  if (controller.is_none()) return std::make_unique<InputPolicy>();
-  throw InvalidArgument("run_closed_loop: controller = " + std::string(pybind11::str(controller)) +
-                        " is not a supported controller");
+ReactiveParts make_parts(bool reactive, const std::vector<SensorMount>& sensors, const std::string& sonar_mode,
+                         const std::string& mic_csv, const py::object& sonar, const py::object& controller) {
+  ReactiveParts parts;
+  if (!reactive || sensors.empty()) {
+    parts.policy = std::make_unique<InputPolicy>();
+    return parts;
+  }
+  SonarMode mode;
+  if (sonar_mode == "full") mode = SonarMode::full_chain;
+  else if (sonar_mode == "fast") mode = SonarMode::fast_path;
+  else throw InvalidArgument("run_closed_loop: sonar_mode = " + sonar_mode + " must be 'full' or 'fast'");
+  ErtisSimulator* sim = nullptr;
+  if (!sonar.is_none()) {
+    sim = sonar.cast<ErtisSimulator*>();
+  } else {
+    ErtisParams p;
+    p.array.mic_positions_m = load_microphone_csv(mic_csv);
+    parts.own_sim = std::make_unique<ErtisSimulator>(p);
+    sim = parts.own_sim.get();
+  }
+  LayeredController* ctrl = nullptr;
+  if (!controller.is_none()) {
+    ctrl = controller.cast<LayeredController*>();
+    if (ctrl->sensor_count() != static_cast<int>(sensors.size()))
+      throw InvalidArgument("run_closed_loop: controller has " + std::to_string(ctrl->sensor_count()) +
+                            " sensors, the run " + std::to_string(sensors.size()));
+  } else {
+    parts.own_ctrl = std::make_unique<LayeredController>(sensors, sim->grid(), ControllerParams{});
+    ctrl = parts.own_ctrl.get();
+  }
+  parts.source = std::make_unique<ErtisSource>(*sim, mode);
+  parts.policy = std::make_unique<LayeredPolicy>(*ctrl);
+  return parts;
 }
 
 }  // namespace
@@ -348,7 +379,8 @@ void bind_world(py::module_& parent) {
   m.def("run_closed_loop",
         [](const WorldSpec& world, const RobotParams& robot, const StartZone& zone, const DoubleArray& waypoints_m,
            const GuidanceParams& guidance, const std::vector<SensorMount>& sensors, const LoopParams& loop,
-           std::uint64_t seed, py::object sonar, py::object controller) {
+           std::uint64_t seed, bool reactive, const std::string& sonar_mode, const std::string& mic_csv,
+           py::object sonar, py::object controller) {
           LoopSetup setup;
           setup.world = world;
           setup.robot = robot;
@@ -357,21 +389,24 @@ void bind_world(py::module_& parent) {
           setup.guidance = guidance;
           setup.sensors = sensors;
           setup.loop = loop;
-          std::unique_ptr<EnergyscapeSource> source = make_source(sonar, sensors);
-          std::unique_ptr<CommandPolicy> policy = make_policy(controller, sensors);
+          if (!reactive) setup.sensors.clear();  // the guidance law alone: no sonar is rendered
+          ReactiveParts parts = make_parts(reactive, setup.sensors, sonar_mode, mic_csv, sonar, controller);
           RunResult r;
           {
             py::gil_scoped_release release;
-            r = run_closed_loop(setup, seed, source.get(), *policy);
+            r = run_closed_loop(setup, seed, parts.source.get(), *parts.policy);
           }
           return result_dict(r);
         },
         py::arg("world"), py::arg("robot"), py::arg("start_zone"), py::arg("waypoints_m"), py::arg("guidance"),
-        py::arg("sensors"), py::arg("loop"), py::arg("seed"), py::arg("sonar") = py::none(),
+        py::arg("sensors"), py::arg("loop"), py::arg("seed"), py::arg("reactive") = true,
+        py::arg("sonar_mode") = "full", py::arg("mic_csv") = "", py::arg("sonar") = py::none(),
         py::arg("controller") = py::none(),
-        "One closed-loop run in C++ (the GIL is released). sonar: the energyscape source (None without "
-        "sensors); controller: the layered controller (None: the guidance input alone). Returns a dict of "
-        "per-tick arrays, collisions, reached waypoints and the outcome.");
+        "One closed-loop run in C++ (the GIL is released). reactive=False: the guidance input alone (no "
+        "sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or "
+        "'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file "
+        "mic_csv) and the layered controller (`controller`, or None for default parameters) commands the "
+        "robot. Returns a dict of per-tick arrays, collisions, reached waypoints and the outcome.");
 }
 
 }  // namespace afnav::bindings

@@ -417,6 +417,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     sc.sensors()
     for k in ("sonar", "controller"):
         rd.table(data, k, k)
+    _reactive_parts(sc)
     del wps
     return sc
 
@@ -498,25 +499,23 @@ class RunResult:
         }
 
 
-def _make_sonar(scenario: Scenario, mode: str, sensors: list):
-    """The eRTIS simulator for the scenario's [sonar] table (issue 3's binding)."""
-    from . import sonar as _sonar  # lazy: its module may not exist in every build
-
-    make = getattr(_sonar, "for_closed_loop", None)
-    if make is None:
-        raise ScenarioError(f"{scenario.source}: the sonar simulator's Python binding (afnav.sonar) has no "
-                            f"closed-loop source yet; run with reactive=False")
-    return make(scenario.sonar_params, mode=mode)
+def _mic_csv() -> str:
+    return str(resources.files("afnav.data").joinpath("ertis_v3d1_microphones_m.csv"))
 
 
-def _make_controller(scenario: Scenario, sensors: list):
-    from . import control as _control
+def _reactive_parts(sc: Scenario):
+    """The eRTIS simulator and layered controller objects for non-default [sonar] / [controller] tables.
 
-    make = getattr(_control, "for_closed_loop", None)
-    if make is None:
-        raise ScenarioError(f"{scenario.source}: the layered controller's Python binding (afnav.control) has no "
-                            f"closed-loop entry yet; run with reactive=False")
-    return make(sensors, scenario.controller_params)
+    Empty tables (the shipped scenarios) use the C++ defaults, built inside the run. Parameter tables
+    need the sonar and controller bindings' parameter objects, which are not available yet."""
+    for key in ("sonar", "controller"):
+        table = sc.data.get(key, {})
+        if table:
+            k = next(iter(table))
+            raise ScenarioError(f"{sc.source}: {key}.{k} = {table[k]!r}: [{key}] parameters are not supported yet "
+                                f"(the {key} binding exposes no parameter object); leave the table empty for the "
+                                f"defaults")
+    return None, None
 
 
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,
@@ -543,13 +542,11 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
     loop.record_every_ticks = int(record_every_ticks)
     loop.record_range_pool = int(record_range_pool)
     mode = ("fast" if fast else "full") if fast is not None else sc.sonar_mode
-    sonar = controller = None
-    if reactive and sensors:
-        sonar = _make_sonar(sc, mode, sensors)
-        controller = _make_controller(sc, sensors)
     run_sensors = sensors if (reactive and sensors) else []
+    sonar, controller = _reactive_parts(sc) if run_sensors else (None, None)
     raw = _world.run_closed_loop(sc.world_spec(), sc.robot_params(), sc.start_zone(), sc.waypoints_m,
-                                 sc.guidance_params(), run_sensors, loop, int(seed), sonar, controller)
+                                 sc.guidance_params(), run_sensors, loop, int(seed), reactive=bool(run_sensors),
+                                 sonar_mode=mode, mic_csv=_mic_csv(), sonar=sonar, controller=controller)
     if layout is None:
         layout_name = sc.layout_name
     elif isinstance(layout, (list, tuple)):

@@ -1,0 +1,22 @@
+#pragma once
+// The eRTIS simulator (full chain or fast path) as the closed loop's energyscape source.
+#include "afnav/sim/loop/energyscape_source.hpp"
+#include "afnav/sim/sonar/ertis_simulator.hpp"
+
+namespace afnav::sim {
+
+class ErtisSource final : public EnergyscapeSource {
+ public:
+  // Keeps a reference: the simulator must outlive the source.
+  ErtisSource(ErtisSimulator& simulator, SonarMode mode) : sim_(simulator), mode_(mode) {}
+  PolarGrid grid() const override { return sim_.grid(); }
+  void render(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out) override {
+    sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_);
+  }
+
+ private:
+  ErtisSimulator& sim_;
+  SonarMode mode_;
+};
+
+}  // namespace afnav::sim

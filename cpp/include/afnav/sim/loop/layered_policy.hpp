@@ -1,0 +1,23 @@
+#pragma once
+// The paper's layered controller as the closed loop's command policy.
+#include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/sim/loop/command_policy.hpp"
+
+namespace afnav::sim {
+
+class LayeredPolicy final : public CommandPolicy {
+ public:
+  // Keeps a reference: the controller must outlive the policy.
+  explicit LayeredPolicy(LayeredController& controller) : ctrl_(controller) {}
+  void reset() override { ctrl_.reset(); }
+  PolicyCommand step(const float* const* energyscapes, int /*n_sensors*/, double v_in_m_s,
+                     double omega_in_rad_s) override {
+    const ControllerOutput o = ctrl_.step(energyscapes, v_in_m_s, omega_in_rad_s);
+    return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer)};
+  }
+
+ private:
+  LayeredController& ctrl_;
+};
+
+}  // namespace afnav::sim
