@@ -82,3 +82,14 @@ def test_bad_input_is_a_clear_error(sim):
         sim.energyscape(positions_m=[[1.0, 0.0, 0.0]], mode="slow")
     with pytest.raises(ValueError, match=r"positions_m\[0\]\[0\]"):
         sim.energyscape(positions_m=[[np.nan, 0.0, 0.0]])
+
+
+def test_plot_energyscape_writes_png(tmp_path):
+    import matplotlib.image as mpimg
+
+    from afnav.cli import main
+
+    assert main(["plot", "energyscape", "--out", str(tmp_path)]) == 0
+    img = mpimg.imread(tmp_path / "energyscape_corridor.png")
+    assert img.shape[0] > 500 and img.shape[1] > 1500
+    assert np.mean(img[..., :3].mean(axis=2) < 0.5) > 0.1  # the two energyscapes are mostly dark ink
