@@ -90,6 +90,76 @@ inline RunTotals sum_run(const float* e, int n, float cap) {
 #endif
 }  // namespace
 
+#if defined(__GNUC__) || defined(__clang__)
+// Vector accumulators carried across runs (sum, signed, signed / r^2, peak, valid count): a run
+// costs its cells plus a broadcast of its weights, not a horizontal reduction. They are flushed to
+// double every kFlushRuns runs, which bounds the float rounding of the sums.
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap) {
+  constexpr std::size_t kFlushRuns = 32;
+  const v4f zero = {0.f, 0.f, 0.f, 0.f};
+  const v4f capv = {cap, cap, cap, cap};
+  const v4i izero = {0, 0, 0, 0};
+  v4f sum = zero, sgn = zero, sgn_r2 = zero, peak = zero;
+  v4i ok = izero;  // -1 per valid cell read by the vector loop
+  double d_sum = 0.0, d_sgn = 0.0, d_sgn_r2 = 0.0;
+  float s_peak = 0.f;
+  std::uint32_t vector_cells = 0, vector_valid = 0, scalar_sanitised = 0;
+  auto flush = [&]() {
+    for (int l = 0; l < 4; ++l) {
+      d_sum += sum[l];
+      d_sgn += sgn[l];
+      d_sgn_r2 += sgn_r2[l];
+      s_peak = peak[l] > s_peak ? peak[l] : s_peak;
+      vector_valid += static_cast<std::uint32_t>(-ok[l]);
+    }
+    sum = sgn = sgn_r2 = zero;
+    ok = izero;
+  };
+  const std::size_t n_runs = mask.runs.size();
+  for (std::size_t q = 0; q < n_runs; ++q) {
+    const MaskRun& run = mask.runs[q];
+    const float* e = energyscape + run.start;
+    const float ws = static_cast<float>(run.sign), wr = run.sign * run.inv_r2_per_m2;
+    const v4f vws = {ws, ws, ws, ws}, vwr = {wr, wr, wr, wr};
+    const int n = run.length;
+    int k = 0;
+    for (; k + 4 <= n; k += 4) {
+      v4f x;
+      std::memcpy(&x, e + k, sizeof x);
+      const v4i ge = x >= zero;                           // false for NaN and negatives
+      ok += ge & (x <= capv);
+      v4f v = (v4f)((v4i)x & ge);                         // NaN, negative -> 0
+      const v4i le = v <= capv;
+      v = (v4f)(((v4i)v & le) | ((v4i)capv & ~le));      // above the cap, +inf -> cap
+      sum += v;
+      sgn += v * vws;
+      sgn_r2 += v * vwr;
+      const v4i gt = v > peak;
+      peak = (v4f)(((v4i)v & gt) | ((v4i)peak & ~gt));
+    }
+    vector_cells += static_cast<std::uint32_t>(k);
+    for (; k < n; ++k) {  // the last 0..3 cells of the run
+      const float raw = e[k];
+      scalar_sanitised += (raw >= 0.f && raw <= cap) ? 0u : 1u;
+      const float v = sanitise_amplitude(raw, cap);
+      d_sum += v;
+      d_sgn += ws * v;
+      d_sgn_r2 += static_cast<double>(wr) * v;
+      s_peak = v > s_peak ? v : s_peak;
+    }
+    if ((q + 1) % kFlushRuns == 0) flush();
+  }
+  flush();
+  RegionSums out;
+  out.peak = s_peak;
+  out.sum = d_sum;
+  out.signed_sum = d_sgn;
+  out.signed_inv_r2 = d_sgn_r2;
+  out.cells = static_cast<std::uint32_t>(mask.cells);
+  out.sanitised = scalar_sanitised + (vector_cells - vector_valid);
+  return out;
+}
+#else
 RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap) {
   RegionSums out;
   double sum = 0.0, signed_sum = 0.0, signed_inv_r2 = 0.0;
@@ -112,6 +182,7 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap)
   out.sanitised = sanitised;
   return out;
 }
+#endif
 
 void scan_flow_lines(const LineMasks& lines, const float* energyscape, float cap, double* gamma_out,
                      bool* visible_out, std::uint32_t* sanitised) {
