@@ -1,0 +1,75 @@
+"""Closed loop with the eRTIS simulator (fast path) and the layered controller: corridors and a
+T-junction for every Table I layout, people walking towards the robot, reproducibility."""
+
+import copy
+
+import numpy as np
+import pytest
+
+import afnav
+from afnav import scenario as S
+
+# Layout 8 (a centre sonar and two rear-side sonars looking forward) times out: CA and OA act on
+# almost every tick in an empty 2 m corridor, so the robot creeps (reported in docs/world.md; a
+# controller/sonar matter, not the world's). Strict: the test fails once it is fixed.
+_LAYOUT8 = pytest.mark.xfail(strict=True, reason="layout 8: CA/OA active nearly every tick in an empty corridor; "
+                                                 "the robot creeps and times out")
+TABLE1 = [pytest.param(str(n), marks=_LAYOUT8) if n == 8 else str(n) for n in range(1, 11)]
+
+
+def shortened(name: str, **edits) -> S.Scenario:
+    """A shipped scenario with a nearer start and waypoints (so that the test stays short)."""
+    sc = S.load_scenario(name)
+    data = copy.deepcopy(sc.data)
+    for k, v in edits.items():
+        data[k] = v
+    return S.parse_scenario(data, sc.source + " (shortened for the test)")
+
+
+CORRIDOR = dict(waypoints=[[4.5, 0.0], [7.0, 0.0]],
+                start={"x_m": [0.6, 1.4], "y_m": [-0.4, 0.4], "heading_deg": [-20, 20]})
+JUNCTION = dict(waypoints=[[7.0, 0.0], [7.0, 3.5]],
+                start={"x_m": [3.8, 4.4], "y_m": [-0.4, 0.4], "heading_deg": [-20, 20]})
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("layout", TABLE1)
+@pytest.mark.parametrize("name, edits", [("straight_corridor", CORRIDOR), ("t_junction", JUNCTION)])
+def test_corridor_and_junction_reached_without_collision_for_every_layout(name, edits, layout):
+    sc = shortened(name, **edits)
+    r = afnav.run_scenario(sc, seed=1, fast=True, layout=layout, timeout_s=60.0)
+    assert r.outcome == "reached", (name, layout, r.outcome, r.end)
+    assert r.collisions == [], (name, layout, r.collisions)
+    assert len(r.reached_waypoints) == 2
+    assert r.min_clearance_m > 0.0
+
+
+@pytest.mark.slow
+def test_people_walking_towards_the_robot_cause_an_avoidance_and_no_collision():
+    sc = S.load_scenario("people_corridor")
+    baseline = afnav.run_scenario(sc, seed=1, reactive=False)
+    assert [c["kind"] for c in baseline.collisions][:1] == ["agent"]  # the guidance law alone is hit
+    r = afnav.run_scenario(sc, seed=1, fast=True)
+    assert r.outcome == "reached"
+    assert r.collisions == []
+    # Where each person passes, the robot is on the other side of the corridor's centre line from them
+    # (they walk at y = +0.4 and -0.4; holding y = 0 would touch them: 0.4 < 0.2 + 0.25), and a
+    # reactive layer is acting.
+    gap = np.hypot(r.agent_x_m - r.x_m[:, None], r.agent_y_m - r.y_m[:, None]) - 0.45
+    closest = np.argmin(gap, axis=0)
+    person_y = r.agent_y_m[closest, np.arange(2)]
+    assert np.all(np.sign(r.y_m[closest]) == -np.sign(person_y)), r.y_m[closest]
+    assert np.all(gap.min(axis=0) > 0.0)
+    assert all(layer != "input" for layer in r.layer[closest])
+
+
+def test_same_seed_gives_bit_identical_closed_loop_results():
+    a = afnav.run_scenario("doors_corridor", seed=5, fast=True, timeout_s=4.0)
+    b = afnav.run_scenario("doors_corridor", seed=5, fast=True, timeout_s=4.0)
+    c = afnav.run_scenario("doors_corridor", seed=6, fast=True, timeout_s=4.0)
+    for k, v in a.series().items():
+        assert np.array_equal(v, b.series()[k]), k
+    assert a.summary() == b.summary()
+    assert a.start != c.start
+    assert len(a.series()["t_s"]) == 40
+    assert set(a.layer) - {"input"}  # the reactive layers run
