@@ -53,7 +53,7 @@ def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> P
     if len(walls):
         ax.set_xlim(walls[:, [0, 2]].min() - 0.5, walls[:, [0, 2]].max() + 0.5)
         ax.set_ylim(walls[:, [1, 3]].min() - 0.5, walls[:, [1, 3]].max() + 0.5)
-    trajectory.layer_legend(ax, trajectory.LAYER_COLOURS)
+    # No legend over the map (it hid the start): the title names the acting layer every frame.
     img_axes, images = [], []
     vmax = float(np.percentile(frames, 99.9)) if n_sensors else 1.0
     vmax = vmax if vmax > 0 else 1.0
