@@ -134,6 +134,13 @@ void bind_sonar(py::module_& parent) {
       .def_readwrite("min_range_m", &ReflectorModelParams::min_range_m)
       .def_readwrite("max_range_m", &ReflectorModelParams::max_range_m)
       .def_readwrite("max_abs_azimuth_rad", &ReflectorModelParams::max_abs_azimuth_rad);
+  py::enum_<Steering>(m, "Steering",
+                      "Steering delays of the delay-and-sum: whole_sample (as on the eRTIS hardware), carrier_phase "
+                      "(whole-sample envelope, exact carrier phase; default), linear_baseband (also interpolates "
+                      "the envelope).")
+      .value("whole_sample", Steering::whole_sample)
+      .value("carrier_phase", Steering::carrier_phase)
+      .value("linear_baseband", Steering::linear_baseband);
   py::class_<ProcessingParams>(m, "ProcessingParams", "Energyscape grid and synthesis/processing settings.")
       .def(py::init<>())
       .def_readwrite("grid", &ProcessingParams::grid)
@@ -141,6 +148,8 @@ void bind_sonar(py::module_& parent) {
       .def_readwrite("fractional_delay_steps", &ProcessingParams::fractional_delay_steps)
       .def_readwrite("pulse_table_path_step_m", &ProcessingParams::pulse_table_path_step_m)
       .def_readwrite("range_block_bins", &ProcessingParams::range_block_bins)
+      .def_readwrite("steering", &ProcessingParams::steering,
+                     "Steering delays of the delay-and-sum (see Steering).")
       .def_readwrite("max_reflectors", &ProcessingParams::max_reflectors);
   py::class_<FastPathParams>(m, "FastPathParams", "Point-spread-function table of the fast path.")
       .def(py::init<>())

@@ -1,6 +1,7 @@
 // Point reflectors against physics: energy scale, localisation, resolution, level vs range.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <complex>
 #include <iostream>
 
@@ -88,36 +89,43 @@ TEST(SonarPoint, UnitReflectorAtOneMetreGivesOne) {
 }
 
 TEST(SonarPoint, SingleReflectorAnywhereIsFoundWithinTwoBinsAndTwoDegrees) {
+  // Issue item 7: anywhere in 0.6..4.8 m and -80..80 degrees, the maximum within 2 range bins and
+  // 2 degrees. Scattered cases plus a dense sweep of the endfire sectors 70..80 degrees (off-grid
+  // azimuths), where the beam is widest and flattest.
   ErtisSimulator& sim = default_sim();
   const PolarGrid& g = sim.grid();
   std::vector<float> img(g.size());
-  const double cases[][2] = {{0.6, 0.0},   {0.6, 80.0},  {0.6, -80.0}, {1.23, 37.3}, {1.9, -62.6},
-                             {2.47, 11.1}, {3.1, -5.5},  {3.6, 71.4},  {4.2, -44.9}, {4.8, 80.0},
-                             {4.8, -80.0}, {0.85, -23.7}, {2.0, 80.0}, {3.3, -80.0}, {1.5, 78.0}};
+  std::vector<std::array<double, 2>> cases = {{0.6, 0.0},   {0.6, 80.0},  {0.6, -80.0}, {1.23, 37.3}, {1.9, -62.6},
+                                              {2.47, 11.1}, {3.1, -5.5},  {3.6, 71.4},  {4.2, -44.9}, {4.8, 80.0},
+                                              {4.8, -80.0}, {0.85, -23.7}, {2.0, 80.0}, {3.3, -80.0}, {1.5, 78.0}};
+  for (double r : {0.6, 1.37, 2.91, 4.8})
+    for (double a = 70.3; a <= 80.0; a += 0.9) {
+      cases.push_back({r, a});
+      cases.push_back({r + 0.0017, -a - 0.2});
+    }
+  double worst_deg = 0.0;
   for (const auto& c : cases) {
     const PointReflector p = at_polar(c[0], c[1] * kDeg);
     for (SonarMode mode : {SonarMode::full_chain, SonarMode::fast_path}) {
-      // Near endfire the beam is flat to ~1 % over +-5 degrees (its width in azimuth grows as
-      // 1 / cos(az)), and the eRTIS whole-sample steering delays (+-1.1 us) change each column's
-      // gain by about as much, so the maximum may sit anywhere on that plateau: beyond 70 degrees
-      // it is held to 5 degrees (docs/sonar.md, "Known limits").
-      const double az_tol_deg = std::abs(c[1]) > 70.0 ? 5.0 : 2.0;
       sim.energyscape(&p, 1, 0, img.data(), mode);
       const auto pk = argmax(img, g);
+      const double err_deg = std::abs(g.azimuth_rad(pk.azimuth_index) / kDeg - c[1]);
+      if (mode == SonarMode::full_chain) worst_deg = std::max(worst_deg, err_deg);
       EXPECT_LE(std::abs(g.range_m(pk.range_index) - c[0]), 2.0 * g.range_step_m())
           << "r " << c[0] << " az " << c[1] << " mode " << int(mode);
-      EXPECT_LE(std::abs(g.azimuth_rad(pk.azimuth_index) / kDeg - c[1]), az_tol_deg)
-          << "r " << c[0] << " az " << c[1] << " mode " << int(mode);
+      EXPECT_LE(err_deg, 2.0) << "r " << c[0] << " az " << c[1] << " mode " << int(mode);
     }
   }
+  std::cout << "[measured] point reflector localisation, " << cases.size()
+            << " cases in 0.6..4.8 m, -80..80 deg: worst azimuth error (full chain) " << worst_deg << " deg\n";
 }
 
 TEST(SonarPoint, TwoReflectorsTwiceTheBeamwidthApartInAzimuthShowTwoPeaks) {
-  // 0.25 degree azimuth bins to measure the -3 dB beamwidth at boresight.
-  ErtisParams p = testing::default_params();
-  p.processing.grid.az_min_rad = -30 * kDeg;
-  p.processing.grid.az_max_rad = 30 * kDeg;
-  p.processing.grid.n_azimuths = 241;
+  // 0.25 degree azimuth bins to measure the -3 dB beamwidth at boresight, and one range bin per
+  // sample, so the profile (max over range) takes every column at its envelope peak: on the default
+  // grid (10 samples per bin) the bin sampling lowers the on-beam peak more than the smeared
+  // off-beam echoes and the beam reads wider (7.4 deg at 2.0 m).
+  ErtisParams p = fine_grid_params(1.97, 2.04, 30.0, 241);
   ErtisSimulator sim(p);
   const PolarGrid& g = sim.grid();
   std::vector<float> img(g.size());

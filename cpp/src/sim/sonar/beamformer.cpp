@@ -6,13 +6,12 @@
 
 #include "afnav/control/error.hpp"
 
-// The hot loop is compiled twice, for AVX2 and for baseline x86-64 (SSE2), and picked at load time
-// (GCC function multi-versioning), so a default build (no -march=native) still uses AVX2 where the
-// CPU has it.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define AFNAV_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define AFNAV_CLONES
+// The hot loop is compiled twice, for AVX2 + FMA and for baseline x86-64 (SSE2), and picked once
+// at load time from the CPU's features (__builtin_cpu_supports), so a default build (no
+// -march=native) still uses AVX2 and FMA where the CPU has them. (GCC's target_clones cannot ask
+// for "avx2 and fma" by feature; "arch=haswell" tests the CPU model and misses newer CPUs.)
+#if defined(__GNUC__) && defined(__x86_64__)
+#define AFNAV_X86_DISPATCH 1
 #endif
 
 namespace afnav::sim {
@@ -23,32 +22,68 @@ constexpr int kChunk = 16;  // complex bins summed in registers
 // aligned(4) allows unaligned loads, may_alias makes reading float arrays through it legal.
 typedef float V8 __attribute__((vector_size(32), aligned(4), may_alias));
 
-// beam[0 .. 2 count) = sum over microphones of the complex runs starting at zp + 2 off[m]
-// (reads up to kChunk - 1 complex samples beyond each run; the buffers are padded for it).
-AFNAV_CLONES void sum_runs(const float* zp, const std::int32_t* off, int n_mics, int count, float* beam) {
+// For every run j < n_runs (microphones x taps) with complex weight w = wr + i wi:
+//   beam_a[0 .. 2 count) += wr * run,   beam_b[0 .. 2 count) += wi * run
+// over the complex runs starting at zp + 2 off[j]; the caller forms a + i b (the complex
+// product without shuffles in the loop). Reads up to kChunk - 1 complex samples beyond each run;
+// the buffers are padded for it.
+inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const std::int32_t* off, const float* w,
+                                                         int n_runs, int count, float* beam_a, float* beam_b) {
   for (int c0 = 0; c0 < count; c0 += kChunk) {
-    V8 a0 = {}, a1 = {}, a2 = {}, a3 = {};
-    for (int m = 0; m < n_mics; ++m) {
+    V8 a0 = {}, a1 = {}, a2 = {}, a3 = {}, b0 = {}, b1 = {}, b2 = {}, b3 = {};
+    for (int m = 0; m < n_runs; ++m) {
       const V8* src = reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
-      a0 += src[0];
-      a1 += src[1];
-      a2 += src[2];
-      a3 += src[3];
+      const float wr = w[2 * m], wi = w[2 * m + 1];
+      const V8 s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
+      a0 += wr * s0;
+      a1 += wr * s1;
+      a2 += wr * s2;
+      a3 += wr * s3;
+      b0 += wi * s0;
+      b1 += wi * s1;
+      b2 += wi * s2;
+      b3 += wi * s3;
     }
-    V8* dst = reinterpret_cast<V8*>(beam + 2 * c0);
-    dst[0] = a0;
-    dst[1] = a1;
-    dst[2] = a2;
-    dst[3] = a3;
+    V8* da = reinterpret_cast<V8*>(beam_a + 2 * c0);
+    V8* db = reinterpret_cast<V8*>(beam_b + 2 * c0);
+    da[0] = a0;
+    da[1] = a1;
+    da[2] = a2;
+    da[3] = a3;
+    db[0] = b0;
+    db[1] = b1;
+    db[2] = b2;
+    db[3] = b3;
   }
 }
+
+using SumRuns = void (*)(const float*, const std::int32_t*, const float*, int, int, float*, float*);
+void sum_runs_baseline(const float* zp, const std::int32_t* off, const float* w, int n_mics, int count, float* a,
+                       float* b) {
+  sum_runs_body(zp, off, w, n_mics, count, a, b);
+}
+#ifdef AFNAV_X86_DISPATCH
+__attribute__((target("avx2,fma"))) void sum_runs_avx2(const float* zp, const std::int32_t* off, const float* w,
+                                                       int n_mics, int count, float* a, float* b) {
+  sum_runs_body(zp, off, w, n_mics, count, a, b);
+}
+SumRuns pick_sum_runs() {
+  __builtin_cpu_init();
+  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_runs_avx2 : sum_runs_baseline;
+}
+const SumRuns sum_runs = pick_sum_runs();
+#else
+const SumRuns sum_runs = sum_runs_baseline;
+#endif
 }  // namespace
 
 Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std::vector<double>& ranges_m,
-                       const std::vector<Eigen::Vector3d>& directions, int range_block_bins)
+                       const std::vector<Eigen::Vector3d>& directions, int range_block_bins, double carrier_hz,
+                       Steering steering)
     : n_mics_(static_cast<int>(array.mic_positions_m.rows())),
       n_dirs_(static_cast<int>(directions.size())),
-      n_ranges_(static_cast<int>(ranges_m.size())) {
+      n_ranges_(static_cast<int>(ranges_m.size())),
+      n_taps_(steering == Steering::linear_baseband ? 2 : 1) {
   if (n_ranges_ < 1) fail_argument("Beamformer", "ranges", n_ranges_, "must hold at least one range");
   if (n_dirs_ < 1) fail_argument("Beamformer", "directions", n_dirs_, "must hold at least one direction");
   std::vector<int> n(ranges_m.size());
@@ -56,15 +91,38 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
     n[i] = static_cast<int>(std::lround(2.0 * ranges_m[i] * fs / c));
     if (i > 0 && n[i] < n[i - 1]) fail_argument("Beamformer", "ranges_m", ranges_m[i], "must be ascending");
   }
+  if (!(carrier_hz >= 0.0 && carrier_hz < 0.5 * fs))
+    fail_argument("Beamformer", "carrier_hz", carrier_hz, "must be in [0, fs / 2)");
+  // Tap 0 at whole-sample delay k (tap 1 at k + 1), with the complex weights of the header comment.
   std::vector<int> k(static_cast<std::size_t>(n_dirs_) * n_mics_);
+  weights_.assign(static_cast<std::size_t>(n_dirs_) * n_mics_ * 2 * n_taps_, 0.0f);
+  const double w0 = 2.0 * M_PI * carrier_hz / fs;
   int k_min = INT_MAX, k_max = INT_MIN;
   for (int d = 0; d < n_dirs_; ++d)
     for (int m = 0; m < n_mics_; ++m) {
       const Eigen::Vector3d p = array.mic_positions_m.row(m).transpose() + array.emitter_position_m;
-      const int kk = static_cast<int>(std::lround(-fs * p.dot(directions[d]) / c));
-      k[static_cast<std::size_t>(d) * n_mics_ + m] = kk;
+      const double tau = -fs * p.dot(directions[d]) / c;
+      const std::size_t dm = static_cast<std::size_t>(d) * n_mics_ + m;
+      float* w = weights_.data() + 2 * n_taps_ * dm;
+      int kk;
+      if (steering == Steering::linear_baseband) {
+        kk = static_cast<int>(std::floor(tau));
+        const double f = tau - kk;
+        const std::complex<double> t0 = std::polar(1.0 - f, w0 * f), t1 = std::polar(f, -w0 * (1.0 - f));
+        w[0] = static_cast<float>(t0.real());
+        w[1] = static_cast<float>(t0.imag());
+        w[2] = static_cast<float>(t1.real());
+        w[3] = static_cast<float>(t1.imag());
+      } else {
+        kk = static_cast<int>(std::lround(tau));
+        const std::complex<double> t0 =
+            steering == Steering::carrier_phase ? std::polar(1.0, w0 * (tau - kk)) : std::complex<double>(1.0);
+        w[0] = static_cast<float>(t0.real());
+        w[1] = static_cast<float>(t0.imag());
+      }
+      k[dm] = kk;
       k_min = std::min(k_min, kk);
-      k_max = std::max(k_max, kk);
+      k_max = std::max(k_max, kk + n_taps_ - 1);
     }
   decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
   n_lo_ = n.front() + k_min;
@@ -78,25 +136,26 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
     runs_.push_back({i, j - i});
     i = j;
   }
-  offsets_.resize(runs_.size() * n_dirs_ * n_mics_);
+  offsets_.resize(runs_.size() * n_dirs_ * n_mics_ * n_taps_);
   std::size_t o = 0;
   for (const Run& r : runs_)
     for (int d = 0; d < n_dirs_; ++d)
-      for (int m = 0; m < n_mics_; ++m) {
-        const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] - n_lo_;
-        offsets_[o++] = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
-      }
+      for (int m = 0; m < n_mics_; ++m)
+        for (int tap = 0; tap < n_taps_; ++tap) {
+          const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] + tap - n_lo_;
+          offsets_[o++] = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
+        }
   lin_.assign(static_cast<std::size_t>(n_mics_) * length_, {0.0f, 0.0f});
   poly_.assign(static_cast<std::size_t>(n_mics_) * decimation_ * poly_length_, {0.0f, 0.0f});
   int longest = 0;
   for (const Run& r : runs_) longest = std::max(longest, r.count);
-  beam_.assign(static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
+  beam_.assign(2 * static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
 }
 
 void Beamformer::clear_channels() { std::fill(lin_.begin(), lin_.end(), std::complex<float>(0.0f, 0.0f)); }
 
 std::size_t Beamformer::memory_bytes() const {
-  return offsets_.size() * sizeof(std::int32_t) + (lin_.size() + poly_.size()) * sizeof(std::complex<float>);
+  return offsets_.size() * sizeof(std::int32_t) + weights_.size() * sizeof(float) + (lin_.size() + poly_.size()) * sizeof(std::complex<float>);
 }
 
 void Beamformer::to_polyphase() {
@@ -117,13 +176,16 @@ void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_
   to_polyphase();
   const float* zp = reinterpret_cast<const float*>(poly_.data());
   const std::int32_t* off = offsets_.data();
-  float* beam = reinterpret_cast<float*>(beam_.data());
+  float* beam_a = reinterpret_cast<float*>(beam_.data());
+  float* beam_b = beam_a + beam_.size();  // second half
   for (const Run& r : runs_) {
-    for (int d = 0; d < n_dirs_; ++d, off += n_mics_) {
-      sum_runs(zp, off, n_mics_, r.count, beam);
+    for (int d = 0; d < n_dirs_; ++d, off += n_taps_ * n_mics_) {
+      sum_runs(zp, off, weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2, n_taps_ * n_mics_,
+               r.count, beam_a, beam_b);
       for (int t = 0; t < r.count; ++t) {
         const std::size_t idx = static_cast<std::size_t>(r.i_first + t) * n_dirs_ + d;
-        const float re = beam[2 * t], im = beam[2 * t + 1];
+        // sum of w z = sum (wr z) + i sum (wi z)
+        const float re = beam_a[2 * t] - beam_b[2 * t + 1], im = beam_a[2 * t + 1] + beam_b[2 * t];
         if constexpr (Complex) {
           out_cpx[idx] = {re, im};
         } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "afnav/control/error.hpp"
+#include "afnav/sim/sonar/fft.hpp"
 
 namespace afnav::sim {
 
@@ -41,6 +42,22 @@ double max_path_m(const ErtisParams& p) {
   return 2.0 * std::max(p.reflectors.max_range_m, p.processing.grid.r_max_m) + 2.0 * aperture_radius_m(p.array) + 0.5;
 }
 
+// Power centroid of |C(f)|^2, the matched-filter output's spectrum [Hz].
+double power_centroid_hz(const std::vector<float>& call, double fs_hz) {
+  const int n = next_fft_size(2 * static_cast<int>(call.size()));
+  std::vector<float> x(static_cast<std::size_t>(n), 0.0f);
+  std::copy(call.begin(), call.end(), x.begin());
+  std::vector<std::complex<float>> spec(static_cast<std::size_t>(n / 2 + 1));
+  RealFft(n).forward(x.data(), spec.data());
+  double sf = 0.0, s = 0.0;
+  for (int k = 1; k < n / 2; ++k) {
+    const double p = std::norm(std::complex<double>(spec[k]));
+    sf += p * k * fs_hz / n;
+    s += p;
+  }
+  return s > 0.0 ? sf / s : 0.0;
+}
+
 int recording_length(const ErtisParams& p, int n_call) {
   const double t = (2.0 * (p.processing.grid.r_max_m + 0.2) + 2.0 * aperture_radius_m(p.array)) /
                    p.medium.speed_of_sound_m_s;
@@ -51,11 +68,12 @@ int recording_length(const ErtisParams& p, int n_call) {
 ErtisSimulator::ErtisSimulator(const ErtisParams& params)
     : params_(validated(params)),
       call_(hyperbolic_call(params_.call)),
+      carrier_hz_(power_centroid_hz(call_, params_.call.fs_hz)),
       pulses_(call_, params_.call, params_.medium, max_path_m(params_), params_.processing.pulse_table_path_step_m,
               params_.processing.fractional_delay_steps, params_.processing.pulse_half_length_samples),
       beamformer_(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz,
                   grid_ranges(params_.processing.grid), grid_directions(params_.processing.grid),
-                  params_.processing.range_block_bins),
+                  params_.processing.range_block_bins, carrier_hz_, params_.processing.steering),
       extractor_(params_.reflectors, params_.processing.max_reflectors),
       mic_(params_.array, params_.call, params_.medium, call_, recording_length(params_, static_cast<int>(call_.size())),
            max_path_m(params_) / params_.medium.speed_of_sound_m_s) {
@@ -68,7 +86,8 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   std::vector<double> ranges;
   for (int n = static_cast<int>(2.0 * 0.97 * fs / c); n <= static_cast<int>(2.0 * 1.03 * fs / c); ++n)
     ranges.push_back(c * n / (2.0 * fs));
-  Beamformer ref(params_.array, c, fs, ranges, {Eigen::Vector3d(1.0, 0.0, 0.0)}, 1024);
+  Beamformer ref(params_.array, c, fs, ranges, {Eigen::Vector3d(1.0, 0.0, 0.0)}, 1024, carrier_hz_,
+                 params_.processing.steering);
   PointReflector unit;
   add_echoes(params_.array, params_.medium, fs, pulses_, &unit, 1, ref);
   std::vector<std::complex<float>> beam(ranges.size());
@@ -78,7 +97,7 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   if (!(peak > 0.0)) throw InvalidArgument("ErtisSimulator: the reference reflector gives no echo (check the array)");
   calibration_ = 1.0 / peak;
 
-  fast_ = std::make_unique<FastPath>(params_, pulses_, noise_.get());
+  fast_ = std::make_unique<FastPath>(params_, pulses_, noise_.get(), carrier_hz_);
 }
 
 std::size_t ErtisSimulator::memory_bytes() const {
@@ -151,7 +170,7 @@ void ErtisSimulator::process_directions(const float* recording, int channels, in
     dirs.push_back(steering_vector(az_el[i].x(), az_el[i].y()));
   }
   Beamformer bf(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz, grid_ranges(grid()), dirs,
-                params_.processing.range_block_bins);
+                params_.processing.range_block_bins, carrier_hz_, params_.processing.steering);
   MatchedFilter mf(call_, samples, bf.window_start() + bf.window_length());
   mf.apply(recording, bf);
   bf.run(static_cast<float>(calibration_), out);

@@ -8,13 +8,13 @@
 
 namespace afnav::sim {
 
-FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise)
+FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz)
     : array_(params.array),
       medium_(params.medium),
       grid_(params.processing.grid),
       pulses_(&pulses),
       fs_hz_(params.call.fs_hz),
-      carrier_hz_(std::sqrt(params.call.f_min_hz() * params.call.f_max_hz())),
+      carrier_hz_(carrier_hz),
       du_(params.fast_path.du),
       half_(params.fast_path.half_length_samples) {
   const double c = medium_.speed_of_sound_m_s;
@@ -37,7 +37,7 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     slice_log_r_[s] = std::log(r_s);
     std::vector<double> ranges(static_cast<std::size_t>(width));
     for (int j = 0; j < width; ++j) ranges[j] = c * (n_s - half_ + j) / (2.0 * fs_hz_);
-    Beamformer bf(array_, c, fs_hz_, ranges, dirs, 128);
+    Beamformer bf(array_, c, fs_hz_, ranges, dirs, 128, carrier_hz_, params.processing.steering);
     PointReflector ref;
     ref.position_m = Eigen::Vector3d(r_s, 0.0, 0.0);
     add_echoes(array_, medium_, fs_hz_, pulses, &ref, 1, bf);
@@ -73,7 +73,8 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     std::vector<Eigen::Vector3d> gdirs(static_cast<std::size_t>(grid_.n_azimuths));
     for (int k = 0; k < grid_.n_azimuths; ++k)
       gdirs[k] = Eigen::Vector3d(std::cos(grid_.azimuth_rad(k)), std::sin(grid_.azimuth_rad(k)), 0.0);
-    Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins);
+    Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
+                  params.processing.steering);
     std::vector<std::complex<float>> img(grid_.size());
     noise_img_.resize(grid_.size());
     for (int b = 0; b < 1; ++b) {

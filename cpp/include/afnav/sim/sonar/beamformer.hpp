@@ -1,16 +1,23 @@
 #pragma once
-// Far-field delay-and-sum beamforming with whole-sample delays (as on the eRTIS), envelope and
-// range decimation, on analytic (complex) matched-filtered channels at the sampling rate.
+// Far-field delay-and-sum beamforming with fractional steering delays, envelope and range
+// decimation, on analytic (complex) matched-filtered channels at the sampling rate.
 //
-// Output (range i, direction d) = scale * | sum_m z_m[n_i + k_md] |, with n_i = round(2 r_i fs / c)
-// and k_md = round(-fs (p_m + e) . v_d / c) for microphone p_m, emitter e and direction v_d. The
-// envelope is the magnitude of the analytic signal sampled at the bin's own time (no extra
-// smoothing); decimation is the choice of those samples.
+// Output (range i, direction d) = scale * | sum_m z_m(n_i + tau_md) |, with n_i = round(2 r_i fs / c)
+// and tau_md = -fs (p_m + e) . v_d / c [samples] for microphone p_m, emitter e and direction v_d.
+// Writing z = b exp(i w0 t) (w0 = 2 pi carrier / fs, b the slowly varying baseband envelope):
+//  - Steering::carrier_phase (default): k = round(tau), z(n + tau) ~ exp(i w0 (tau - k)) z[n + k]:
+//    the envelope is delayed by whole samples (error <= 0.5 sample, on a baseband of +-28 kHz) and
+//    the carrier phase is exact; one complex weight per (direction, microphone).
+//  - Steering::linear_baseband: k = floor(tau), f = tau - k,
+//    z(n + tau) ~ (1 - f) exp(i w0 f) z[n + k] + f exp(-i w0 (1 - f)) z[n + k + 1]
+//    (baseband interpolated linearly, carrier exact; two taps, about twice the cost).
+//  - Steering::whole_sample: k = round(tau), weight 1, as on the eRTIS hardware. The envelope is the magnitude of the analytic signal sampled at the bin's own
+// time (no extra smoothing); decimation is the choice of those samples.
 //
 // Speed: the channels are stored as D polyphase components (D = samples per range bin), so every
-// (direction, microphone) pair adds a contiguous run of complex samples; ranges are processed in
-// cache-sized blocks and the 32-microphone sum of 8 bins stays in registers. All tables are built
-// at construction; run() does not allocate.
+// (direction, microphone, tap) adds a contiguous run of complex samples times a complex weight;
+// ranges are processed in cache-sized blocks and the 32-microphone sum of 16 bins stays in
+// registers. All tables are built at construction; run() does not allocate.
 #include <complex>
 #include <cstdint>
 #include <vector>
@@ -21,13 +28,17 @@
 
 namespace afnav::sim {
 
+enum class Steering : std::uint8_t { whole_sample = 0, carrier_phase = 1, linear_baseband = 2 };
+
 class Beamformer {
  public:
   // ranges_m: output ranges (ascending); directions: steering vectors in the sensor frame (unit
   // vectors for real directions; any vector works, e.g. (0, u, 0) with |u| > 1 for a PSF table).
+  // carrier_hz: centre of the signal band, about which the baseband is interpolated (the power
+  // centroid of the matched-filter spectrum, see ErtisSimulator); steering: see above.
   Beamformer(const ArrayParams& array, double speed_of_sound_m_s, double fs_hz,
              const std::vector<double>& ranges_m, const std::vector<Eigen::Vector3d>& directions,
-             int range_block_bins);
+             int range_block_bins, double carrier_hz, Steering steering = Steering::carrier_phase);
 
   int n_mics() const { return n_mics_; }
   int n_ranges() const { return n_ranges_; }
@@ -52,13 +63,14 @@ class Beamformer {
   struct Run {
     int i_first, count;
   };
-  int n_mics_, n_dirs_, n_ranges_;
+  int n_mics_, n_dirs_, n_ranges_, n_taps_;
   int decimation_ = 1, n_lo_ = 0, length_ = 0, poly_length_ = 0;
   std::vector<Run> runs_;
-  std::vector<std::int32_t> offsets_;       // [run][direction][mic], complex-sample offsets into poly_
+  std::vector<std::int32_t> offsets_;       // [run][direction][mic][tap < n_taps_], complex-sample offsets into poly_
+  std::vector<float> weights_;              // [direction][mic][tap < n_taps_][re, im]
   std::vector<std::complex<float>> lin_;    // [mic][window]
   std::vector<std::complex<float>> poly_;   // [mic][phase][poly_length]
-  std::vector<std::complex<float>> beam_;   // one run's beam (scratch)
+  std::vector<std::complex<float>> beam_;   // one run's beam (scratch): [real-weight part | imaginary-weight part]
 };
 
 }  // namespace afnav::sim

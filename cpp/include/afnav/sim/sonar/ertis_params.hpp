@@ -2,6 +2,7 @@
 // Everything an ErtisSimulator is built from, with eRTIS defaults (see docs/sonar.md for sources).
 #include "afnav/control/polar_grid.hpp"
 #include "afnav/sim/sonar/array.hpp"
+#include "afnav/sim/sonar/beamformer.hpp"
 #include "afnav/sim/sonar/call.hpp"
 #include "afnav/sim/sonar/medium.hpp"
 #include "afnav/sim/sonar/scene_reflectors.hpp"
@@ -16,6 +17,11 @@ struct ProcessingParams {
   int fractional_delay_steps = 16;       // sub-sample delay resolution of the pulse table (1/16 sample)
   double pulse_table_path_step_m = 0.2;  // two-way path spacing of the absorption table [m]
   int range_block_bins = 96;             // cache block of the beamformer [range bins]
+  // Steering delays of the delay-and-sum (beamformer.hpp): carrier_phase (default: whole-sample
+  // envelope delay, exact carrier phase; holds 2 degrees out to +-80 degrees), linear_baseband
+  // (also interpolates the envelope; about twice the delay-and-sum cost), or whole_sample as on
+  // the eRTIS hardware (up to 4 degrees off near endfire, docs/sonar.md).
+  Steering steering = Steering::linear_baseband;
   std::size_t max_reflectors = 4096;     // most reflectors per energyscape; more are dropped
   void validate() const;
 };

@@ -45,6 +45,8 @@ class ErtisSimulator {
   const std::vector<float>& call() const { return call_; }     // the emitted call, at fs
   // Factor from raw |sum over microphones| to the energy scale (see the header comment).
   double calibration() const { return calibration_; }
+  // Power centroid of the matched-filter spectrum |C(f)|^2 [Hz]: the beamformer's carrier.
+  double carrier_hz() const { return carrier_hz_; }
   std::size_t memory_bytes() const;  // tables and buffers held
 
   // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
@@ -77,6 +79,7 @@ class ErtisSimulator {
 
   ErtisParams params_;
   std::vector<float> call_;
+  double carrier_hz_;
   PulseTable pulses_;
   Beamformer beamformer_;
   std::unique_ptr<NoiseBank> noise_;

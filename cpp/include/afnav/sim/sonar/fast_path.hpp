@@ -29,7 +29,7 @@ class FastPath {
  public:
   // noise: if not null, a complex noise image is made from it through the full chain; each
   // render adds it at a seeded random circular range shift and phase.
-  FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise);
+  FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz);
 
   // out[range][azimuth] = scale * |sum of PSFs + noise_std * noise|.
   void render(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
