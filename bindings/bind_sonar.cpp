@@ -155,6 +155,9 @@ void bind_sonar(py::module_& parent) {
       .def(py::init<>())
       .def_readwrite("du", &FastPathParams::du)
       .def_readwrite("half_length_samples", &FastPathParams::half_length_samples)
+      .def_readwrite("psf_threshold", &FastPathParams::psf_threshold)
+      .def_readwrite("noise_images", &FastPathParams::noise_images)
+      .def_readwrite("noise_block_bins", &FastPathParams::noise_block_bins)
       .def_property(
           "psf_ranges_m", [](const FastPathParams& f) { return std::vector<double>(f.psf_ranges_m, f.psf_ranges_m + 6); },
           [](FastPathParams& f, const std::vector<double>& v) {

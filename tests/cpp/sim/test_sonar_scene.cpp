@@ -245,6 +245,20 @@ TEST(SonarScene, NoiseIsSeededAndAtTheConfiguredLevel) {
   const double expected = 0.01 * std::sqrt(2.0 * e_call * sim.n_mics()) * sim.calibration();
   std::cout << "[measured] noise floor RMS " << rms << " for noise_std 0.01 (predicted " << expected << ")\n";
   EXPECT_NEAR(rms, expected, 0.3 * expected);
+
+  // The fast path's noise: the same level, fresh every frame (successive seeds uncorrelated).
+  sim.energyscape(nullptr, 0, 7, a.data(), SonarMode::fast_path);
+  sim.energyscape(nullptr, 0, 8, b.data(), SonarMode::fast_path);
+  sim.energyscape(nullptr, 0, 7, c.data(), SonarMode::fast_path);
+  EXPECT_EQ(a, c);
+  double ms_fast = 0.0;
+  for (float v : a) ms_fast += double(v) * v;
+  const double rms_fast = std::sqrt(ms_fast / a.size());
+  const double corr_frames = correlation(a, b);
+  std::cout << "[measured] fast path noise RMS " << rms_fast << ", correlation of successive frames " << corr_frames
+            << "\n";
+  EXPECT_NEAR(rms_fast, expected, 0.3 * expected);
+  EXPECT_LT(std::abs(corr_frames), 0.05);
 }
 
 }  // namespace

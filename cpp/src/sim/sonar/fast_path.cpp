@@ -2,11 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AFNAV_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AFNAV_CLONES
+#endif
+
 namespace afnav::sim {
+namespace {
+// d[b] += c0 x[b] + c1 y[b] for n complex values (interleaved re, im), written out so it
+// vectorises (no NaN-checking complex multiply).
+AFNAV_CLONES void two_row_axpy(float* __restrict d, const float* __restrict x, const float* __restrict y, float c0r,
+                               float c0i, float c1r, float c1i, int n) {
+  for (int b = 0; b < n; ++b) {
+    const float xr = x[2 * b], xi = x[2 * b + 1], yr = y[2 * b], yi = y[2 * b + 1];
+    d[2 * b] += c0r * xr - c0i * xi + c1r * yr - c1i * yi;
+    d[2 * b + 1] += c0r * xi + c0i * xr + c1r * yi + c1i * yr;
+  }
+}
+
+// m[t] = scale |a[t]| for n interleaved complex values.
+void magnitudes_baseline(const float* a, float* m, int n, float scale) {
+  for (int t = 0; t < n; ++t) m[t] = scale * std::sqrt(a[2 * t] * a[2 * t] + a[2 * t + 1] * a[2 * t + 1]);
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2"))) void magnitudes_avx2(const float* a, float* m, int n, float scale) {
+  const __m256 sc = _mm256_set1_ps(scale);
+  int t = 0;
+  for (; t + 8 <= n; t += 8) {
+    const __m256 x = _mm256_loadu_ps(a + 2 * t), y = _mm256_loadu_ps(a + 2 * t + 8);
+    const __m256 x2 = _mm256_mul_ps(x, x), y2 = _mm256_mul_ps(y, y);
+    // hadd pairs (re^2 + im^2) within 128-bit lanes, then fix the lane order.
+    const __m256 h = _mm256_hadd_ps(x2, y2);
+    const __m256 p = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(h), 0xD8));
+    _mm256_storeu_ps(m + t, _mm256_mul_ps(sc, _mm256_sqrt_ps(p)));
+  }
+  magnitudes_baseline(a + 2 * t, m + t, n - t, scale);
+}
+void magnitudes(const float* a, float* m, int n, float scale) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? magnitudes_avx2 : magnitudes_baseline)(a, m, n, scale);
+}
+#else
+void magnitudes(const float* a, float* m, int n, float scale) { magnitudes_baseline(a, m, n, scale); }
+#endif
+}  // namespace
 
 FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz)
     : array_(params.array),
@@ -51,13 +100,29 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     ref_peak_[s] = level;
     for (int q = 0; q < n_du_; ++q)
       for (int j = 0; j < width; ++j) {
-        // Remove the carrier: baseband PSF varies slowly along j.
-        const double ph = -2.0 * M_PI * carrier_hz_ * (j - half_) / fs_hz_;
-        const std::complex<double> v = std::complex<double>(beam[static_cast<std::size_t>(j) * n_du_ + q]) *
-                                       std::polar(1.0 / level, ph);
-        psf_[(static_cast<std::size_t>(s) * n_du_ + q) * row_len_ + tap_address(j)] =
+        // Kept in passband at whole-sample offsets: an echo at fractional offset dn = j + eps from a
+        // bin is placed as exp(i w0 eps) psf(j) (the baseband is taken at the nearest sample, the
+        // carrier phase is exact), and eps is the same for all bins of one echo.
+        const std::complex<double> v = std::complex<double>(beam[static_cast<std::size_t>(j) * n_du_ + q]) / level;
+        psf_[psf_at(s, q, j)] =
             std::complex<float>(static_cast<float>(v.real()), static_cast<float>(v.imag()));
       }
+  }
+  // Significant tap window of every (slice, du) row: taps above psf_threshold x the slice's peak.
+  row_lo_.assign(static_cast<std::size_t>(n_slices_) * n_du_, std::numeric_limits<std::int16_t>::max());
+  row_hi_.assign(row_lo_.size(), -1);
+  for (int s = 0; s < n_slices_; ++s) {
+    const std::complex<float>* slice = psf_.data() + static_cast<std::size_t>(s) * n_du_ * row_len_;
+    float peak = 0.0f;
+    for (int t = 0; t < n_du_ * row_len_; ++t) peak = std::max(peak, std::abs(slice[t]));  // slice s is contiguous
+    const float thr = static_cast<float>(params.fast_path.psf_threshold) * peak;
+    for (int q = 0; q < n_du_; ++q)
+      for (int j = 0; j < width; ++j)
+        if (std::abs(psf_[psf_at(s, q, j)]) >= thr) {
+          const std::size_t r = static_cast<std::size_t>(s) * n_du_ + q;
+          row_lo_[r] = static_cast<std::int16_t>(std::min<int>(row_lo_[r], j));
+          row_hi_[r] = static_cast<std::int16_t>(std::max<int>(row_hi_[r], j));
+        }
   }
   bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
   for (int i = 0; i < grid_.n_ranges; ++i)
@@ -65,8 +130,10 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
   u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
   acc_.assign(grid_.size(), {0.0f, 0.0f});
+  mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
 
+  block_ = std::min(params.fast_path.noise_block_bins, grid_.n_ranges);
   if (noise) {
     std::vector<double> ranges(static_cast<std::size_t>(grid_.n_ranges));
     for (int i = 0; i < grid_.n_ranges; ++i) ranges[i] = grid_.range_m(i);
@@ -76,14 +143,19 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
                   params.processing.steering);
     std::vector<std::complex<float>> img(grid_.size());
-    noise_img_.resize(grid_.size());
-    for (int b = 0; b < 1; ++b) {
+    const int na = grid_.n_azimuths, per_image = grid_.n_ranges / block_;
+    n_tiles_ = params.fast_path.noise_images * per_image;
+    tiles_.resize(static_cast<std::size_t>(n_tiles_) * na * block_);
+    for (int b = 0; b < params.fast_path.noise_images; ++b) {
       bf.clear_channels();
-      noise->add(0xF00Du + b, 1.0f, bf);
+      noise->add(0xF00Du + 7919u * b, 1.0f, bf);
       bf.run_complex(img.data());
-      for (int i = 0; i < grid_.n_ranges; ++i)
-        for (int k = 0; k < grid_.n_azimuths; ++k)
-          noise_img_[b * grid_.size() + static_cast<std::size_t>(k) * grid_.n_ranges + i] = img[grid_.index(i, k)];
+      for (int j = 0; j < per_image; ++j) {
+        std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
+        for (int k = 0; k < na; ++k)
+          for (int ii = 0; ii < block_; ++ii)
+            tile[static_cast<std::size_t>(k) * block_ + ii] = img[grid_.index(j * block_ + ii, k)];
+      }
     }
   }
 }
@@ -97,7 +169,8 @@ int FastPath::nearest_slice(double r_m) const {
 }
 
 std::size_t FastPath::memory_bytes() const {
-  return (psf_.size() + acc_.size() + noise_img_.size()) * sizeof(std::complex<float>) +
+  return (psf_.size() + acc_.size() + tiles_.size()) * sizeof(std::complex<float>) +
+         (row_lo_.size() + row_hi_.size()) * sizeof(std::int16_t) + mag_.size() * sizeof(float) +
          (bin_samples_.size() + u_.size()) * sizeof(double);
 }
 
@@ -105,20 +178,54 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
                       float scale, float* out) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const double c = medium_.speed_of_sound_m_s;
-  std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
+  if (noise_std > 0.0f && n_tiles_ > 0) {
+    // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
+    // weights (a1, a2), |a1|^2 + |a2|^2 = 1, so the block keeps the full chain's covariance.
+    std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
+    auto uniform = [&state] { return (static_cast<double>(splitmix64(state) >> 11) + 0.5) / 9007199254740992.0; };
+    auto gauss = [&] {
+      const double r = std::sqrt(-2.0 * std::log(uniform())), ph = 2.0 * M_PI * uniform();
+      return std::complex<double>(r * std::cos(ph), r * std::sin(ph));
+    };
+    for (int i0 = 0; i0 < nr; i0 += block_) {
+      const int len = std::min(block_, nr - i0);
+      const int t1 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
+      int t2 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
+      if (n_tiles_ > 1 && t2 == t1) t2 = (t1 + 1) % n_tiles_;
+      const std::complex<double> g1 = gauss(), g2 = gauss();
+      const double norm = noise_std / std::sqrt(std::norm(g1) + std::norm(g2));
+      const float a1r = static_cast<float>(norm * g1.real()), a1i = static_cast<float>(norm * g1.imag());
+      const float a2r = static_cast<float>(norm * g2.real()), a2i = static_cast<float>(norm * g2.imag());
+      const float* s1 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t1) * na * block_);
+      const float* s2 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t2) * na * block_);
+      for (int k = 0; k < na; ++k) {
+        float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
+        const float* x = s1 + 2 * static_cast<std::size_t>(k) * block_;
+        const float* y = s2 + 2 * static_cast<std::size_t>(k) * block_;
+        for (int ii = 0; ii < len; ++ii) {
+          d[2 * ii] = a1r * x[2 * ii] - a1i * x[2 * ii + 1] + a2r * y[2 * ii] - a2i * y[2 * ii + 1];
+          d[2 * ii + 1] = a1r * x[2 * ii + 1] + a1i * x[2 * ii] + a2r * y[2 * ii + 1] + a2i * y[2 * ii];
+        }
+      }
+    }
+  } else {
+    std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
+  }
   const double n_first = bin_samples_.front();
   const double step = nr > 1 ? (bin_samples_.back() - n_first) / (nr - 1) : 1.0;
   constexpr int kMaxBins = 512;
   int bins[kMaxBins], taps[kMaxBins];
   std::complex<float> phases[kMaxBins];
-  // Visit reflectors by (PSF slice, u) so consecutive ones read the same PSF rows from cache.
   n = std::min(n, order_.capacity());
   order_.clear();
   for (std::size_t r = 0; r < n; ++r) {
     const Eigen::Vector3d& x = reflectors[r].position_m;
     const double r0 = x.norm();
     if (!(r0 > 0.0)) continue;
-    order_.push_back({static_cast<double>(nearest_slice(r0)) * 4.0 + x.y() / r0, static_cast<int>(r)});
+    // Visit by arrival time: consecutive echoes add into the same range bins of every column, so
+    // the accumulator lines they touch stay in cache (measured faster than grouping by PSF table).
+    const double s_k = ((x - array_.emitter_position_m).norm() + r0) * fs_hz_ / c;
+    order_.push_back({s_k, static_cast<int>(r)});
   }
   std::sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& visit : order_) {
@@ -138,70 +245,73 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
     const double centre = (s_k - n_first) / step;
     const int i_lo = std::max(0, static_cast<int>(std::floor(centre - half_ / step)) - 1);
     const int i_hi = std::min(nr - 1, static_cast<int>(std::ceil(centre + half_ / step)) + 1);
-    int nb = 0;
+    int nb = 0, jt[kMaxBins];
     for (int i = i_lo; i <= i_hi && nb < kMaxBins; ++i) {
       const double dn = bin_samples_[i] - s_k;
       const int j = static_cast<int>(std::lround(dn));
       if (j < -half_ || j > half_) continue;
       bins[nb] = i;
-      taps[nb] = tap_address(j + half_);
+      jt[nb] = j + half_;
+      taps[nb] = (j + half_) / dec_;
       // Exact carrier phase of this bin relative to the echo (the bin's own carrier is common to
-      // every echo and drops out of the magnitude).
-      const double ph = 2.0 * M_PI * carrier_hz_ * dn / fs_hz_;
+      // every echo and drops out of the magnitude): exp(i w0 dn) = exp(i w0 eps) exp(i w0 j), the
+      // second factor is in the passband PSF.
+      const double ph = 2.0 * M_PI * carrier_hz_ * (dn - j) / fs_hz_;
       phases[nb] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
       ++nb;
     }
     if (nb == 0) continue;
-    const std::complex<float>* slice = psf_.data() + static_cast<std::size_t>(s) * n_du_ * row_len_;
+    // Bins one apart and taps one apart (every bin step D samples): one contiguous run per column.
+    bool contiguous = true;
+    for (int b = 1; b < nb && contiguous; ++b) contiguous = bins[b] == bins[0] + b && jt[b] == jt[0] + b * dec_;
+    const float cr = phases[0].real(), ci = phases[0].imag();
+    const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
     const int n_half_du = (n_du_ - 1) / 2;
     for (int k = 0; k < na; ++k) {
       // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
       const double x = (u_[k] - u_k) / du_ + n_half_du;
       const int q = static_cast<int>(std::floor(x));
       if (q < 0 || q + 1 >= n_du_) continue;
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;  // both rows below the threshold
+      int b0 = 0, b1 = nb;    // bins whose taps lie in [lo, hi] (taps ascend with b)
+      while (b0 < b1 && jt[b0] < lo) ++b0;
+      while (b1 > b0 && jt[b1 - 1] > hi) --b1;
       const float w1 = static_cast<float>(x - q), w0 = 1.0f - w1;
-      const float* r0 = reinterpret_cast<const float*>(slice + static_cast<std::size_t>(q) * row_len_);
-      const float* r1 = r0 + 2 * row_len_;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
+      if (contiguous) {
+        const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
+        const float* r1 = r0 + 2 * n_sub_;
+        two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                     b1 - b0);
+        continue;
+      }
       const float* ph = reinterpret_cast<const float*>(phases);
-      for (int b = 0; b < nb; ++b) {  // complex multiply-add, written out (no NaN-checking __mulsc3)
-        const int t = 2 * taps[b];
-        const float wr = w0 * r0[t] + w1 * r1[t], wi = w0 * r0[t + 1] + w1 * r1[t + 1];
+      for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
+        const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
+        const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
         const float pr = ph[2 * b], pi = ph[2 * b + 1];
         d[2 * bins[b]] += pr * wr - pi * wi;
         d[2 * bins[b] + 1] += pr * wi + pi * wr;
       }
     }
   }
-  if (noise_std > 0.0f && !noise_img_.empty()) {
-    std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
-    const std::size_t sz = grid_.size();
-    for (int b = 0; b < 1; ++b) {
-      const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(nr));
-      const double phi = 2.0 * M_PI * static_cast<double>(splitmix64(state) >> 11) / 9007199254740992.0;
-      const std::complex<float> w = std::polar(noise_std, static_cast<float>(phi));
-      const std::complex<float>* img = noise_img_.data() + b * sz;
-      const float wr = w.real(), wi = w.imag();
-      for (int k = 0; k < na; ++k) {
-        float* dst = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
-        const float* src = reinterpret_cast<const float*>(img + static_cast<std::size_t>(k) * nr);
-        for (int i = 0; i < nr; ++i) {
-          const int j = i + shift < nr ? i + shift : i + shift - nr;
-          dst[2 * i] += wr * src[2 * j] - wi * src[2 * j + 1];
-          dst[2 * i + 1] += wr * src[2 * j + 1] + wi * src[2 * j];
-        }
+  // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
+  // transpose to the energyscape's [range][azimuth].
+  magnitudes(reinterpret_cast<const float*>(acc_.data()), mag_.data(), nr * na, scale);
+  const float* m = mag_.data();
+  constexpr int kTile = 32;  // transpose in tiles that stay in L1
+  for (int i0 = 0; i0 < nr; i0 += kTile) {
+    const int i1 = std::min(nr, i0 + kTile);
+    for (int k0 = 0; k0 < na; k0 += kTile) {
+      const int k1 = std::min(na, k0 + kTile);
+      for (int i = i0; i < i1; ++i) {
+        float* o = out + static_cast<std::size_t>(i) * na;
+        for (int k = k0; k < k1; ++k) o[k] = m[static_cast<std::size_t>(k) * nr + i];
       }
     }
   }
-  const float* a = reinterpret_cast<const float*>(acc_.data());
-  constexpr int kTile = 32;  // transpose in tiles that stay in L1
-  for (int i0 = 0; i0 < nr; i0 += kTile)
-    for (int k0 = 0; k0 < na; k0 += kTile)
-      for (int k = k0; k < std::min(na, k0 + kTile); ++k)
-        for (int i = i0; i < std::min(nr, i0 + kTile); ++i) {
-          const std::size_t src = 2 * (static_cast<std::size_t>(k) * nr + i);
-          out[grid_.index(i, k)] = scale * std::sqrt(a[src] * a[src] + a[src + 1] * a[src + 1]);
-        }
 }
 
 }  // namespace afnav::sim

@@ -27,11 +27,19 @@ struct ProcessingParams {
 };
 
 struct FastPathParams {
-  double du = 0.005;                     // PSF table step in u = sin(azimuth)
+  double du = 0.01;                      // PSF table step in u = sin(azimuth) (0.005 and 0.02 give the same agreement)
   int half_length_samples = 64;          // PSF range extent, +- samples at fs (64 = +-2.4 cm)
   // Ranges [m] at which the PSF is measured (near-field focusing and absorption change with range);
   // each reflector uses the nearest one (in log range).
   double psf_ranges_m[6] = {0.5, 0.75, 1.2, 2.0, 3.2, 5.0};
+  // The PSF is truncated to where it matters: taps and steering offsets whose magnitude is below
+  // psf_threshold x the PSF's peak are skipped (1e-3 = -60 dB).
+  double psf_threshold = 1e-3;
+  // Noise: each block of noise_block_bins range bins (all azimuths) mixes two tiles drawn from a
+  // bank cut from noise_images full-chain noise images, with random complex weights of unit total
+  // power, so every frame gets a fresh field with the full chain's noise statistics.
+  int noise_images = 2;
+  int noise_block_bins = 32;
   void validate() const;
 };
 

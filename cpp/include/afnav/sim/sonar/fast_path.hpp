@@ -8,6 +8,13 @@
 // carrier phase exactly; echoes add coherently. Assumes shift invariance in u (exact in the far
 // field for an array in the y-z plane) and uses the nearest measured range for the pulse shape
 // (absorption) and near-field focus; levels (spreading, absorption, directivity) are exact.
+//
+// Speed: the PSF is truncated to where it matters (per steering-offset row, the window of taps
+// above FastPathParams::psf_threshold x its peak; rows entirely below it are skipped), so a
+// reflector touches only its main lobe and significant sidelobes. Noise: a bank of range tiles
+// (noise_block_bins x all azimuths) cut from full-chain noise images; each frame and block mixes
+// two tiles with random complex weights of unit total power (fresh, uncorrelated frame to frame,
+// the full chain's noise covariance within a block).
 #include <complex>
 #include <cstdint>
 #include <utility>
@@ -27,8 +34,7 @@ class NoiseBank;
 
 class FastPath {
  public:
-  // noise: if not null, a complex noise image is made from it through the full chain; each
-  // render adds it at a seeded random circular range shift and phase.
+  // noise: if not null, the noise tile bank is made from it through the full chain.
   FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz);
 
   // out[range][azimuth] = scale * |sum of PSFs + noise_std * noise|.
@@ -46,17 +52,24 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
-  int tap_address(int tap) const { return (tap % dec_) * n_sub_ + tap / dec_; }
+  // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
+  // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
+  std::size_t psf_at(int s, int q, int tap) const {
+    return ((static_cast<std::size_t>(s) * dec_ + tap % dec_) * n_du_ + q) * n_sub_ + tap / dec_;
+  }
   int half_, n_du_, n_slices_;
   int dec_ = 1, n_sub_ = 1, row_len_ = 1;  // polyphase layout of a PSF row
   double slice_log_r_[6];
   double ref_peak_[6];
-  std::vector<std::complex<float>> psf_;     // [slice][du][row_len_] (polyphase taps), baseband, normalised
+  std::vector<std::complex<float>> psf_;     // psf_at(slice, du, tap), passband, normalised
   std::vector<double> bin_samples_;          // n_i (rounded, as the full chain) per range bin
   std::vector<double> u_;                    // sin(azimuth) per grid azimuth
   std::vector<std::complex<float>> acc_;     // [azimuth][range]
+  std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
-  std::vector<std::complex<float>> noise_img_;  // [azimuth][range], empty without noise
+  std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
+  int block_ = 32, n_tiles_ = 0;
+  std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
 };
 
 }  // namespace afnav::sim
