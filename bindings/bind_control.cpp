@@ -174,6 +174,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
       .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
+      .def_readwrite("clutter_floor", &ControllerParams::clutter_floor,
+                     "CA, OA and RCF count each cell's amplitude above this floor [amplitude]")
       .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
                      "no usable sensor: stop (else pass the input through)")
       .def("regions", &ControllerParams::regions, "The regions in effect.")

@@ -14,6 +14,7 @@ path and the bad value: ``ScenarioError: corridor.toml: world.corridors[0].width
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import tomllib
 from dataclasses import dataclass, field
@@ -23,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _core
 from . import layouts as _layouts
 from . import world as _world
 
@@ -417,7 +419,13 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     sc.sensors()
     for k in ("sonar", "controller"):
         rd.table(data, k, k)
-    _reactive_parts(sc)
+    rd.no_unknown(data.get("sonar", {}), set(_SONAR_KEYS), "sonar")
+    from . import control as _control
+
+    try:
+        _control.params_from_dict(data.get("controller", {}), where="controller")
+    except ValueError as e:
+        raise ScenarioError(f"{source}: {e}") from None
     del wps
     return sc
 
@@ -503,19 +511,38 @@ def _mic_csv() -> str:
     return str(resources.files("afnav.data").joinpath("ertis_v3d1_microphones_m.csv"))
 
 
-def _reactive_parts(sc: Scenario):
-    """The eRTIS simulator and layered controller objects for non-default [sonar] / [controller] tables.
+_SONAR_KEYS = ("noise_std", "fs_hz", "f_start_hz", "f_end_hz", "duration_s", "taper_fraction", "speed_of_sound_m_s",
+               "emitter_directivity_p", "mic_directivity_p")
 
-    Empty tables (the shipped scenarios) use the C++ defaults, built inside the run. Parameter tables
-    need the sonar and controller bindings' parameter objects, which are not available yet."""
-    for key in ("sonar", "controller"):
-        table = sc.data.get(key, {})
-        if table:
-            k = next(iter(table))
-            raise ScenarioError(f"{sc.source}: {key}.{k} = {table[k]!r}: [{key}] parameters are not supported yet "
-                                f"(the {key} binding exposes no parameter object); leave the table empty for the "
-                                f"defaults")
-    return None, None
+
+@functools.lru_cache(maxsize=4)
+def _simulator(settings: tuple):
+    """One eRTIS simulator per distinct [sonar] table and process: building one takes ~0.5 s of
+    tables; energyscape() is stateless given its noise seed, so runs can share it."""
+    from . import sonar as _sonar
+
+    return _sonar.ErtisSimulator(microphones_csv=_mic_csv(), **dict(settings))
+
+
+def _reactive_parts(sc: Scenario, sensors: list):
+    """The eRTIS simulator (from the [sonar] table) and the layered controller (from the
+    [controller] table, the shape of afnav/presets/controller.toml; missing keys keep the defaults)."""
+    from . import control as _control
+
+    rd = _Reader(sc.source)
+    table = sc.data.get("sonar", {})
+    rd.no_unknown(table, set(_SONAR_KEYS), "sonar")
+    settings = tuple(sorted((k, rd.number(table, k, f"sonar.{k}", required=True)) for k in table))
+    try:
+        sim = _simulator(settings)
+    except ValueError as e:
+        raise ScenarioError(f"{sc.source}: sonar = {table!r}: {e}") from None
+    try:
+        params = _control.params_from_dict(sc.data.get("controller", {}), where="controller")
+        controller = _core.control.LayeredController(layout=list(sensors), grid=_core.PolarGrid(), params=params)
+    except ValueError as e:
+        raise ScenarioError(f"{sc.source}: {e}") from None
+    return sim, controller
 
 
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,
@@ -543,7 +570,7 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
     loop.record_range_pool = int(record_range_pool)
     mode = ("fast" if fast else "full") if fast is not None else sc.sonar_mode
     run_sensors = sensors if (reactive and sensors) else []
-    sonar, controller = _reactive_parts(sc) if run_sensors else (None, None)
+    sonar, controller = _reactive_parts(sc, run_sensors) if run_sensors else (None, None)
     raw = _world.run_closed_loop(sc.world_spec(), sc.robot_params(), sc.start_zone(), sc.waypoints_m,
                                  sc.guidance_params(), run_sensors, loop, int(seed), reactive=bool(run_sensors),
                                  sonar_mode=mode, mic_csv=_mic_csv(), sonar=sonar, controller=controller)

@@ -24,17 +24,15 @@ def add_arguments(p) -> None:
     p.add_argument("--out", required=True, type=Path, help="output folder")
 
 
-def layer_regions():
-    """(regions by layer, AFF lateral distances [m]) of the controller's default parameters."""
-    ca = Disc(radius_m=0.45)
-    regions = {
-        "CA": Region(include=[ca]),
-        "OA": Region(include=[Trapezoid(x_near_m=0.0, x_far_m=1.2, half_width_near_m=0.3, half_width_far_m=0.45)],
-                     exclude=[ca]),
-        "RCF": Region(include=[Rectangle(x_min_m=0.0, x_max_m=1.6, y_min_m=0.3, y_max_m=1.2),
-                               Rectangle(x_min_m=0.0, x_max_m=1.6, y_min_m=-1.2, y_max_m=-0.3)], exclude=[ca]),
-    }
-    aff_d = [float(d) for d in np.round(np.r_[np.arange(-1.5, -0.25, 0.1), np.arange(0.3, 1.55, 0.1)], 2)]
+def layer_regions(params=None):
+    """(regions by layer, AFF lateral distances [m]) of the controller's parameters (default: the
+    shipped python/afnav/presets/controller.toml, equal to the C++ defaults)."""
+    from .. import control
+
+    params = params if params is not None else control.load_params()
+    r = params.regions()
+    regions = {"CA": r.ca, "OA": r.oa, "RCF": r.rcf}
+    aff_d = [float(d) for d in control.LayeredController(layout="1", params=params).lateral_distances_m]
     return regions, aff_d
 
 

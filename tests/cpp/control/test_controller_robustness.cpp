@@ -84,14 +84,15 @@ TEST(ControllerRobustness, SanitisedCellsAreCountedAndTreatedAsDocumented) {
     EXPECT_DOUBLE_EQ(o.omega_rad_s, 0.1);
     EXPECT_GT(o.sanitised_cells, 1000u);
   }
-  // +inf counts as the cap: one +inf cell in the CA region is a collision.
+  // +inf counts as the cap (less the clutter floor, as every cell): one +inf cell in the CA region is a
+  // collision.
   std::vector<float> one_inf = zero;
   const int i = g.nearest_range_index(0.55), k = g.nearest_azimuth_index(0.1);
   one_inf[g.index(i, k)] = kInf;
   const float* p[1] = {one_inf.data()};
   const ControllerOutput o = c.step(p, 0.2, 0.0);
   EXPECT_EQ(o.layer, ActiveLayer::collision_avoidance);
-  EXPECT_DOUBLE_EQ(o.ca.sums.peak, c.params().energy_cap);
+  EXPECT_NEAR(o.ca.sums.peak, c.params().energy_cap - c.params().clutter_floor, 1e-3);
   EXPECT_GE(o.sanitised_cells, 1u);
 }
 
@@ -151,6 +152,37 @@ TEST(ControllerRobustness, InputsOutsideTheLimitsAreLimitedAndFlagged) {
   EXPECT_TRUE(o.input_sanitised);
   EXPECT_DOUBLE_EQ(o.v_m_s, 0.0);
   EXPECT_DOUBLE_EQ(o.omega_rad_s, 0.0);
+}
+
+}  // namespace
+}  // namespace afnav
+
+namespace afnav {
+namespace {
+
+// The clutter floor: CA, OA and RCF count only the amplitude above it, so a uniform background at the
+// floor (the sonar's point-spread sidelobes and noise) is silent, and an echo keeps its excess.
+TEST(ControllerClutterFloor, BackgroundAtTheFloorIsSilentAndEchoesKeepTheirExcess) {
+  LayeredController c(test::table1_layout(1));
+  const PolarGrid& g = c.grid();
+  const float floor = static_cast<float>(c.params().clutter_floor);
+  ASSERT_GT(floor, 0.f);
+  std::vector<float> background(g.size(), floor);
+  const float* p[1] = {background.data()};
+  ControllerOutput o = c.step(p, 0.2, 0.1);
+  EXPECT_FALSE(o.ca.active);
+  EXPECT_FALSE(o.oa.active);
+  EXPECT_FALSE(o.rcf.active);
+  EXPECT_EQ(o.ca.sums.sum, 0.0);
+  EXPECT_EQ(o.oa.sums.sum, 0.0);
+  EXPECT_EQ(o.rcf.sums.sum, 0.0);
+  // One cell 0.3 above the floor straight ahead at 1.2 m: OA acts and its peak is that excess.
+  const float excess = 0.3f;
+  background[g.index(g.nearest_range_index(1.2), g.nearest_azimuth_index(0.0))] = floor + excess;
+  o = c.step(p, 0.2, 0.0);
+  EXPECT_EQ(o.layer, ActiveLayer::obstacle_avoidance);
+  EXPECT_NEAR(o.oa.sums.peak, excess, 1e-6);
+  EXPECT_NEAR(o.oa.sums.sum, excess, 1e-6);
 }
 
 }  // namespace

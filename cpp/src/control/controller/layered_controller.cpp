@@ -110,6 +110,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
                                               double omega_in, TickProfile* profile) {
   const ControllerParams& p = params_;
   const float cap = static_cast<float>(p.energy_cap);
+  const float floor = static_cast<float>(p.clutter_floor);
   ControllerOutput out;
   out.n_lateral = n_lateral_;
 
@@ -134,10 +135,10 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     out.sensors_used |= 1u << j;
     const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
     const float* e = energyscapes[j];
-    out.ca.sums.add(scan_region(m.ca, e, cap));
-    out.ca_rear.sums.add(scan_region(m.ca_rear, e, cap));
-    out.oa.sums.add(scan_region(m.oa, e, cap));
-    out.rcf.sums.add(scan_region(m.rcf, e, cap));
+    out.ca.sums.add(scan_region(m.ca, e, cap, floor));
+    out.ca_rear.sums.add(scan_region(m.ca_rear, e, cap, floor));
+    out.oa.sums.add(scan_region(m.oa, e, cap, floor));
+    out.rcf.sums.add(scan_region(m.rcf, e, cap, floor));
   }
   const auto t1 = Clock::now();
 

@@ -76,6 +76,8 @@ void ControllerParams::validate() const {
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";
   require_positive(where, "energy_cap", energy_cap);
+  require_non_negative(where, "clutter_floor", clutter_floor);
+  if (!(clutter_floor < energy_cap)) fail_argument(where, "clutter_floor", clutter_floor, "must be < energy_cap");
   if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");
   if (ca.omega_rad_s > limits.omega_max_rad_s)
     fail_argument(where, "ca.omega_rad_s", ca.omega_rad_s,

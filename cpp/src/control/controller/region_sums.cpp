@@ -21,6 +21,11 @@ double RegionSums::steering_ratio_per_m2() const {
 }
 
 namespace {
+#if defined(__GNUC__) || defined(__clang__)
+// Four lanes with GCC/Clang vector extensions (SSE2 on x86-64, NEON on AArch64).
+typedef float v4f __attribute__((vector_size(16)));
+typedef int v4i __attribute__((vector_size(16)));
+#else
 // Sum, max and count of sanitised cells of one contiguous run.
 struct RunTotals {
   float sum = 0.f;
@@ -28,63 +33,16 @@ struct RunTotals {
   std::uint32_t sanitised = 0;
 };
 
-inline void add_cell(float raw, float cap, RunTotals& t) {
+inline void add_cell(float raw, float cap, float floor, RunTotals& t) {
   t.sanitised += (raw >= 0.f && raw <= cap) ? 0u : 1u;
-  const float v = sanitise_amplitude(raw, cap);
+  const float v = above_floor(sanitise_amplitude(raw, cap), floor);
   t.sum += v;
   t.peak = v > t.peak ? v : t.peak;
 }
 
-#if defined(__GNUC__) || defined(__clang__)
-// Four lanes with GCC/Clang vector extensions (SSE2 on x86-64, NEON on AArch64), two accumulators.
-typedef float v4f __attribute__((vector_size(16)));
-typedef int v4i __attribute__((vector_size(16)));
-
-inline RunTotals sum_run(const float* e, int n, float cap) {
-  const v4f zero = {0.f, 0.f, 0.f, 0.f};
-  const v4f capv = {cap, cap, cap, cap};
-  v4f s0 = zero, s1 = zero, m0 = zero, m1 = zero;
-  v4i ok = {0, 0, 0, 0};  // -1 per valid cell
-  auto lane = [&](v4f x, v4f& s, v4f& m) {
-    const v4i ge = x >= zero;                                   // false for NaN and negatives
-    ok += ge & (x <= capv);
-    v4f v = (v4f)((v4i)x & ge);                                 // NaN, negative -> 0
-    const v4i le = v <= capv;
-    v = (v4f)(((v4i)v & le) | ((v4i)capv & ~le));              // above the cap, +inf -> cap
-    s += v;
-    const v4i gt = v > m;
-    m = (v4f)(((v4i)v & gt) | ((v4i)m & ~gt));
-  };
-  int k = 0;
-  for (; k + 8 <= n; k += 8) {
-    v4f a, b;
-    std::memcpy(&a, e + k, sizeof a);
-    std::memcpy(&b, e + k + 4, sizeof b);
-    lane(a, s0, m0);
-    lane(b, s1, m1);
-  }
-  for (; k + 4 <= n; k += 4) {
-    v4f a;
-    std::memcpy(&a, e + k, sizeof a);
-    lane(a, s0, m0);
-  }
+inline RunTotals sum_run(const float* e, int n, float cap, float floor) {
   RunTotals t;
-  s0 += s1;
-  int valid = 0;
-  for (int l = 0; l < 4; ++l) {
-    t.sum += s0[l];
-    const float m = m0[l] > m1[l] ? m0[l] : m1[l];
-    t.peak = m > t.peak ? m : t.peak;
-    valid -= ok[l];
-  }
-  t.sanitised = static_cast<std::uint32_t>(k - valid);
-  for (; k < n; ++k) add_cell(e[k], cap, t);
-  return t;
-}
-#else
-inline RunTotals sum_run(const float* e, int n, float cap) {
-  RunTotals t;
-  for (int k = 0; k < n; ++k) add_cell(e[k], cap, t);
+  for (int k = 0; k < n; ++k) add_cell(e[k], cap, floor, t);
   return t;
 }
 #endif
@@ -94,10 +52,11 @@ inline RunTotals sum_run(const float* e, int n, float cap) {
 // Vector accumulators carried across runs (sum, signed, signed / r^2, peak, valid count): a run
 // costs its cells plus a broadcast of its weights, not a horizontal reduction. They are flushed to
 // double every kFlushRuns runs, which bounds the float rounding of the sums.
-RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap) {
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, float floor) {
   constexpr std::size_t kFlushRuns = 32;
   const v4f zero = {0.f, 0.f, 0.f, 0.f};
   const v4f capv = {cap, cap, cap, cap};
+  const v4f floorv = {floor, floor, floor, floor};
   const v4i izero = {0, 0, 0, 0};
   v4f sum = zero, sgn = zero, sgn_r2 = zero, peak = zero;
   v4i ok = izero;  // -1 per valid cell read by the vector loop
@@ -131,6 +90,8 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap)
       v4f v = (v4f)((v4i)x & ge);                         // NaN, negative -> 0
       const v4i le = v <= capv;
       v = (v4f)(((v4i)v & le) | ((v4i)capv & ~le));      // above the cap, +inf -> cap
+      v -= floorv;                                        // the clutter floor
+      v = (v4f)((v4i)v & (v > zero));
       sum += v;
       sgn += v * vws;
       sgn_r2 += v * vwr;
@@ -141,7 +102,7 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap)
     for (; k < n; ++k) {  // the last 0..3 cells of the run
       const float raw = e[k];
       scalar_sanitised += (raw >= 0.f && raw <= cap) ? 0u : 1u;
-      const float v = sanitise_amplitude(raw, cap);
+      const float v = above_floor(sanitise_amplitude(raw, cap), floor);
       d_sum += v;
       d_sgn += ws * v;
       d_sgn_r2 += static_cast<double>(wr) * v;
@@ -160,13 +121,13 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap)
   return out;
 }
 #else
-RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap) {
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, float floor) {
   RegionSums out;
   double sum = 0.0, signed_sum = 0.0, signed_inv_r2 = 0.0;
   float peak = 0.f;
   std::uint32_t sanitised = 0;
   for (const MaskRun& run : mask.runs) {
-    const RunTotals t = sum_run(energyscape + run.start, run.length, cap);
+    const RunTotals t = sum_run(energyscape + run.start, run.length, cap, floor);
     const double s = t.sum;
     sum += s;
     signed_sum += run.sign * s;

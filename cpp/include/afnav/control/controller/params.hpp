@@ -76,6 +76,10 @@ struct ControllerParams {
   RegionGeometry geometry;                         // builds the default regions
   std::optional<ControllerRegions> custom_regions;  // replaces them when set
   double energy_cap = 1000.0;  // cells above this (and +inf) count as this amplitude
+  // CA, OA and RCF count each cell's amplitude above this floor: the sidelobes of the array's
+  // point-spread function (-10..-20 dB of a strong echo, over the echo's whole range row) and noise.
+  // AFF reads the flow lines unfloored (its wall scatterers are weaker than the floor).
+  double clutter_floor = 0.05;
   bool stop_when_blind = true;  // no usable sensor: V = 0, omega = 0 (else pass the input through)
 
   ControllerRegions regions() const { return custom_regions ? *custom_regions : default_regions(geometry); }

@@ -22,9 +22,13 @@ struct RegionSums {
 };
 
 inline float sanitise_amplitude(float e, float cap) { return e >= 0.f ? (e <= cap ? e : cap) : 0.f; }
+// The part of a (sanitised) amplitude above the clutter floor.
+inline float above_floor(float e, float floor) { return e > floor ? e - floor : 0.f; }
 
-// Reads the energyscape (row-major [range, azimuth], the mask's grid) under a run mask.
-RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap);
+// Reads the energyscape (row-major [range, azimuth], the mask's grid) under a run mask. Every
+// sanitised cell counts with its amplitude above `floor` (the clutter floor: point-spread sidelobes
+// and noise), so peak > T means a cell above floor + T.
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, float floor);
 
 // Gamma_j(d) = sum(E sqrt(r)) / |F_{d,j}| for every line (0 for an empty line) into gamma_out[line];
 // visible_out[line] = whether the line has cells. Adds the sanitised reads to *sanitised.
