@@ -9,10 +9,9 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.patches import Circle, Polygon, Rectangle as RectPatch, Wedge
 
 from .. import flow, layouts
-from .._core import Disc, LateralLine, PolarGrid, Rectangle, Region, Sector, Trapezoid
+from .._core import PolarGrid
 from ..masks import ternary_mask
 from . import _draw
 
@@ -36,42 +35,27 @@ def layer_regions(params=None):
     return regions, aff_d
 
 
-def _draw_primitive(ax, prim, colour, hatch=None, fill=True):
-    kw = dict(fc=colour if fill else "none", ec=colour, alpha=0.25 if fill else 0.9, lw=1.2, hatch=hatch)
-    if isinstance(prim, Disc):
-        ax.add_patch(Circle((prim.center_x_m, prim.center_y_m), prim.radius_m, **kw))
-    elif isinstance(prim, Rectangle):
-        ax.add_patch(RectPatch((prim.x_min_m, prim.y_min_m), prim.x_max_m - prim.x_min_m, prim.y_max_m - prim.y_min_m,
-                               **kw))
-    elif isinstance(prim, Trapezoid):
-        c = prim.center_y_m
-        pts = [(prim.x_near_m, c - prim.half_width_near_m), (prim.x_far_m, c - prim.half_width_far_m),
-               (prim.x_far_m, c + prim.half_width_far_m), (prim.x_near_m, c + prim.half_width_near_m)]
-        ax.add_patch(Polygon(pts, closed=True, **kw))
-    elif isinstance(prim, Sector):
-        ax.add_patch(Wedge((0, 0), prim.r_max_m, math.degrees(prim.angle_min_rad), math.degrees(prim.angle_max_rad),
-                           width=prim.r_max_m - prim.r_min_m, **kw))
-    elif isinstance(prim, LateralLine):
-        x0 = max(prim.x_min_m, -5.0)
-        x1 = min(prim.x_max_m, 5.0)
-        ax.plot([x0, x1], [prim.d_m, prim.d_m], color=colour, lw=max(1.0, prim.width_m * 40), alpha=0.6)
+def draw_regions(ax, mounts, regions, aff_d, extent=(-2.0, 3.0, -2.2, 2.2), step_m: float = 0.02):
+    """Each layer's region as it is (includes minus excludes), rasterised on a fine robot-frame grid,
+    with its outline; the AFF lateral lines dashed."""
+    from matplotlib.colors import to_rgba
 
-
-def draw_regions(ax, mounts, regions, aff_d):
+    xs = np.arange(extent[0], extent[1] + step_m / 2, step_m)
+    ys = np.arange(extent[2], extent[3] + step_m / 2, step_m)
     for name, region in regions.items():
-        colour = LAYER_COLOURS.get(name, "0.4")
-        for prim in region.include:
-            _draw_primitive(ax, prim, colour)
-        for prim in region.exclude:
-            _draw_primitive(ax, prim, "white", fill=True)
-    for name, region in regions.items():  # outlines on top, so overlapping layers stay readable
-        for prim in region.include:
-            _draw_primitive(ax, prim, LAYER_COLOURS.get(name, "0.4"), fill=False)
-    for d in aff_d:
-        ax.axhline(d, color=LAYER_COLOURS["AFF"], lw=0.6, ls="--", alpha=0.7)
+        inside = np.array([[region.contains(x_m=float(x), y_m=float(y)) for x in xs] for y in ys], dtype=float)
+        colour = to_rgba(LAYER_COLOURS.get(name, "0.4"))
+        rgba = np.zeros(inside.shape + (4,))
+        rgba[..., :3] = colour[:3]
+        rgba[..., 3] = 0.35 * inside
+        ax.imshow(rgba, origin="lower", extent=(xs[0], xs[-1], ys[0], ys[-1]), interpolation="nearest", zorder=1)
+        ax.contour(xs, ys, inside, levels=[0.5], colors=[colour[:3]], linewidths=1.2, zorder=2)
+    for d in aff_d[::2]:
+        ax.axhline(d, color=LAYER_COLOURS["AFF"], lw=0.5, ls="--", alpha=0.6, zorder=0)
     _draw.draw_robot(ax, mounts, fov_m=0.3)
     handles = [plt.Line2D([], [], color=c, lw=6, alpha=0.5, label=n) for n, c in LAYER_COLOURS.items()]
-    ax.legend(handles=handles, loc="upper left", fontsize=8, title="layer regions", title_fontsize=8)
+    ax.legend(handles=handles, loc="upper left", fontsize=8, title="layer regions (AFF: every 2nd d)",
+              title_fontsize=8)
 
 
 def draw(mounts, out_path: Path, layout_name: str = "", regions=None, aff_d=None) -> Path:
@@ -101,9 +85,9 @@ def draw(mounts, out_path: Path, layout_name: str = "", regions=None, aff_d=None
             if c:
                 ax.set_ylabel("")
         ax = fig.add_subplot(gs[j, len(layers) + 1])
-        for d in aff_d:
+        for d in aff_d[::2]:
             r = flow.lateral_flowline(m, d_m=d, grid=grid)
-            ax.plot(np.degrees(th), r, color="#1f77b4" if d >= 0 else "#d62728", lw=1.0)
+            ax.plot(np.degrees(th), r, color="#1f77b4" if d >= 0 else "#d62728", lw=0.8)
         _draw.image_axes(ax, grid, f"sensor {j + 1}: AFF flow lines F_d")
         ax.set_ylabel("")
     fig.suptitle("Control regions and their ternary masks per sensor (blue +1: left of the robot, red -1: right)",
