@@ -39,10 +39,15 @@ $(VENV)/.installed: $(VENV)/.deps $(SOURCES)
 	  --config-settings=cmake.define.AFNAV_BUILD_TESTS=ON .
 	@touch $@
 
+# The main job: the paper's experiment (10 layouts x 15 runs and the baselines; resumable, so a second
+# `make run` only redraws), plus the flow-line and mask figures. The sonar's fast path by default;
+# `make run FULL=1` uses the full time-domain chain (much slower, see docs/experiment.md).
+SONAR_MODE := $(if $(FULL),,--fast)
 run: install
 	$(VENV)/bin/afnav plot flowlines --layout 2 --out $(OUT)/figures
 	$(VENV)/bin/afnav plot masks --layout 2 --out $(OUT)/figures
-	@echo "figures in $(OUT)/figures"
+	$(VENV)/bin/afnav experiment paper --out $(OUT)/paper$(if $(FULL),-full,) $(SONAR_MODE)
+	@echo "figures in $(OUT)/figures and $(OUT)/paper$(if $(FULL),-full,)/figures"
 
 test: install
 	ctest --test-dir build/py --output-on-failure -j $(JOBS)

@@ -9,12 +9,7 @@ import pytest
 import afnav
 from afnav import scenario as S
 
-# Layout 8 (a centre sonar and two rear-side sonars looking forward) times out: CA and OA act on
-# almost every tick in an empty 2 m corridor, so the robot creeps (reported in docs/world.md; a
-# controller/sonar matter, not the world's). Strict: the test fails once it is fixed.
-_LAYOUT8 = pytest.mark.xfail(strict=True, reason="layout 8: CA/OA active nearly every tick in an empty corridor; "
-                                                 "the robot creeps and times out")
-TABLE1 = [pytest.param(str(n), marks=_LAYOUT8) if n == 8 else str(n) for n in range(1, 11)]
+TABLE1 = [str(n) for n in range(1, 11)]
 
 
 def shortened(name: str, **edits) -> S.Scenario:
