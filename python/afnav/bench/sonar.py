@@ -64,7 +64,7 @@ def main(args) -> int:
         ("  part: reflector extraction + occlusion (corridor)", lambda: sim.reflectors(scene=scene, sensor_pose=pose)),
         ("  part: full chain with 0 reflectors (noise + delay-and-sum + envelope)",
          lambda: sim.energyscape(positions_m=np.zeros((0, 3)), mode="full")),
-        ("  part: fast path with 0 reflectors (noise image + magnitudes)",
+        ("  part: fast path with 0 reflectors (noise tiles + magnitudes)",
          lambda: sim.energyscape(positions_m=np.zeros((0, 3)), mode="fast")),
     ]
     rec = sim.mic_signals(positions_m=pos, strengths=strength)
@@ -85,11 +85,14 @@ def main(args) -> int:
     print(f"budget: full chain 5 ms -> {'met' if full <= 5.0 else f'missed by {full - 5.0:.2f} ms'}; "
           f"fast path {full / fast:.1f}x faster than the full chain")
     print(f"where the full chain's time goes: {fixed:.2f} ms fixed (noise, polyphase layout, delay-and-sum of "
-          f"{g.n_ranges} x {g.n_azimuths} x {sim.n_mics} complex samples, envelope), "
+          f"{g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 2 complex taps, envelope), "
           f"{(full - fixed) / max(args.reflectors, 1) * 1e3:.1f} us per reflector (32 pulses of "
           f"{2 * sim.params.processing.pulse_half_length_samples} complex samples)")
     print(f"memory: tables and buffers {sim.memory_bytes / 1e6:.1f} MB; peak RSS {rss1:.0f} MB "
           f"(+{rss1 - rss0:.0f} MB building, {build_s:.2f} s); after the runs {_rss_mb():.0f} MB")
     print(f"FFT: KissFFT float ({_core.dependency_versions().split('; ')[-1]}); vectorisation: GCC vector "
-          "extensions + auto-vectorised loops, AVX2/SSE2 function multi-versioning (no -march needed)")
+          "extensions + auto-vectorised loops; delay-and-sum AVX2+FMA or SSE2 picked at load time by CPU feature, "
+          "other hot loops AVX2/SSE2 multi-versioned (no -march needed)")
+    print(f"steering: {sim.params.processing.steering.name} (2 complex taps per microphone and direction; "
+          "whole_sample / carrier_phase: 1 tap)")
     return 0

@@ -6,7 +6,7 @@
 // and tau_md = -fs (p_m + e) . v_d / c [samples] for microphone p_m, emitter e and direction v_d.
 // Writing z = b exp(i w0 t) (w0 = 2 pi carrier / fs, b the slowly varying baseband envelope):
 //  - Steering::carrier_phase (default): k = round(tau), z(n + tau) ~ exp(i w0 (tau - k)) z[n + k]:
-//    the envelope is delayed by whole samples (error <= 0.5 sample, on a baseband of +-28 kHz) and
+//    the envelope is delayed by whole samples (error <= 0.5 sample) and
 //    the carrier phase is exact; one complex weight per (direction, microphone).
 //  - Steering::linear_baseband: k = floor(tau), f = tau - k,
 //    z(n + tau) ~ (1 - f) exp(i w0 f) z[n + k] + f exp(-i w0 (1 - f)) z[n + k + 1]
