@@ -7,7 +7,10 @@ import numpy
 import numpy.typing
 import typing
 from . import flow
-__all__: list[str] = ['Disc', 'LateralLine', 'PolarGrid', 'Rectangle', 'Region', 'Sector', 'SensorMount', 'Trapezoid', 'dependency_versions', 'flow']
+from . import sonar
+from . import control
+from . import world
+__all__: list[str] = ['Disc', 'LateralLine', 'PolarGrid', 'Rectangle', 'Region', 'Sector', 'SensorMount', 'Trapezoid', 'control', 'dependency_versions', 'flow', 'sonar', 'world']
 class SensorMount:
     """
     Where a sonar sits on the robot (robot frame: x forward, y left). It sits at l (cos alpha, sin alpha) and looks along delta = alpha + beta.

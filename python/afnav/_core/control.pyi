@@ -1,0 +1,697 @@
+"""
+Layered controller (C++ core; use afnav.control).
+"""
+from __future__ import annotations
+import afnav._core
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ActiveLayer', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions']
+class RobotLimits:
+    """
+    Command limits; every output is clamped into them.
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def omega_max_rad_s(self) -> float:
+        """
+        |omega| limit [rad/s]
+        """
+    @omega_max_rad_s.setter
+    def omega_max_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_max_m_s(self) -> float:
+        """
+        top linear velocity [m/s]
+        """
+    @v_max_m_s.setter
+    def v_max_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_min_m_s(self) -> float:
+        """
+        most negative linear velocity [m/s]
+        """
+    @v_min_m_s.setter
+    def v_min_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CollisionAvoidanceParams:
+    """
+    CA layer (paper Eq. 12).
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def omega_rad_s(self) -> float:
+        """
+        fixed rotation rate [rad/s]
+        """
+    @omega_rad_s.setter
+    def omega_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rear_guard(self) -> bool:
+        """
+        no reversing while the rear CA region is occupied
+        """
+    @rear_guard.setter
+    def rear_guard(self, arg0: bool) -> None:
+        ...
+    @property
+    def reverse_after_ticks(self) -> int:
+        """
+        consecutive CA ticks before reversing
+        """
+    @reverse_after_ticks.setter
+    def reverse_after_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reverse_v_m_s(self) -> float:
+        """
+        reverse velocity [m/s]
+        """
+    @reverse_v_m_s.setter
+    def reverse_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold(self) -> float:
+        """
+        T_CA: peak cell amplitude
+        """
+    @threshold.setter
+    def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ObstacleAvoidanceParams:
+    """
+    OA layer (paper Eq. 13).
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def lambda_rad_m2_s(self) -> float:
+        """
+        lambda_OA [rad m^2/s]
+        """
+    @lambda_rad_m2_s.setter
+    def lambda_rad_m2_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu_per_amplitude(self) -> float:
+        """
+        mu_OA [1/(amplitude x cell)]
+        """
+    @mu_per_amplitude.setter
+    def mu_per_amplitude(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold(self) -> float:
+        """
+        T_OA: peak cell amplitude
+        """
+    @threshold.setter
+    def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ReactiveCorridorParams:
+    """
+    RCF layer (paper Eq. 14).
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def lambda_rad_m2_s(self) -> float:
+        """
+        lambda_RCF [rad m^2/s]
+        """
+    @lambda_rad_m2_s.setter
+    def lambda_rad_m2_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold(self) -> float:
+        """
+        T_RCF: peak cell amplitude
+        """
+    @threshold.setter
+    def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FlowFollowingParams:
+    """
+    AFF layer (paper Eqs. 15-17).
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def d_max_m(self) -> float:
+        """
+        farthest lateral distance [m]
+        """
+    @d_max_m.setter
+    def d_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_min_m(self) -> float:
+        """
+        nearest lateral distance [m]
+        """
+    @d_min_m.setter
+    def d_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def d_step_m(self) -> float:
+        """
+        spacing of lateral distances [m]
+        """
+    @d_step_m.setter
+    def d_step_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lambda_rad_per_m_s(self) -> float:
+        """
+        lambda_AFF [rad/(m s)]
+        """
+    @lambda_rad_per_m_s.setter
+    def lambda_rad_per_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lateral_distance_count(self) -> int:
+        ...
+    @property
+    def line_halfwidth_bins(self) -> int:
+        """
+        extra range cells each side of a line's nearest cell
+        """
+    @line_halfwidth_bins.setter
+    def line_halfwidth_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def line_x_max_m(self) -> float:
+        """
+        flow lines to this x [m]
+        """
+    @line_x_max_m.setter
+    def line_x_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def line_x_min_m(self) -> float:
+        """
+        flow lines from this x [m]
+        """
+    @line_x_min_m.setter
+    def line_x_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_wall_jump_m(self) -> float:
+        """
+        largest |d_s - d_p| the single-wall law uses [m]
+        """
+    @max_wall_jump_m.setter
+    def max_wall_jump_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_line_cells(self) -> int:
+        """
+        a sensor seeing fewer cells of a line ignores it
+        """
+    @min_line_cells.setter
+    def min_line_cells(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold_corridor(self) -> float:
+        """
+        T_AF,corr [amplitude sqrt(m)]
+        """
+    @threshold_corridor.setter
+    def threshold_corridor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold_single(self) -> float:
+        """
+        T_AF,single [amplitude sqrt(m)]
+        """
+    @threshold_single.setter
+    def threshold_single(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RegionGeometry:
+    """
+    The numbers the default control regions are built from [m].
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def ca_radius_m(self) -> float:
+        ...
+    @ca_radius_m.setter
+    def ca_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lateral_margin_m(self) -> float:
+        ...
+    @lateral_margin_m.setter
+    def lateral_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oa_length_m(self) -> float:
+        ...
+    @oa_length_m.setter
+    def oa_length_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rcf_length_m(self) -> float:
+        ...
+    @rcf_length_m.setter
+    def rcf_length_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rcf_outer_m(self) -> float:
+        ...
+    @rcf_outer_m.setter
+    def rcf_outer_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rcf_x_min_m(self) -> float:
+        ...
+    @rcf_x_min_m.setter
+    def rcf_x_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius_m(self) -> float:
+        ...
+    @robot_radius_m.setter
+    def robot_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ControllerRegions:
+    """
+    The control regions of CA, the CA rear guard, OA and RCF.
+    """
+    ca: afnav._core.Region
+    ca_rear: afnav._core.Region
+    oa: afnav._core.Region
+    rcf: afnav._core.Region
+    def __init__(self, ca: afnav._core.Region, ca_rear: afnav._core.Region, oa: afnav._core.Region, rcf: afnav._core.Region) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class ControllerParams:
+    """
+    All parameters of the layered controller.
+    """
+    aff: FlowFollowingParams
+    ca: CollisionAvoidanceParams
+    geometry: RegionGeometry
+    limits: RobotLimits
+    oa: ObstacleAvoidanceParams
+    rcf: ReactiveCorridorParams
+    def __init__(self) -> None:
+        ...
+    def regions(self) -> ControllerRegions:
+        """
+        The regions in effect.
+        """
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def clutter_floor(self) -> float:
+        """
+        CA, OA and RCF count each cell's amplitude above this floor [amplitude]
+        """
+    @clutter_floor.setter
+    def clutter_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def custom_regions(self) -> ControllerRegions | None:
+        """
+        replaces the default regions when set
+        """
+    @custom_regions.setter
+    def custom_regions(self, arg0: ControllerRegions | None) -> None:
+        ...
+    @property
+    def energy_cap(self) -> float:
+        """
+        cells above it (and +inf) count as it [amplitude]
+        """
+    @energy_cap.setter
+    def energy_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_when_blind(self) -> bool:
+        """
+        no usable sensor: stop (else pass the input through)
+        """
+    @stop_when_blind.setter
+    def stop_when_blind(self, arg0: bool) -> None:
+        ...
+class ActiveLayer:
+    """
+    Members:
+    
+      input
+    
+      collision_avoidance
+    
+      obstacle_avoidance
+    
+      reactive_corridor
+    
+      flow_single_wall
+    
+      flow_corridor
+    
+      blind
+    """
+    __members__: typing.ClassVar[dict[str, ActiveLayer]]
+    blind: typing.ClassVar[ActiveLayer]
+    collision_avoidance: typing.ClassVar[ActiveLayer]
+    flow_corridor: typing.ClassVar[ActiveLayer]
+    flow_single_wall: typing.ClassVar[ActiveLayer]
+    input: typing.ClassVar[ActiveLayer]
+    obstacle_avoidance: typing.ClassVar[ActiveLayer]
+    reactive_corridor: typing.ClassVar[ActiveLayer]
+    @typing.overload
+    def __eq__(self, other: ActiveLayer) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ActiveLayer) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class StepStatus:
+    """
+    Members:
+    
+      ok
+    
+      degraded
+    
+      blind
+    """
+    __members__: typing.ClassVar[dict[str, StepStatus]]
+    blind: typing.ClassVar[StepStatus]
+    degraded: typing.ClassVar[StepStatus]
+    ok: typing.ClassVar[StepStatus]
+    @typing.overload
+    def __eq__(self, other: StepStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: StepStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class RegionSums:
+    """
+    A region layer's sums, fused over the sensors used.
+    """
+    @property
+    def cells(self) -> int:
+        ...
+    @property
+    def peak(self) -> float:
+        """
+        largest cell amplitude
+        """
+    @property
+    def sanitised(self) -> int:
+        ...
+    @property
+    def signed_inv_r2(self) -> float:
+        """
+        sum E M / r^2 [1/m^2]
+        """
+    @property
+    def signed_sum(self) -> float:
+        """
+        sum E M (+ left)
+        """
+    @property
+    def steering_ratio_per_m2(self) -> float:
+        ...
+    @property
+    def sum(self) -> float:
+        """
+        sum E |M|
+        """
+class LayerReport:
+    @property
+    def active(self) -> bool:
+        ...
+    @property
+    def sums(self) -> RegionSums:
+        ...
+class WallPeak:
+    @property
+    def d_m(self) -> float:
+        ...
+    @property
+    def found(self) -> bool:
+        ...
+    @property
+    def gamma(self) -> float:
+        ...
+    @property
+    def index(self) -> int:
+        ...
+class ControllerOutput:
+    """
+    One tick's command and diagnostics.
+    """
+    @property
+    def ca(self) -> LayerReport:
+        ...
+    @property
+    def ca_consecutive(self) -> int:
+        ...
+    @property
+    def ca_rear(self) -> LayerReport:
+        ...
+    @property
+    def ca_turn_sign(self) -> int:
+        ...
+    @property
+    def d_l_m(self) -> float:
+        ...
+    @property
+    def d_p_m(self) -> float:
+        ...
+    @property
+    def d_r_m(self) -> float:
+        ...
+    @property
+    def d_s_m(self) -> float:
+        ...
+    @property
+    def gamma(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        fused Gamma(d) at the lateral distances [amplitude sqrt(m)]
+        """
+    @property
+    def has_corridor(self) -> bool:
+        ...
+    @property
+    def has_d_p(self) -> bool:
+        ...
+    @property
+    def has_d_s(self) -> bool:
+        ...
+    @property
+    def input_sanitised(self) -> bool:
+        ...
+    @property
+    def layer(self) -> ActiveLayer:
+        ...
+    @property
+    def n_sensors_missing(self) -> int:
+        ...
+    @property
+    def n_sensors_used(self) -> int:
+        ...
+    @property
+    def oa(self) -> LayerReport:
+        ...
+    @property
+    def omega_in_rad_s(self) -> float:
+        ...
+    @property
+    def omega_limited(self) -> bool:
+        ...
+    @property
+    def omega_rad_s(self) -> float:
+        ...
+    @property
+    def peak_left(self) -> WallPeak:
+        ...
+    @property
+    def peak_right(self) -> WallPeak:
+        ...
+    @property
+    def rcf(self) -> LayerReport:
+        ...
+    @property
+    def sanitised_cells(self) -> int:
+        ...
+    @property
+    def sensors_used(self) -> int:
+        ...
+    @property
+    def status(self) -> StepStatus:
+        ...
+    @property
+    def v_in_m_s(self) -> float:
+        ...
+    @property
+    def v_limited(self) -> bool:
+        ...
+    @property
+    def v_m_s(self) -> float:
+        ...
+class LayeredController:
+    """
+    The paper's layered controller over a sensor layout.
+    """
+    def __init__(self, layout: collections.abc.Sequence[afnav._core.SensorMount], grid: afnav._core.PolarGrid = ..., params: ControllerParams = ...) -> None:
+        ...
+    def _bench(self, energyscapes: collections.abc.Sequence, v_in_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_in_rad_s: typing.SupportsFloat | typing.SupportsIndex, n_ticks: typing.SupportsInt | typing.SupportsIndex) -> dict:
+        ...
+    def mask_statistics(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> dict:
+        ...
+    def reset(self) -> None:
+        ...
+    def set_stale(self, sensor: typing.SupportsInt | typing.SupportsIndex, stale: bool) -> bool:
+        ...
+    def stale(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def step(self, energyscapes: collections.abc.Sequence, v_in_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_in_rad_s: typing.SupportsFloat | typing.SupportsIndex) -> ControllerOutput:
+        ...
+    @property
+    def ca_consecutive(self) -> int:
+        ...
+    @property
+    def grid(self) -> afnav._core.PolarGrid:
+        ...
+    @property
+    def has_previous_wall(self) -> bool:
+        ...
+    @property
+    def lateral_distances_m(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def layout(self) -> list[afnav._core.SensorMount]:
+        ...
+    @property
+    def params(self) -> ControllerParams:
+        ...
+    @property
+    def previous_wall_m(self) -> float:
+        ...
+    @property
+    def sensor_count(self) -> int:
+        ...
+def default_regions(geometry: RegionGeometry = ...) -> ControllerRegions:
+    """
+    The default control regions built from a RegionGeometry.
+    """
+MAX_LATERAL_DISTANCES: int = 128
+MAX_SENSORS: int = 8
