@@ -127,7 +127,9 @@ TEST_P(EveryLayout, TwoCloseWallsOffCentreMakeRcfSteerTowardsTheMiddle) {
   EXPECT_GT(m.omega_rad_s, o.omega_rad_s + 0.1) << "the mirror image turns further left";
   // Layout 5 sees the ahead-right band only at the edge of its forward-left sensor's field of view;
   // its energy balance is biased to the right, enough to cancel the mirror image's left turn.
-  if (GetParam() != 5) EXPECT_GT(m.omega_rad_s, kOmegaIn + 0.05) << "right wall closer: turn left";
+  if (GetParam() != 5) {
+    EXPECT_GT(m.omega_rad_s, kOmegaIn + 0.05) << "right wall closer: turn left";
+  }
 }
 
 // RCF balances energy, so it is quiet in the middle only where the layout sees both sides alike:
@@ -174,8 +176,12 @@ TEST_P(EveryLayout, ASingleWallAtADriftingDistanceIsCorrected) {
     ASSERT_TRUE(o.has_d_s);
     EXPECT_NEAR(o.d_s_m, d, 0.03);
     EXPECT_EQ(o.has_d_p, tick > 0) << "d_p exists from the second consecutive tick";
-    if (tick == 0) EXPECT_DOUBLE_EQ(o.omega_rad_s, kOmegaIn);
-    if (o.has_d_p) EXPECT_NEAR(o.omega_rad_s, kOmegaIn + (o.d_s_m - o.d_p_m), 1e-12);
+    if (tick == 0) {
+      EXPECT_DOUBLE_EQ(o.omega_rad_s, kOmegaIn);
+    }
+    if (o.has_d_p) {
+      EXPECT_NEAR(o.omega_rad_s, kOmegaIn + (o.d_s_m - o.d_p_m), 1e-12);
+    }
     total_correction += o.omega_rad_s - kOmegaIn;
   }
   EXPECT_GT(total_correction, 0.1) << "turned left, back towards the wall it drifts away from";

@@ -63,7 +63,9 @@ TEST(ControllerRobustness, RandomGarbageNeverLeavesTheLimits) {
         const ControllerOutput o = c.step(ptr.data(), v, w);
         expect_within_limits(o, p.limits, "layout " + std::to_string(layout) + " trial " + std::to_string(trial) +
                                               " tick " + std::to_string(tick) + " layer " + to_string(o.layer));
-        if (!std::isfinite(v) || !std::isfinite(w)) EXPECT_TRUE(o.input_sanitised);
+        if (!std::isfinite(v) || !std::isfinite(w)) {
+          EXPECT_TRUE(o.input_sanitised);
+        }
       }
     }
   }

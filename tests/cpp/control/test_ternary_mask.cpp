@@ -115,8 +115,12 @@ TEST(TernaryMask, PointsPlacedInsideOrOutsideLandInTheRightCell) {
       const bool out_rect = p.x() < 0.25 || p.x() > 2.05 || p.y() < -1.05 || p.y() > -0.15;
       if (std::abs(p.y()) < 0.05) continue;
       EXPECT_EQ(dm.at(i, k), rho < 1.2 ? expected_side(p.y()) : 0) << p.transpose();
-      if (in_rect) EXPECT_EQ(rm.at(i, k), -1) << p.transpose();
-      if (out_rect) EXPECT_EQ(rm.at(i, k), 0) << p.transpose();
+      if (in_rect) {
+        EXPECT_EQ(rm.at(i, k), -1) << p.transpose();
+      }
+      if (out_rect) {
+        EXPECT_EQ(rm.at(i, k), 0) << p.transpose();
+      }
       ++tested;
     }
   }
