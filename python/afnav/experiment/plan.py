@@ -54,9 +54,12 @@ def make_plan(layouts=TABLE1, runs_per_layout: int = 15, first_seed: int = 1, se
     layouts = [str(x) for x in layouts]
     if not layouts:
         raise ValueError("layouts: the experiment needs at least one layout")
-    plan = [RunSpec(PAPER, lay, s, fast) for lay in layouts for s in seeds]
-    if baselines:
-        plan += [RunSpec(v, BASELINE_LAYOUT[v], s, fast) for v in (SINGLE_SENSOR, GUIDANCE_ONLY) for s in seeds]
+    # Seed-major order: an interrupted experiment has covered every layout (and baseline) equally.
+    plan = []
+    for s in seeds:
+        plan += [RunSpec(PAPER, lay, s, fast) for lay in layouts]
+        if baselines:
+            plan += [RunSpec(v, BASELINE_LAYOUT[v], s, fast) for v in (SINGLE_SENSOR, GUIDANCE_ONLY)]
     for spec in plan:
         spec.validate()
     return plan
