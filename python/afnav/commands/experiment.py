@@ -26,6 +26,8 @@ def add_arguments(p) -> None:
     p.add_argument("--workers", type=int, default=None, help=f"local worker processes [all cores: {os.cpu_count()}]")
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (tcp://host:port): run there instead")
     p.add_argument("--no-figures", action="store_true", help="write tables only")
+    p.add_argument("--report-only", action="store_true",
+                   help="run nothing: report the runs of the plan already in --out (e.g. of an interrupted experiment)")
 
 
 def main(args) -> int:
@@ -40,6 +42,12 @@ def main(args) -> int:
     scenario = load_scenario(args.scenario)
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
+    if args.report_only:
+        done = [s for s in plan if s.paths(args.out)[1].exists()]
+        if not done:
+            raise ValueError(f"--report-only: no run of the plan is in {args.out}")
+        print(f"reporting {len(done)} of the plan's {len(plan)} runs found in {args.out}")
+        plan = done
     records = run_plan(plan, scenario, args.out, workers=args.workers, scheduler=args.scheduler)
     wall_s = time.perf_counter() - t0
     meta = {"scenario": str(args.scenario), "sonar": "fast path" if args.fast else "full chain",
