@@ -98,6 +98,9 @@ py::dict result_dict(const RunResult& r) {
   py::array_t<std::int32_t> wpi(static_cast<py::ssize_t>(r.waypoint_index.size()));
   std::copy(r.waypoint_index.begin(), r.waypoint_index.end(), wpi.mutable_data());
   d["waypoint_index"] = wpi;
+  py::array_t<std::int32_t> detour(static_cast<py::ssize_t>(r.detour_side.size()));
+  std::copy(r.detour_side.begin(), r.detour_side.end(), detour.mutable_data());
+  d["detour_side"] = detour;
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
@@ -202,6 +205,10 @@ void bind_world(py::module_& parent) {
       .def_readwrite("acceptance_radius_m", &GuidanceParams::acceptance_radius_m)
       .def_readwrite("gamma_1_s", &GuidanceParams::gamma_1_s)
       .def_readwrite("k_1_s", &GuidanceParams::k_1_s)
+      .def_readwrite("detour_after_s", &GuidanceParams::detour_after_s)
+      .def_readwrite("detour_progress_m", &GuidanceParams::detour_progress_m)
+      .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
+      .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")
@@ -211,9 +218,9 @@ void bind_world(py::module_& parent) {
            py::arg("waypoints_m"), py::arg("params") = GuidanceParams{})
       .def("step", [](WaypointGuidance& g, double x, double y, double h, double dt) {
              const GuidanceOutput o = g.step(x, y, h, dt);
-             return py::make_tuple(o.v_m_s, o.omega_rad_s, o.waypoint_index, o.finished);
+             return py::make_tuple(o.v_m_s, o.omega_rad_s, o.waypoint_index, o.finished, o.detour_side);
            }, py::arg("x_m"), py::arg("y_m"), py::arg("heading_rad"), py::arg("dt_s"),
-           "One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished).")
+           "One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side: 0 none, +1 left, -1 right).")
       .def("reset", &WaypointGuidance::reset)
       .def_property_readonly("finished", &WaypointGuidance::finished);
 
@@ -241,7 +248,7 @@ void bind_world(py::module_& parent) {
   py::class_<AgentSpec>(m, "AgentSpec", "A person (circle) or AGV (box) walking its own waypoint loop.")
       .def(py::init([](const std::string& label, const std::string& shape, const DoubleArray& waypoints_m,
                        double speed_m_s, double radius_m, double length_m, double width_m, double turn_rate_rad_s,
-                       double start_delay_s, bool loop, double reflectivity) {
+                       double start_delay_s, bool loop, double reflectivity, double yield_distance_m) {
              AgentSpec a;
              a.label = label;
              if (shape == "circle") a.shape = AgentShape::kCircle;
@@ -256,25 +263,30 @@ void bind_world(py::module_& parent) {
              a.start_delay_s = start_delay_s;
              a.loop = loop;
              a.reflectivity = reflectivity;
+             a.yield_distance_m = yield_distance_m;
              a.validate();
              return a;
            }),
            py::arg("label"), py::arg("shape"), py::arg("waypoints_m"), py::arg("speed_m_s") = AgentSpec{}.speed_m_s,
            py::arg("radius_m") = AgentSpec{}.radius_m, py::arg("length_m") = AgentSpec{}.length_m,
            py::arg("width_m") = AgentSpec{}.width_m, py::arg("turn_rate_rad_s") = AgentSpec{}.turn_rate_rad_s,
-           py::arg("start_delay_s") = 0.0, py::arg("loop") = true, py::arg("reflectivity") = 1.0)
+           py::arg("start_delay_s") = 0.0, py::arg("loop") = true, py::arg("reflectivity") = 1.0,
+           py::arg("yield_distance_m") = AgentSpec{}.yield_distance_m)
       .def_readonly("label", &AgentSpec::label)
       .def_property_readonly("shape", [](const AgentSpec& a) { return a.shape == AgentShape::kCircle ? "circle" : "box"; })
       .def_readonly("radius_m", &AgentSpec::radius_m)
       .def_readonly("length_m", &AgentSpec::length_m)
       .def_readonly("width_m", &AgentSpec::width_m)
       .def_readonly("speed_m_s", &AgentSpec::speed_m_s)
+      .def_readonly("yield_distance_m", &AgentSpec::yield_distance_m)
       .def_property_readonly("waypoints_m", [](const AgentSpec& a) {
             py::array_t<double> w({static_cast<py::ssize_t>(a.waypoints_m.size()), py::ssize_t{2}});
             for (std::size_t i = 0; i < a.waypoints_m.size(); ++i)
               w.mutable_at(i, 0) = a.waypoints_m[i].x(), w.mutable_at(i, 1) = a.waypoints_m[i].y();
             return w;
           });
+
+  m.attr("AgentSpec").attr("DEFAULT_YIELD_DISTANCE_M") = AgentSpec{}.yield_distance_m;
 
   py::class_<WorldSpec>(m, "WorldSpec", "Static walls (segments), circles and moving agents, world frame [m].")
       .def(py::init<>())

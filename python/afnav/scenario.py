@@ -158,7 +158,8 @@ _SURFACE = {"reflectivity", "roughness", "label"}
 _ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel_max_m_s2",
                  "angular_accel_max_rad_s2", "mass_kg")
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
-                    "acceptance_radius_m", "gamma_1_s", "k_1_s")
+                    "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
+                    "detour_angle_rad", "detour_max_s")
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller"}
 
@@ -349,7 +350,7 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
         if not isinstance(t, dict):
             rd.fail(p, t, "must be a table")
         rd.no_unknown(t, {"label", "shape", "waypoints", "speed_m_s", "radius_m", "length_m", "width_m",
-                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity"}, p)
+                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m"}, p)
         wps = rd.points(t, "waypoints", f"{p}.waypoints", minimum=2)
         for j in range(len(wps)):
             if wps[j] == wps[(j + 1) % len(wps)]:
@@ -367,7 +368,9 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
             width_m=rd.number(t, "width_m", f"{p}.width_m", 0.5, positive=True),
             turn_rate_rad_s=rd.number(t, "turn_rate_rad_s", f"{p}.turn_rate_rad_s", 3.0, positive=True),
             start_delay_s=rd.number(t, "start_delay_s", f"{p}.start_delay_s", 0.0, non_negative=True),
-            loop=rd.boolean(t, "loop", f"{p}.loop", True), reflectivity=refl))
+            loop=rd.boolean(t, "loop", f"{p}.loop", True), reflectivity=refl,
+            yield_distance_m=rd.number(t, "yield_distance_m", f"{p}.yield_distance_m",
+                                       _world.AgentSpec.DEFAULT_YIELD_DISTANCE_M, non_negative=True)))
     return spec
 
 
@@ -488,7 +491,7 @@ class RunResult:
     def series(self) -> dict:
         """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
         keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
-                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "clearance_m")
+                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "clearance_m")
         out = {k: np.asarray(self.raw[k]) for k in keys}
         out["layer"] = self.layer
         return out

@@ -105,3 +105,53 @@ TEST(WorldAgents, InvalidSpecsNameTheField) {
   r.v_max_m_s = 0.0;
   EXPECT_THROW(World(WorldSpec{}, r, Pose2D{}), afnav::InvalidArgument);
 }
+
+// A person walking at a robot standing in its path stops yield_distance_m short of it (the strip
+// ahead: its radius + yield distance + the robot's radius from centre to centre) and walks on when
+// the robot has left; one with yield_distance_m = 0 walks into it (a collision).
+TEST(WorldAgents, PersonYieldsToARobotInItsPathAndWalksOnWhenItLeaves) {
+  for (const double yield_m : {0.5, 0.0}) {
+    WorldSpec spec;
+    AgentSpec person;
+    person.speed_m_s = 1.0;
+    person.radius_m = 0.25;
+    person.yield_distance_m = yield_m;
+    person.waypoints_m = {{5.0, 0.0}, {-5.0, 0.0}};
+    person.loop = false;
+    spec.agents.push_back(person);
+    RobotParams robot;  // radius 0.2
+    World world(spec, robot, Pose2D{0.0, 0.0, 0.0});
+    for (int i = 0; i < 600; ++i) world.step({0.0, 0.0});  // 6 s: it would have passed x = 0
+    if (yield_m > 0.0) {
+      // Stops when its centre is within 0.25 + 0.5 + 0.2 = 0.95 m: at 0.95 m (one 1 cm step short at most).
+      EXPECT_NEAR(world.agent_poses()[0].x_m, 0.95, 0.011);
+      EXPECT_TRUE(world.collisions().empty());
+      EXPECT_GT(world.clearance_m(), 0.49);
+      // The robot turns away (to +y, out of the strip): the person walks on.
+      for (int i = 0; i < 400; ++i) world.step({0.0, 1.0});    // face +y (quarter turn at up to 1 rad/s)
+      for (int i = 0; i < 400; ++i) world.step({0.3, 0.0});    // 1.2 m along +y
+      for (int i = 0; i < 300; ++i) world.step({0.0, 0.0});
+      EXPECT_LT(world.agent_poses()[0].x_m, -1.0);
+      EXPECT_TRUE(world.collisions().empty());
+    } else {
+      EXPECT_FALSE(world.collisions().empty());
+    }
+  }
+}
+
+// An AGV (box) crossing in front of the robot does not stop for a robot beside its path.
+TEST(WorldAgents, AgvIgnoresARobotBesideItsPath) {
+  WorldSpec spec;
+  AgentSpec agv;
+  agv.shape = AgentShape::kBox;
+  agv.speed_m_s = 0.5;
+  agv.width_m = 0.5;
+  agv.waypoints_m = {{-3.0, 1.0}, {3.0, 1.0}};
+  agv.loop = false;
+  spec.agents.push_back(agv);
+  // Robot centre 1.0 m from the path: beyond half width 0.25 + radius 0.2.
+  World world(spec, RobotParams{}, Pose2D{0.0, 0.0, 0.0});
+  for (int i = 0; i < 1400; ++i) world.step({0.0, 0.0});  // 14 s: 6 m at 0.5 m/s takes 12 s
+  EXPECT_NEAR(world.agent_poses()[0].x_m, 3.0, 1e-3);
+  EXPECT_TRUE(world.collisions().empty());
+}

@@ -12,6 +12,12 @@ void GuidanceParams::validate() const {
   require_positive("GuidanceParams", "acceptance_radius_m", acceptance_radius_m);
   require_positive("GuidanceParams", "gamma_1_s", gamma_1_s);
   require_positive("GuidanceParams", "k_1_s", k_1_s);
+  require_non_negative("GuidanceParams", "detour_after_s", detour_after_s);
+  require_positive("GuidanceParams", "detour_progress_m", detour_progress_m);
+  require_positive("GuidanceParams", "detour_angle_rad", detour_angle_rad);
+  if (detour_angle_rad > 1.5707963267948966)
+    fail_argument("GuidanceParams", "detour_angle_rad", detour_angle_rad, "must be <= pi/2");
+  require_positive("GuidanceParams", "detour_max_s", detour_max_s);
 }
 
 }  // namespace afnav

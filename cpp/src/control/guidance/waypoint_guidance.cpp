@@ -39,6 +39,44 @@ void WaypointGuidance::reset() {
   index_ = 0;
   v_m_s_ = 0.0;
   omega_rad_s_ = 0.0;
+  t_s_ = 0.0;
+  detour_side_ = 0;
+  next_side_ = 0;
+  progress_index_ = -1;
+}
+
+// heading_error_rad = bearing of the waypoint - heading (wrapped).
+void WaypointGuidance::update_detour(double e_m, double heading_error_rad) {
+  const GuidanceParams& p = params_;
+  if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour
+    progress_index_ = index_;
+    ref_distance_m_ = e_m;
+    ref_t_s_ = t_s_;
+    detour_side_ = 0;
+    next_side_ = 0;
+    return;
+  }
+  if (!(p.detour_after_s > 0.0)) return;
+  if (e_m <= ref_distance_m_ - p.detour_progress_m) {
+    ref_distance_m_ = e_m;
+    ref_t_s_ = t_s_;
+  }
+  if (detour_side_ != 0) {
+    if (e_m <= detour_start_m_ - p.detour_progress_m) {  // the detour got round: back to the waypoint
+      next_side_ = detour_side_;
+      detour_side_ = 0;
+      ref_distance_m_ = e_m;
+      ref_t_s_ = t_s_;
+    } else if (t_s_ - detour_t0_s_ >= p.detour_max_s) {  // no way round on this side: the other one
+      detour_side_ = -detour_side_;
+      detour_t0_s_ = t_s_;
+      detour_start_m_ = e_m;
+    }
+  } else if (t_s_ - ref_t_s_ >= p.detour_after_s) {
+    detour_side_ = next_side_ != 0 ? next_side_ : (heading_error_rad <= 0.0 ? 1 : -1);
+    detour_t0_s_ = t_s_;
+    detour_start_m_ = e_m;
+  }
 }
 
 GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad, double dt_s) {
@@ -50,10 +88,14 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
   while (pose_ok && index_ < n && (waypoints_[index_] - pos).norm() <= p.acceptance_radius_m) ++index_;
 
   double v_target = 0.0, omega_target = 0.0;
+  t_s_ += dt;
   if (pose_ok && index_ < n) {
     const Eigen::Vector2d to_wp = waypoints_[index_] - pos;
     const double e = to_wp.norm();  // > acceptance radius > 0
-    const double alpha = wrap_angle(std::atan2(to_wp.y(), to_wp.x()) - heading_rad);
+    const double bearing = std::atan2(to_wp.y(), to_wp.x());
+    // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
+    update_detour(e, wrap_angle(bearing - heading_rad));
+    const double alpha = wrap_angle(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
     const double s = e + rest_length_m_[index_];
     v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
     const double sin_abs = std::abs(std::sin(alpha));
@@ -70,6 +112,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
   out.waypoint_index = index_;
   out.reached_count = index_;
   out.finished = index_ >= n;
+  out.detour_side = detour_side_;
   return out;
 }
 

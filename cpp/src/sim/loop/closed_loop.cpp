@@ -130,6 +130,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     r.omega_in_rad_s.push_back(g.omega_rad_s);
     r.layer.push_back(cmd.layer);
     r.waypoint_index.push_back(g.waypoint_index);
+    r.detour_side.push_back(g.detour_side);
     for (const Pose2D& a : world.agent_poses()) {
       r.agent_x_m.push_back(a.x_m);
       r.agent_y_m.push_back(a.y_m);

@@ -238,7 +238,15 @@ void World::step(const DriveState& command) {
     const AgentSpec& a = m.spec.agents[i];
     b2Body* body = m.agent_bodies[i];
     const b2Vec2 p = body->GetPosition();
-    const Eigen::Vector2d v = detail::agent_velocity(a, m.agent_motion[i], {p.x, p.y}, m.t_s, dt);
+    detail::AgentMotion motion = m.agent_motion[i];
+    Eigen::Vector2d v = detail::agent_velocity(a, motion, {p.x, p.y}, m.t_s, dt);
+    const double speed = v.norm();
+    const b2Vec2 rc = m.robot_body->GetPosition();
+    if (speed > 0.0 && detail::robot_in_path(a, {p.x, p.y}, v / speed, {rc.x, rc.y}, m.robot.radius_m)) {
+      v.setZero();  // yields: holds still, its path state unchanged
+    } else {
+      m.agent_motion[i] = motion;
+    }
     body->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
     double w = 0.0;
     if (v.squaredNorm() > 0.0) {

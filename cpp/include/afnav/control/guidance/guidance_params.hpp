@@ -11,6 +11,15 @@ struct GuidanceParams {
   double acceptance_radius_m = 0.4;       // a waypoint counts as reached within this distance [m], > 0
   double gamma_1_s = 0.5;                 // Aicardi et al. gamma: V = gamma e cos(alpha) [1/s], > 0
   double k_1_s = 1.5;                     // Aicardi et al. k: the bearing error decays as exp(-k t) [1/s], > 0
+  // Detour (a Bug-style escape from the local minima of sparse waypoints, see docs/world.md): when
+  // the distance to the current waypoint has not fallen by detour_progress_m for detour_after_s, the
+  // guidance steers detour_angle_rad off the waypoint's bearing (first to the side the robot is
+  // turned to) until the distance is detour_progress_m below where the detour began; after
+  // detour_max_s without that, it detours to the other side.
+  double detour_after_s = 15.0;    // no-progress time before a detour [s], > 0; 0 disables detours
+  double detour_progress_m = 0.5;  // progress that counts, and that ends a detour [m], > 0
+  double detour_angle_rad = 1.2;   // steering offset from the bearing during a detour [rad], in (0, pi/2]
+  double detour_max_s = 40.0;      // a detour's longest time before switching sides [s], > 0
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };

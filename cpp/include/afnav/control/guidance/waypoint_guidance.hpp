@@ -14,6 +14,13 @@
 // half the turn-rate limit (no orbiting round a waypoint). Both outputs are clipped to the limits,
 // then rate-limited by the acceleration limits. See docs/world.md.
 //
+// Detours: sparse waypoints put walls between the robot and its waypoint, where the reactive layers
+// hold the robot still (a local minimum of guidance + avoidance). When the distance to the waypoint
+// has not fallen by detour_progress_m for detour_after_s, the law steers to a bearing rotated by
+// detour_angle_rad (a spiral towards the waypoint that runs along the obstacle while the reactive
+// layers keep the robot off it) until the distance is detour_progress_m below where the detour
+// began; a detour that lasts detour_max_s switches to the other side.
+//
 // afnav::control: Eigen and the standard library only; step() allocates nothing and never throws.
 #include <vector>
 
@@ -29,6 +36,7 @@ struct GuidanceOutput {
   int waypoint_index = 0;    // the waypoint now steered to (== count when finished)
   int reached_count = 0;     // waypoints reached so far
   bool finished = false;     // the last waypoint has been reached
+  int detour_side = 0;       // 0: steering at the waypoint; +1 / -1: detouring left / right of it
 };
 
 class WaypointGuidance {
@@ -45,6 +53,7 @@ class WaypointGuidance {
   const std::vector<Eigen::Vector2d>& waypoints_m() const { return waypoints_; }
   const GuidanceParams& params() const { return params_; }
   int current_index() const { return index_; }
+  int detour_side() const { return detour_side_; }
   bool finished() const { return index_ >= static_cast<int>(waypoints_.size()); }
 
  private:
@@ -54,6 +63,16 @@ class WaypointGuidance {
   int index_ = 0;
   double v_m_s_ = 0.0;
   double omega_rad_s_ = 0.0;
+  // Detour state: the guidance's clock, the last progress, the active detour.
+  double t_s_ = 0.0;
+  double ref_distance_m_ = 0.0;   // distance at the last progress
+  double ref_t_s_ = 0.0;          // time of the last progress
+  int detour_side_ = 0;           // 0: none
+  int next_side_ = 0;             // side of the next detour of this waypoint (0: the turned-to side)
+  double detour_start_m_ = 0.0;   // distance when the detour began
+  double detour_t0_s_ = 0.0;
+  int progress_index_ = -1;       // the waypoint the progress state belongs to
+  void update_detour(double e_m, double heading_error_rad);
 };
 
 }  // namespace afnav

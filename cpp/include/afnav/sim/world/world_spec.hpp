@@ -24,7 +24,11 @@ struct StaticCircle {
 enum class AgentShape { kCircle, kBox };
 
 // A moving object (person, AGV) that follows its own waypoint loop at its own speed. It is a
-// kinematic Box2D body: it pushes the robot (a contact, counted as a collision) and does not yield.
+// kinematic Box2D body: it pushes the robot (a contact, counted as a collision). It yields as a
+// person does and as an AGV's protective field (ISO 3691-4) makes it: it holds still while the
+// robot's body is in the strip ahead of it, yield_distance_m deep beyond its front and its own
+// half width + the robot's radius to each side of its path; yield_distance_m = 0 never yields
+// (walks into the robot blind). See docs/world.md, "Agents".
 struct AgentSpec {
   std::string label = "agent";
   AgentShape shape = AgentShape::kCircle;
@@ -36,6 +40,7 @@ struct AgentSpec {
   double start_delay_s = 0.0;          // stands still at waypoints_m[0] until then [s], >= 0
   bool loop = true;                    // after the last waypoint go back to the first; else stop
   double reflectivity = 1.0;           // in [0, 1]
+  double yield_distance_m = 0.5;       // depth of the strip ahead in which the robot stops it [m], >= 0
   std::vector<Eigen::Vector2d> waypoints_m;  // >= 2 points; the agent starts at the first
   void validate() const;  // throws afnav::InvalidArgument naming the field and value
 };

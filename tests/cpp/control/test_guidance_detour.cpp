@@ -1,0 +1,85 @@
+// The guidance's detour: a robot held still in front of its waypoint is steered off the bearing after
+// detour_after_s, to the side it is turned to; the detour ends with progress; it switches sides after
+// detour_max_s; a robot that keeps making progress never detours.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "afnav/control/error.hpp"
+#include "afnav/control/guidance/waypoint_guidance.hpp"
+
+using afnav::GuidanceOutput;
+using afnav::GuidanceParams;
+using afnav::WaypointGuidance;
+
+namespace {
+constexpr double kDt = 0.1;
+
+// Ticks the guidance n times with the robot held at one pose; returns the last output.
+GuidanceOutput hold(WaypointGuidance& g, double x, double y, double h, int n) {
+  GuidanceOutput o;
+  for (int k = 0; k < n; ++k) o = g.step(x, y, h, kDt);
+  return o;
+}
+}  // namespace
+
+TEST(GuidanceDetour, StalledRobotDetoursToTheSideItIsTurnedTo) {
+  GuidanceParams p;  // detour after 15 s, 1.2 rad off the bearing
+  // Waypoint straight ahead (+x), robot heading slightly left of it (0.1 rad).
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  // The clock starts at the first tick: 148 more ticks are 14.8 s, not yet; 152 are (float sums aside) past 15 s.
+  GuidanceOutput o = hold(g, 0.0, 0.0, 0.1, 149);
+  EXPECT_EQ(o.detour_side, 0);
+  o = hold(g, 0.0, 0.0, 0.1, 3);
+  EXPECT_EQ(o.detour_side, 1);
+  // Held long enough for the rate limits to settle: the law now steers to bearing + 1.2 rad, so
+  // omega_i has the sign of the rotated bearing error (left) and grows with it.
+  o = hold(g, 0.0, 0.0, 0.1, 20);
+  EXPECT_GT(o.omega_rad_s, 0.5);
+  // Mirror: heading right of the bearing detours right.
+  WaypointGuidance m({{5.0, 0.0}}, p);
+  o = hold(m, 0.0, 0.0, -0.1, 170);
+  EXPECT_EQ(o.detour_side, -1);
+  EXPECT_LT(o.omega_rad_s, -0.5);
+}
+
+TEST(GuidanceDetour, ProgressEndsTheDetourAndAProgressingRobotNeverDetours) {
+  GuidanceParams p;
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  ASSERT_EQ(hold(g, 0.0, 0.0, 0.0, 160).detour_side, 1);  // heading error 0 counts as "left"
+  // 0.4 m of progress is not enough (detour_progress_m = 0.5), 0.6 m is.
+  EXPECT_EQ(hold(g, 0.4, 0.0, 0.0, 1).detour_side, 1);
+  EXPECT_EQ(hold(g, 0.6, 0.0, 0.0, 1).detour_side, 0);
+  // A robot approaching at 0.1 m/s (0.5 m per 5 s) never detours.
+  WaypointGuidance slow({{20.0, 0.0}}, p);
+  for (int k = 0; k < 1500; ++k) EXPECT_EQ(slow.step(0.01 * k, 0.0, 0.0, kDt).detour_side, 0) << "tick " << k;
+}
+
+TEST(GuidanceDetour, SwitchesSidesAfterMaxTimeAndResetsPerWaypoint) {
+  GuidanceParams p;
+  p.detour_max_s = 10.0;
+  WaypointGuidance g({{5.0, 0.0}, {5.0, 5.0}}, p);
+  ASSERT_EQ(hold(g, 0.0, 0.0, 0.0, 152).detour_side, 1);  // began at tick 151 or 152
+  EXPECT_EQ(hold(g, 0.0, 0.0, 0.0, 97).detour_side, 1);   // tick 249: < 10 s of detour
+  EXPECT_EQ(hold(g, 0.0, 0.0, 0.0, 4).detour_side, -1);   // tick 253: > 10 s
+  // Reaching the waypoint (within 0.4 m) starts the next one with no detour.
+  const GuidanceOutput o = hold(g, 4.8, 0.0, 0.0, 1);
+  EXPECT_EQ(o.waypoint_index, 1);
+  EXPECT_EQ(o.detour_side, 0);
+}
+
+TEST(GuidanceDetour, DisabledByZeroAndValidated) {
+  GuidanceParams p;
+  p.detour_after_s = 0.0;
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  EXPECT_EQ(hold(g, 0.0, 0.0, 0.0, 1000).detour_side, 0);
+  GuidanceParams bad;
+  bad.detour_angle_rad = 2.0;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+  bad = GuidanceParams{};
+  bad.detour_progress_m = 0.0;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+  bad = GuidanceParams{};
+  bad.detour_after_s = -1.0;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+}
