@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <string>
@@ -272,6 +273,14 @@ void bind_control(py::module_& parent) {
             if (sensor < 0 || sensor >= c.sensor_count()) fail_argument("LayeredController.mask_statistics", "sensor", sensor, "out of range");
             return mask_statistics_dict(c.mask_statistics(sensor));
           }, py::arg("sensor"))
+      .def("cells_read", [](const LayeredController& c, int sensor) {
+            const std::vector<std::uint32_t> cells = c.cells_read(sensor);
+            py::array_t<std::uint32_t> a(static_cast<py::ssize_t>(cells.size()));
+            std::copy(cells.begin(), cells.end(), a.mutable_data());
+            return a;
+          }, py::arg("sensor"),
+          "Flat indices (range * n_azimuths + azimuth, sorted, unique) of every cell a tick reads from "
+          "sensor j's energyscape: the CA, CA-rear, OA, RCF regions and the AFF flow lines.")
       .def_property_readonly("ca_consecutive", &LayeredController::ca_consecutive)
       .def_property_readonly("has_previous_wall", &LayeredController::has_previous_wall)
       .def_property_readonly("previous_wall_m", &LayeredController::previous_wall_m)

@@ -655,6 +655,10 @@ class LayeredController:
         ...
     def _bench(self, energyscapes: collections.abc.Sequence, v_in_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_in_rad_s: typing.SupportsFloat | typing.SupportsIndex, n_ticks: typing.SupportsInt | typing.SupportsIndex) -> dict:
         ...
+    def cells_read(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.uint32]:
+        """
+        Flat indices (range * n_azimuths + azimuth, sorted, unique) of every cell a tick reads from sensor j's energyscape: the CA, CA-rear, OA, RCF regions and the AFF flow lines.
+        """
     def mask_statistics(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> dict:
         ...
     def reset(self) -> None:

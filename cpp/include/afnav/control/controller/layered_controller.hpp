@@ -53,6 +53,10 @@ class LayeredController {
   double lateral_distance_m(int i) const { return lateral_m_[static_cast<std::size_t>(i)]; }
   MaskStatistics mask_statistics(int sensor) const;
   const SensorMasks& masks(int sensor) const { return masks_[static_cast<std::size_t>(sensor)]; }
+  // Every cell a tick can read from sensor j's energyscape (the CA, CA-rear, OA and RCF region runs
+  // and the AFF flow-line cells): flat indices range * n_azimuths + azimuth, sorted, unique. A
+  // renderer may leave every other cell out. Throws InvalidArgument for a sensor out of range.
+  std::vector<std::uint32_t> cells_read(int sensor) const;
 
   // State carried between ticks.
   int ca_consecutive() const { return ca_consecutive_; }

@@ -1,0 +1,33 @@
+// LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
+#include <algorithm>
+#include <string>
+
+#include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+namespace {
+void append_runs(const RunMask& mask, std::vector<std::uint32_t>& cells) {
+  for (const MaskRun& run : mask.runs)
+    for (std::uint32_t c = 0; c < run.length; ++c) cells.push_back(run.start + c);
+}
+}  // namespace
+
+std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
+  if (sensor < 0 || sensor >= sensor_count())
+    fail_argument("LayeredController.cells_read", "sensor", sensor,
+                  "must be in [0, " + std::to_string(sensor_count()) + ")");
+  const SensorMasks& m = masks_[static_cast<std::size_t>(sensor)];
+  std::vector<std::uint32_t> cells;
+  cells.reserve(m.ca.cells + m.ca_rear.cells + m.oa.cells + m.rcf.cells + m.aff.cell.size());
+  append_runs(m.ca, cells);
+  append_runs(m.ca_rear, cells);
+  append_runs(m.oa, cells);
+  append_runs(m.rcf, cells);
+  cells.insert(cells.end(), m.aff.cell.begin(), m.aff.cell.end());
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+
+}  // namespace afnav
