@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <string>
 
 #include "afnav/control/error.hpp"
@@ -177,6 +178,45 @@ void bind_sonar(py::module_& parent) {
 
   m.def("load_microphone_csv", &load_microphone_csv, py::arg("path"), "(n, 3) microphone positions [m] from a CSV.");
 
+  py::class_<CellDemand>(m, "CellDemand",
+                         "The cells of an energyscape to render (e.g. LayeredController.cells_read(j)), built "
+                         "once: per azimuth column the intervals of range bins. Pass it as `demand` to "
+                         "ErtisSimulator.energyscape: only those cells are computed (exactly the full render's "
+                         "values there), every other cell is 0.")
+      .def(py::init([](const PolarGrid& grid, const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& cells) {
+             if (cells.ndim() != 1) throw InvalidArgument("CellDemand: cells must be 1-D flat indices (range * n_azimuths + azimuth)");
+             std::vector<std::uint32_t> c(static_cast<std::size_t>(cells.shape(0)));
+             const std::int64_t limit = static_cast<std::int64_t>(grid.size());
+             for (std::size_t q = 0; q < c.size(); ++q) {
+               const std::int64_t v = cells.data()[q];
+               if (v < 0 || v >= limit)
+                 fail_argument("CellDemand", "cells[" + std::to_string(q) + "]", v,
+                               "is outside the grid (" + std::to_string(grid.n_ranges) + " x " +
+                                   std::to_string(grid.n_azimuths) + " = " + std::to_string(limit) + " cells)");
+               c[q] = static_cast<std::uint32_t>(v);
+             }
+             return CellDemand(grid, c);
+           }),
+           py::arg("grid"), py::arg("cells"))
+      .def_property_readonly("n_ranges", &CellDemand::n_ranges)
+      .def_property_readonly("n_azimuths", &CellDemand::n_azimuths)
+      .def_property_readonly("cell_count", &CellDemand::cell_count)
+      .def_property_readonly("fraction", &CellDemand::fraction, "Demanded cells / grid cells.")
+      .def_property_readonly("interval_count", &CellDemand::interval_count)
+      .def("cells", [](const CellDemand& d) {
+            const std::vector<std::uint32_t> c = d.cells();
+            py::array_t<std::uint32_t> a(static_cast<py::ssize_t>(c.size()));
+            std::copy(c.begin(), c.end(), a.mutable_data());
+            return a;
+          }, "Flat indices of the demanded cells, sorted.")
+      .def("mask", [](const CellDemand& d) {
+            py::array_t<bool> a({d.n_ranges(), d.n_azimuths()});
+            bool* m = a.mutable_data();
+            std::fill(m, m + static_cast<std::size_t>(d.n_ranges()) * d.n_azimuths(), false);
+            for (std::uint32_t q : d.cells()) m[q] = true;
+            return a;
+          }, "Boolean [range, azimuth] image of the demand.");
+
   py::class_<ErtisSimulator>(m, "ErtisSimulator", "C++ eRTIS simulator; use afnav.sonar.ErtisSimulator.")
       .def(py::init([](const ErtisParams& p) {
              py::gil_scoped_release release;
@@ -195,28 +235,30 @@ void bind_sonar(py::module_& parent) {
         return a;
       })
       .def("_energyscape_points",
-           [](ErtisSimulator& s, const DoubleArray& pos, const DoubleArray& str, std::uint64_t seed, const std::string& mode) {
+           [](ErtisSimulator& s, const DoubleArray& pos, const DoubleArray& str, std::uint64_t seed, const std::string& mode,
+              const CellDemand* demand) {
              const auto refl = point_list(pos, str);
              const SonarMode md = parse_mode(mode);
              auto out = image(s);
              float* dst = out.mutable_data();
              py::gil_scoped_release release;
-             s.energyscape(refl.data(), refl.size(), seed, dst, md);
+             s.energyscape(refl.data(), refl.size(), seed, dst, md, demand);
              return out;
            },
-           py::arg("positions_m"), py::arg("strengths"), py::arg("noise_seed"), py::arg("mode"))
+           py::arg("positions_m"), py::arg("strengths"), py::arg("noise_seed"), py::arg("mode"),
+           py::arg("demand") = nullptr)
       .def("_energyscape_scene",
-           [](ErtisSimulator& s, AFNAV_SCENE_ARGS, std::uint64_t seed, const std::string& mode) {
+           [](ErtisSimulator& s, AFNAV_SCENE_ARGS, std::uint64_t seed, const std::string& mode, const CellDemand* demand) {
              const Scene scene = scene_of(segments, seg_reflectivity, seg_roughness, circles, circle_reflectivity);
              const Pose2D p = pose_of(pose);
              const SonarMode md = parse_mode(mode);
              auto out = image(s);
              float* dst = out.mutable_data();
              py::gil_scoped_release release;
-             s.energyscape(scene, p, seed, dst, md);
+             s.energyscape(scene, p, seed, dst, md, demand);
              return out;
            },
-           AFNAV_SCENE_PYARGS, py::arg("noise_seed"), py::arg("mode"))
+           AFNAV_SCENE_PYARGS, py::arg("noise_seed"), py::arg("mode"), py::arg("demand") = nullptr)
       .def("_mic_signals_points",
            [](ErtisSimulator& s, const DoubleArray& pos, const DoubleArray& str, std::uint64_t seed) {
              const auto refl = point_list(pos, str);

@@ -20,6 +20,8 @@ from . import _core
 
 _k = _core.sonar
 
+CellDemand = _k.CellDemand  # CellDemand(grid, cells): the cells to render, built once (see energyscape)
+
 KIND_NAMES = {0: "point", 1: "specular", 2: "diffuse", 3: "edge", 4: "corner", 5: "circle"}
 
 
@@ -116,18 +118,20 @@ class ErtisSimulator(_k.ErtisSimulator):
 
     # ---- reflectors -> images -------------------------------------------------------------------
     def energyscape(self, *, positions_m=None, strengths=None, scene: Scene | None = None, sensor_pose=None,
-                    noise_seed: int = 0, mode: str = "full") -> np.ndarray:
+                    noise_seed: int = 0, mode: str = "full", demand: CellDemand | None = None) -> np.ndarray:
         """Energyscape ``[range, azimuth]`` (float32, energy scale of the module docstring).
 
         Either ``positions_m`` (n, 3) point reflectors in the sensor frame [m] with ``strengths``
         (n,) (default 1), or a ``scene`` (world frame) seen from ``sensor_pose`` = (x_m, y_m,
         heading_rad) of the sonar in the world. mode: "full" (echo-domain synthesis, delay-and-sum,
         envelope) or "fast" (measured point-spread function). noise_seed: seeds the noise.
+        demand: a :class:`CellDemand` (e.g. of ``LayeredController.cells_read``): only its cells are
+        computed, with exactly the full render's values, every other cell is 0.
         """
         if scene is not None:
-            return self._energyscape_scene(*scene._arrays(), _pose(sensor_pose), int(noise_seed), mode)
+            return self._energyscape_scene(*scene._arrays(), _pose(sensor_pose), int(noise_seed), mode, demand)
         pos, s = _points(positions_m if positions_m is not None else np.zeros((0, 3)), strengths)
-        return self._energyscape_points(pos, s, int(noise_seed), mode)
+        return self._energyscape_points(pos, s, int(noise_seed), mode, demand)
 
     def mic_signals(self, *, positions_m=None, strengths=None, scene: Scene | None = None, sensor_pose=None,
                     noise_seed: int = 0) -> np.ndarray:

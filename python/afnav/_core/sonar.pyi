@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArrayParams', 'CallParams', 'ErtisParams', 'ErtisSimulator', 'FastPathParams', 'MediumParams', 'ProcessingParams', 'ReflectorModelParams', 'Steering', 'load_microphone_csv']
+__all__: list[str] = ['ArrayParams', 'CallParams', 'CellDemand', 'ErtisParams', 'ErtisSimulator', 'FastPathParams', 'MediumParams', 'ProcessingParams', 'ReflectorModelParams', 'Steering', 'load_microphone_csv']
 class ArrayParams:
     """
     Microphone array and emitter, sensor frame (x boresight, y left, z up).
@@ -335,15 +335,46 @@ class ErtisParams:
     @noise_std.setter
     def noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class CellDemand:
+    """
+    The cells of an energyscape to render (e.g. LayeredController.cells_read(j)), built once: per azimuth column the intervals of range bins. Pass it as `demand` to ErtisSimulator.energyscape: only those cells are computed (exactly the full render's values there), every other cell is 0.
+    """
+    def __init__(self, grid: afnav._core.PolarGrid, cells: typing.Annotated[numpy.typing.ArrayLike, numpy.int64]) -> None:
+        ...
+    def cells(self) -> numpy.typing.NDArray[numpy.uint32]:
+        """
+        Flat indices of the demanded cells, sorted.
+        """
+    def mask(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        Boolean [range, azimuth] image of the demand.
+        """
+    @property
+    def cell_count(self) -> int:
+        ...
+    @property
+    def fraction(self) -> float:
+        """
+        Demanded cells / grid cells.
+        """
+    @property
+    def interval_count(self) -> int:
+        ...
+    @property
+    def n_azimuths(self) -> int:
+        ...
+    @property
+    def n_ranges(self) -> int:
+        ...
 class ErtisSimulator:
     """
     C++ eRTIS simulator; use afnav.sonar.ErtisSimulator.
     """
     def __init__(self, params: ErtisParams) -> None:
         ...
-    def _energyscape_points(self, positions_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], strengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], noise_seed: typing.SupportsInt | typing.SupportsIndex, mode: str) -> numpy.typing.NDArray[numpy.float32]:
+    def _energyscape_points(self, positions_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], strengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], noise_seed: typing.SupportsInt | typing.SupportsIndex, mode: str, demand: CellDemand = None) -> numpy.typing.NDArray[numpy.float32]:
         ...
-    def _energyscape_scene(self, segments_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_roughness: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circles_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circle_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], sensor_pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], noise_seed: typing.SupportsInt | typing.SupportsIndex, mode: str) -> numpy.typing.NDArray[numpy.float32]:
+    def _energyscape_scene(self, segments_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_roughness: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circles_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circle_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], sensor_pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], noise_seed: typing.SupportsInt | typing.SupportsIndex, mode: str, demand: CellDemand = None) -> numpy.typing.NDArray[numpy.float32]:
         ...
     def _mic_signals_points(self, positions_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], strengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], noise_seed: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float32]:
         ...

@@ -150,6 +150,7 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   int longest = 0;
   for (const Run& r : runs_) longest = std::max(longest, r.count);
   beam_.assign(2 * static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
+  span_cursor_.assign(static_cast<std::size_t>(n_dirs_), 0);
 }
 
 void Beamformer::clear_channels() { std::fill(lin_.begin(), lin_.end(), std::complex<float>(0.0f, 0.0f)); }
@@ -197,6 +198,46 @@ void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_
 }
 
 void Beamformer::run(float scale, float* out) { run_impl<false>(scale, out, nullptr); }
+
+void Beamformer::run(float scale, float* out, const CellDemand& demand) {
+  demand.require_shape("Beamformer.run", n_ranges_, n_dirs_);
+  std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
+  to_polyphase();
+  const float* zp = reinterpret_cast<const float*>(poly_.data());
+  const std::int32_t* off = offsets_.data();
+  float* beam_a = reinterpret_cast<float*>(beam_.data());
+  float* beam_b = beam_a + beam_.size();  // second half
+  // Spans of each direction, cut at the runs (range blocks); bins within a run step by one
+  // polyphase sample, so bin first + t reads the run's offsets + t.
+  for (int d = 0; d < n_dirs_; ++d) span_cursor_[static_cast<std::size_t>(d)] = 0;
+  for (const Run& r : runs_) {
+    const int r_end = r.i_first + r.count;
+    for (int d = 0; d < n_dirs_; ++d, off += n_taps_ * n_mics_) {
+      const RangeInterval* sb = demand.spans_begin(d);
+      const RangeInterval* se = demand.spans_end(d);
+      std::uint32_t& cursor = span_cursor_[static_cast<std::size_t>(d)];
+      while (sb + cursor < se && sb[cursor].end <= r.i_first) ++cursor;
+      const float* w = weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2;
+      const RangeInterval* ib = demand.intervals_begin(d);
+      const RangeInterval* ie = demand.intervals_end(d);
+      for (const RangeInterval* sp = sb + cursor; sp < se && sp->begin < r_end; ++sp) {
+        const int a = std::max(sp->begin, r.i_first), b = std::min(sp->end, r_end);
+        sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, n_taps_ * n_mics_, b - a, beam_a,
+                 beam_b);
+        // The demanded cells of [a, b): the intervals inside this span.
+        const RangeInterval* iv = std::upper_bound(ib, ie, a, [](int i, const RangeInterval& x) { return i < x.end; });
+        for (; iv < ie && iv->begin < b; ++iv) {
+          const int c0 = std::max(iv->begin, a), c1 = std::min(iv->end, b);
+          for (int i = c0; i < c1; ++i) {
+            const int t = i - a;
+            const float re = beam_a[2 * t] - beam_b[2 * t + 1], im = beam_a[2 * t + 1] + beam_b[2 * t];
+            out[static_cast<std::size_t>(i) * n_dirs_ + d] = scale * std::sqrt(re * re + im * im);
+          }
+        }
+      }
+    }
+  }
+}
 void Beamformer::run_complex(std::complex<float>* out) { run_impl<true>(1.0f, nullptr, out); }
 
 }  // namespace afnav::sim

@@ -109,23 +109,27 @@ const std::vector<PointReflector>& ErtisSimulator::reflectors(const Scene& scene
   return extractor_.extract(scene, pose);
 }
 
-void ErtisSimulator::energyscape(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out, SonarMode mode) {
+void ErtisSimulator::energyscape(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out, SonarMode mode,
+                                 const CellDemand* demand) {
+  if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   const auto& r = extractor_.extract(scene, pose);
-  energyscape(r.data(), r.size(), seed, out, mode);
+  energyscape(r.data(), r.size(), seed, out, mode, demand);
 }
 
 void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float* out,
-                                 SonarMode mode) {
+                                 SonarMode mode, const CellDemand* demand) {
+  if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   n = std::min(n, params_.processing.max_reflectors);
   const float sigma = static_cast<float>(params_.noise_std);
   if (mode == SonarMode::fast_path) {
-    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out);
+    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand);
     return;
   }
   beamformer_.clear_channels();
   if (noise_) noise_->add(seed, sigma, beamformer_);
   add_echoes(params_.array, params_.medium, params_.call.fs_hz, pulses_, reflectors, n, beamformer_);
-  beamformer_.run(static_cast<float>(calibration_), out);
+  if (demand != nullptr) beamformer_.run(static_cast<float>(calibration_), out, *demand);
+  else beamformer_.run(static_cast<float>(calibration_), out);
 }
 
 void ErtisSimulator::mic_signals(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out) {

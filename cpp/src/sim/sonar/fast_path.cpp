@@ -175,9 +175,23 @@ std::size_t FastPath::memory_bytes() const {
 }
 
 void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                      float scale, float* out) {
+                      float scale, float* out, const CellDemand* demand) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const double c = medium_.speed_of_sound_m_s;
+  // The demanded intervals of column k that meet range bins [i0, i1) (all bins without a demand).
+  const RangeInterval whole{0, nr};
+  auto column = [&](int k, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
+    if (demand == nullptr) {
+      b = &whole;
+      e = &whole + 1;
+      return;
+    }
+    e = demand->intervals_end(k);
+    b = std::upper_bound(demand->intervals_begin(k), e, i0, [](int i, const RangeInterval& x) { return i < x.end; });
+    const RangeInterval* last = b;
+    while (last < e && last->begin < i1) ++last;
+    e = last;
+  };
   if (noise_std > 0.0f && n_tiles_ > 0) {
     // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
     // weights (a1, a2), |a1|^2 + |a2|^2 = 1, so the block keeps the full chain's covariance.
@@ -202,14 +216,24 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
         float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
         const float* x = s1 + 2 * static_cast<std::size_t>(k) * block_;
         const float* y = s2 + 2 * static_cast<std::size_t>(k) * block_;
-        for (int ii = 0; ii < len; ++ii) {
-          d[2 * ii] = a1r * x[2 * ii] - a1i * x[2 * ii + 1] + a2r * y[2 * ii] - a2i * y[2 * ii + 1];
-          d[2 * ii + 1] = a1r * x[2 * ii + 1] + a1i * x[2 * ii] + a2r * y[2 * ii + 1] + a2i * y[2 * ii];
+        const RangeInterval *ib, *ie;
+        column(k, i0, i0 + len, ib, ie);
+        for (; ib < ie; ++ib) {
+          const int lo = std::max(ib->begin, i0) - i0, hi = std::min(ib->end, i0 + len) - i0;
+          for (int ii = lo; ii < hi; ++ii) {
+            d[2 * ii] = a1r * x[2 * ii] - a1i * x[2 * ii + 1] + a2r * y[2 * ii] - a2i * y[2 * ii + 1];
+            d[2 * ii + 1] = a1r * x[2 * ii + 1] + a1i * x[2 * ii] + a2r * y[2 * ii + 1] + a2i * y[2 * ii];
+          }
         }
       }
     }
-  } else {
+  } else if (demand == nullptr) {
     std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
+  } else {
+    for (int k = 0; k < na; ++k)
+      for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)
+        std::fill(acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->begin,
+                  acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->end, std::complex<float>(0.0f, 0.0f));
   }
   const double n_first = bin_samples_.front();
   const double step = nr > 1 ? (bin_samples_.back() - n_first) / (nr - 1) : 1.0;
@@ -278,17 +302,28 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
       int b0 = 0, b1 = nb;    // bins whose taps lie in [lo, hi] (taps ascend with b)
       while (b0 < b1 && jt[b0] < lo) ++b0;
       while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+      if (b0 >= b1) continue;
+      // The demanded bins among bins[b0 .. b1).
+      const RangeInterval *ib, *ie;
+      column(k, bins[b0], bins[b1 - 1] + 1, ib, ie);
+      if (ib == ie) continue;
       const float w1 = static_cast<float>(x - q), w0 = 1.0f - w1;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       if (contiguous) {
         const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
         const float* r1 = r0 + 2 * n_sub_;
-        two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
-                     b1 - b0);
+        for (; ib < ie; ++ib) {
+          const int e0 = std::max(ib->begin, bins[b0]) - bins[0], e1 = std::min(ib->end, bins[b1 - 1] + 1) - bins[0];
+          two_row_axpy(d + 2 * bins[e0], r0 + 2 * taps[e0], r1 + 2 * taps[e0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                       e1 - e0);
+        }
         continue;
       }
       const float* ph = reinterpret_cast<const float*>(phases);
       for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
+        while (ib < ie && ib->end <= bins[b]) ++ib;
+        if (ib == ie) break;
+        if (bins[b] < ib->begin) continue;
         const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
         const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
         const float pr = ph[2 * b], pi = ph[2 * b + 1];
@@ -296,6 +331,17 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
         d[2 * bins[b] + 1] += pr * wi + pi * wr;
       }
     }
+  }
+  if (demand != nullptr) {
+    // Only the demanded cells: the same magnitude per cell as magnitudes() below, straight into out.
+    std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
+    for (int k = 0; k < na; ++k) {
+      const float* a = reinterpret_cast<const float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
+      for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)
+        for (int i = iv->begin; i < iv->end; ++i)
+          out[static_cast<std::size_t>(i) * na + k] = scale * std::sqrt(a[2 * i] * a[2 * i] + a[2 * i + 1] * a[2 * i + 1]);
+    }
+    return;
   }
   // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
   // transpose to the energyscape's [range][azimuth].

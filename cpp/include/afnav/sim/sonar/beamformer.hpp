@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "afnav/sim/sonar/array.hpp"
+#include "afnav/sim/sonar/cell_demand.hpp"
 
 namespace afnav::sim {
 
@@ -53,6 +54,11 @@ class Beamformer {
   void run(float scale, float* out);
   // Same, complex beam values (no magnitude).
   void run_complex(std::complex<float>* out);
+  // Same as run(), but delay-and-sum and envelope only at the cells of `demand` (ranges x
+  // directions; its spans are computed, its cells written, every other cell of out set to 0). The
+  // demanded cells get exactly run()'s values (the same operations per cell). Throws
+  // InvalidArgument if the demand's shape is not n_ranges() x n_directions().
+  void run(float scale, float* out, const CellDemand& demand);
   std::size_t memory_bytes() const;
 
  private:
@@ -71,6 +77,7 @@ class Beamformer {
   std::vector<std::complex<float>> lin_;    // [mic][window]
   std::vector<std::complex<float>> poly_;   // [mic][phase][poly_length]
   std::vector<std::complex<float>> beam_;   // one run's beam (scratch): [real-weight part | imaginary-weight part]
+  std::vector<std::uint32_t> span_cursor_;  // per direction: first span of the demand not yet finished (scratch)
 };
 
 }  // namespace afnav::sim

@@ -17,6 +17,7 @@
 
 #include "afnav/sim/scene.hpp"
 #include "afnav/sim/sonar/beamformer.hpp"
+#include "afnav/sim/sonar/cell_demand.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 #include "afnav/sim/sonar/ertis_params.hpp"
 #include "afnav/sim/sonar/fast_path.hpp"
@@ -55,11 +56,14 @@ class ErtisSimulator {
   std::size_t dropped_reflectors() const { return extractor_.dropped(); }
 
   // Energyscape [range][azimuth] (grid().size() floats, row-major) of a scene from a pose.
+  // demand: if given, only its cells are computed (both modes), with exactly the values of the full
+  // render, and every other cell is set to 0 (cell_demand.hpp; throws InvalidArgument if its shape
+  // is not the grid's).
   void energyscape(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
   // Same, from reflectors given in the sensor frame.
   void energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
 
   // Time-domain microphone signals out[m * recording_samples() + t] (n_mics() channels).
   void mic_signals(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out);

@@ -23,6 +23,7 @@
 #include "afnav/control/polar_grid.hpp"
 #include "afnav/sim/sonar/array.hpp"
 #include "afnav/sim/sonar/beamformer.hpp"
+#include "afnav/sim/sonar/cell_demand.hpp"
 #include "afnav/sim/sonar/ertis_params.hpp"
 #include "afnav/sim/sonar/medium.hpp"
 #include "afnav/sim/sonar/pulse_table.hpp"
@@ -37,9 +38,12 @@ class FastPath {
   // noise: if not null, the noise tile bank is made from it through the full chain.
   FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz);
 
-  // out[range][azimuth] = scale * |sum of PSFs + noise_std * noise|.
+  // out[range][azimuth] = scale * |sum of PSFs + noise_std * noise|. With a demand (shape of the
+  // grid, checked by the caller) only its cells are accumulated and written, with exactly the
+  // values of the full render (the same operations per cell, the same noise draws); the other
+  // cells of out are set to 0.
   void render(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-              float scale, float* out);
+              float scale, float* out, const CellDemand* demand = nullptr);
   std::size_t memory_bytes() const;
   // The measured PSF magnitude at the slice nearest range_m: [du index][sample offset + H].
   int n_du() const { return n_du_; }

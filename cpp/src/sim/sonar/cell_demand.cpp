@@ -1,0 +1,94 @@
+#include "afnav/sim/sonar/cell_demand.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "afnav/control/error.hpp"
+
+namespace afnav::sim {
+namespace {
+int chunks(int bins) { return (bins + CellDemand::kSpanChunkBins - 1) / CellDemand::kSpanChunkBins; }
+}  // namespace
+
+CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::size_t n)
+    : n_ranges_(grid.n_ranges), n_azimuths_(grid.n_azimuths) {
+  grid.validate();
+  const std::size_t size = grid.size();
+  if (n > 0 && cells == nullptr) fail_argument("CellDemand", "cells", "null", "with " + std::to_string(n) + " cells");
+  // Column-major keys (azimuth, range) so each column's bins come out ascending.
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    if (cells[q] >= size)
+      fail_argument("CellDemand", "cells[" + std::to_string(q) + "]", cells[q],
+                    "is outside the grid (" + std::to_string(n_ranges_) + " x " + std::to_string(n_azimuths_) +
+                        " = " + std::to_string(size) + " cells)");
+    const std::uint64_t i = cells[q] / static_cast<std::uint32_t>(n_azimuths_), k = cells[q] % static_cast<std::uint32_t>(n_azimuths_);
+    key[q] = k * static_cast<std::uint64_t>(n_ranges_) + i;
+  }
+  std::sort(key.begin(), key.end());
+  key.erase(std::unique(key.begin(), key.end()), key.end());
+  cell_count_ = key.size();
+  interval_at_.assign(static_cast<std::size_t>(n_azimuths_) + 1, 0);
+  span_at_.assign(interval_at_.size(), 0);
+  std::size_t q = 0;
+  for (int k = 0; k < n_azimuths_; ++k) {
+    interval_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(intervals_.size());
+    span_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(spans_.size());
+    const std::uint64_t col_end = static_cast<std::uint64_t>(k + 1) * n_ranges_;
+    while (q < key.size() && key[q] < col_end) {
+      const int i = static_cast<int>(key[q] - static_cast<std::uint64_t>(k) * n_ranges_);
+      if (!intervals_.empty() && intervals_.size() > interval_at_[static_cast<std::size_t>(k)] &&
+          intervals_.back().end == i)
+        ++intervals_.back().end;
+      else
+        intervals_.push_back({i, i + 1});
+      ++q;
+    }
+    for (std::size_t t = interval_at_[static_cast<std::size_t>(k)]; t < intervals_.size(); ++t) {
+      const RangeInterval& iv = intervals_[t];
+      if (spans_.size() > span_at_[static_cast<std::size_t>(k)]) {
+        RangeInterval& sp = spans_.back();
+        if (chunks(iv.end - sp.begin) <= chunks(sp.end - sp.begin) + chunks(iv.end - iv.begin)) {
+          sp.end = iv.end;
+          continue;
+        }
+      }
+      spans_.push_back(iv);
+    }
+  }
+  interval_at_[static_cast<std::size_t>(n_azimuths_)] = static_cast<std::uint32_t>(intervals_.size());
+  span_at_[static_cast<std::size_t>(n_azimuths_)] = static_cast<std::uint32_t>(spans_.size());
+}
+
+double CellDemand::fraction() const {
+  const double size = static_cast<double>(n_ranges_) * n_azimuths_;
+  return size > 0.0 ? static_cast<double>(cell_count_) / size : 0.0;
+}
+
+void CellDemand::require_shape(const char* where, int n_ranges, int n_azimuths) const {
+  if (n_ranges != n_ranges_ || n_azimuths != n_azimuths_)
+    fail_argument(where, "demand grid", std::to_string(n_ranges_) + " x " + std::to_string(n_azimuths_),
+                  "must match the renderer's grid " + std::to_string(n_ranges) + " x " + std::to_string(n_azimuths) +
+                      " (n_ranges x n_azimuths)");
+}
+
+bool CellDemand::contains(int range_index, int azimuth_index) const {
+  if (azimuth_index < 0 || azimuth_index >= n_azimuths_) return false;
+  const RangeInterval* b = intervals_begin(azimuth_index);
+  const RangeInterval* e = intervals_end(azimuth_index);
+  const RangeInterval* it = std::upper_bound(b, e, range_index, [](int i, const RangeInterval& iv) { return i < iv.end; });
+  return it != e && it->begin <= range_index;
+}
+
+std::vector<std::uint32_t> CellDemand::cells() const {
+  std::vector<std::uint32_t> out;
+  out.reserve(cell_count_);
+  for (int k = 0; k < n_azimuths_; ++k)
+    for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
+      for (int i = iv->begin; i < iv->end; ++i)
+        out.push_back(static_cast<std::uint32_t>(i) * static_cast<std::uint32_t>(n_azimuths_) + static_cast<std::uint32_t>(k));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace afnav::sim

@@ -1,0 +1,273 @@
+// Demand-driven rendering: an energyscape computed only at a CellDemand's cells equals the full
+// render there (full chain and fast path, noise on, several scenes, layouts and demands, grid
+// edges included), is 0 elsewhere, and allocates nothing per call. This translation unit replaces
+// the global operator new (for the whole test executable) with one that counts while a flag is set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <iostream>
+#include <new>
+#include <random>
+
+#include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/error.hpp"
+#include "afnav/sim/sonar/cell_demand.hpp"
+#include "test_sonar_common.hpp"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (size == 0) size = 1;
+  return std::malloc(size);
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace afnav::sim {
+namespace {
+using testing::at_polar;
+using testing::kDeg;
+
+ErtisSimulator& noisy_sim() {
+  static std::unique_ptr<ErtisSimulator> sim = std::make_unique<ErtisSimulator>(testing::default_params(0.01));
+  return *sim;
+}
+
+SensorMount mount_deg(double alpha_deg, double beta_deg, double l_m) {
+  return SensorMount(alpha_deg * kDeg, beta_deg * kDeg, l_m);
+}
+// Table I layout 2 (front and two sides) and layout 10 (two front corners and a rear sonar).
+std::vector<SensorMount> layout2() { return {mount_deg(0, -20, 0.14), mount_deg(90, -10, 0.10), mount_deg(-90, -5, 0.08)}; }
+std::vector<SensorMount> layout10() { return {mount_deg(45, -10, 0.06), mount_deg(-45, 10, 0.06), mount_deg(-180, 0, 0.0)}; }
+
+WallSegment wall(double ax, double ay, double bx, double by) {
+  WallSegment w;
+  w.a_m = {ax, ay};
+  w.b_m = {bx, by};
+  return w;
+}
+
+Scene corridor() {
+  Scene s;
+  s.segments.push_back(wall(-3, -1, 4, -1));
+  s.segments.push_back(wall(4, -1, 4, 1));
+  s.segments.push_back(wall(4, 1, 1.8, 1));
+  s.segments.push_back(wall(1.0, 1, -3, 1));
+  CircleObstacle c;
+  c.center_m = {2.5, -0.3};
+  c.radius_m = 0.15;
+  s.circles.push_back(c);
+  return s;
+}
+
+// Reflectors everywhere, including the grid's edges: 0.5 m and 5 m, +-90 deg, and just beyond.
+std::vector<PointReflector> edge_and_random_reflectors(std::uint32_t seed) {
+  std::vector<PointReflector> r;
+  for (double range : {0.49, 0.5, 0.52, 2.0, 4.98, 5.0, 5.02})
+    for (double az_deg : {-90.0, -89.0, -45.0, 0.0, 30.0, 89.0, 90.0}) r.push_back(at_polar(range, az_deg * kDeg, 0.8));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ur(0.5, 5.0), ua(-90 * kDeg, 90 * kDeg), us(0.05, 1.0);
+  for (int q = 0; q < 60; ++q) r.push_back(at_polar(ur(rng), ua(rng), us(rng)));
+  return r;
+}
+
+// Cells on every edge of the grid (first and last range row, first and last azimuth column) plus
+// random cells and a few short runs.
+std::vector<std::uint32_t> edge_cells(const PolarGrid& g, std::uint32_t seed) {
+  std::vector<std::uint32_t> c;
+  for (int k = 0; k < g.n_azimuths; ++k) {
+    c.push_back(static_cast<std::uint32_t>(g.index(0, k)));
+    c.push_back(static_cast<std::uint32_t>(g.index(g.n_ranges - 1, k)));
+  }
+  for (int i = 0; i < g.n_ranges; i += 3) {
+    c.push_back(static_cast<std::uint32_t>(g.index(i, 0)));
+    c.push_back(static_cast<std::uint32_t>(g.index(i, g.n_azimuths - 1)));
+  }
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::uint32_t> cell(0, static_cast<std::uint32_t>(g.size() - 1));
+  for (int q = 0; q < 3000; ++q) c.push_back(cell(rng));
+  for (int q = 0; q < 40; ++q) {
+    const std::uint32_t start = cell(rng);
+    for (std::uint32_t t = 0; t < 37 && start + t * g.n_azimuths < g.size(); ++t) c.push_back(start + t * g.n_azimuths);
+  }
+  return c;
+}
+
+struct Comparison {
+  double max_diff = 0.0, peak = 0.0;
+  std::size_t nonzero_outside = 0;
+};
+
+Comparison compare(const std::vector<float>& full, const std::vector<float>& part, const CellDemand& d,
+                   const PolarGrid& g) {
+  Comparison c;
+  for (std::size_t q = 0; q < full.size(); ++q) c.peak = std::max(c.peak, static_cast<double>(full[q]));
+  for (int i = 0; i < g.n_ranges; ++i)
+    for (int k = 0; k < g.n_azimuths; ++k) {
+      const std::size_t q = g.index(i, k);
+      if (d.contains(i, k)) c.max_diff = std::max(c.max_diff, std::abs(static_cast<double>(full[q]) - part[q]));
+      else c.nonzero_outside += part[q] != 0.0f;
+    }
+  return c;
+}
+
+const char* name(SonarMode m) { return m == SonarMode::full_chain ? "full chain" : "fast path"; }
+
+TEST(CellDemand, IntervalsSpansAndCells) {
+  PolarGrid g;
+  g.n_ranges = 100;
+  g.n_azimuths = 5;
+  std::vector<std::uint32_t> cells;
+  auto at = [&](int i, int k) { return static_cast<std::uint32_t>(g.index(i, k)); };
+  for (int i : {0, 1, 2, 10, 40, 41, 99}) cells.push_back(at(i, 3));
+  cells.push_back(at(2, 3));  // a repeat
+  cells.push_back(at(50, 0));
+  const CellDemand d(g, cells);
+  EXPECT_EQ(d.cell_count(), 8u);
+  EXPECT_TRUE(d.fits(g));
+  EXPECT_EQ(d.intervals_end(1) - d.intervals_begin(1), 0);
+  ASSERT_EQ(d.intervals_end(3) - d.intervals_begin(3), 4);
+  EXPECT_EQ(d.intervals_begin(3)[0].begin, 0);
+  EXPECT_EQ(d.intervals_begin(3)[0].end, 3);
+  EXPECT_EQ(d.intervals_begin(3)[1].begin, 10);
+  EXPECT_EQ(d.intervals_begin(3)[2].begin, 40);
+  EXPECT_EQ(d.intervals_begin(3)[2].end, 42);
+  EXPECT_EQ(d.intervals_begin(3)[3].begin, 99);
+  // Spans: 0..3 and 10 share one 16-bin chunk; 40..42 and 99 do not.
+  ASSERT_EQ(d.spans_end(3) - d.spans_begin(3), 3);
+  EXPECT_EQ(d.spans_begin(3)[0].end, 11);
+  EXPECT_TRUE(d.contains(41, 3));
+  EXPECT_FALSE(d.contains(42, 3));
+  EXPECT_TRUE(d.contains(50, 0));
+  EXPECT_FALSE(d.contains(50, 4));
+  std::vector<std::uint32_t> expected = cells;
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_EQ(d.cells(), expected);
+}
+
+TEST(CellDemand, CellOutsideTheGridAndWrongShapeThrowNamingThem) {
+  PolarGrid g;
+  const std::vector<std::uint32_t> cells = {0, 5, static_cast<std::uint32_t>(g.size())};
+  try {
+    CellDemand d(g, cells);
+    FAIL() << "no throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("cells[2] = " + std::to_string(g.size())), std::string::npos) << e.what();
+  }
+  PolarGrid small = g;
+  small.n_ranges = 200;
+  const CellDemand d(small, std::vector<std::uint32_t>{1, 2});
+  std::vector<float> out(g.size());
+  try {
+    testing::default_sim().energyscape(nullptr, 0, 0, out.data(), SonarMode::fast_path, &d);
+    FAIL() << "no throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("200 x 181"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DemandRendering, EqualsTheFullRenderAtTheDemandedCellsAndIsZeroElsewhere) {
+  ErtisSimulator& sim = noisy_sim();
+  const PolarGrid& g = sim.grid();
+  std::vector<CellDemand> demands;
+  std::vector<std::string> what;
+  for (int layout = 0; layout < 2; ++layout) {
+    const LayeredController ctrl(layout == 0 ? layout2() : layout10(), g);
+    for (int j = 0; j < ctrl.sensor_count(); ++j) {
+      demands.emplace_back(g, ctrl.cells_read(j));
+      what.push_back("controller layout " + std::to_string(layout == 0 ? 2 : 10) + " sensor " + std::to_string(j));
+    }
+  }
+  demands.emplace_back(g, edge_cells(g, 7));
+  what.push_back("grid edges and random cells");
+  std::vector<std::uint32_t> all(g.size());
+  for (std::size_t q = 0; q < all.size(); ++q) all[q] = static_cast<std::uint32_t>(q);
+  demands.emplace_back(g, all);
+  what.push_back("every cell");
+  demands.emplace_back(g, std::vector<std::uint32_t>{});
+  what.push_back("no cell");
+
+  const Scene corr = corridor();
+  const Pose2D poses[] = {{-0.5, -0.2, 10 * kDeg}, {1.0, 0.6, -35 * kDeg}, {3.2, 0.0, 80 * kDeg}};
+  std::vector<float> full(g.size()), part(g.size(), 7.0f);
+  double worst_rel = 0.0;
+  for (SonarMode mode : {SonarMode::full_chain, SonarMode::fast_path}) {
+    for (int scene = 0; scene < 5; ++scene) {
+      const std::uint64_t seed = 100 + scene;
+      const std::vector<PointReflector> points = edge_and_random_reflectors(static_cast<std::uint32_t>(scene));
+      auto render = [&](float* out, const CellDemand* d) {
+        if (scene < 3) sim.energyscape(corr, poses[scene], seed, out, mode, d);
+        else sim.energyscape(points.data(), points.size(), seed, out, mode, d);
+      };
+      render(full.data(), nullptr);
+      for (std::size_t t = 0; t < demands.size(); ++t) {
+        std::fill(part.begin(), part.end(), 7.0f);  // stale content must be overwritten
+        render(part.data(), &demands[t]);
+        const Comparison c = compare(full, part, demands[t], g);
+        ASSERT_GT(c.peak, 0.0);
+        EXPECT_LE(c.max_diff, 1e-6 * c.peak) << name(mode) << ", scene " << scene << ", " << what[t];
+        EXPECT_EQ(c.nonzero_outside, 0u) << name(mode) << ", scene " << scene << ", " << what[t];
+        worst_rel = std::max(worst_rel, c.max_diff / c.peak);
+      }
+    }
+  }
+  std::cout << "[measured] demand vs full render: worst max|diff| / peak = " << worst_rel << "\n";
+}
+
+TEST(DemandRendering, ControllerDemandIsASmallPartOfTheGrid) {
+  const PolarGrid g = noisy_sim().grid();
+  const LayeredController ctrl(layout2(), g);
+  for (int j = 0; j < ctrl.sensor_count(); ++j) {
+    const CellDemand d(g, ctrl.cells_read(j));
+    std::cout << "[measured] layout 2 sensor " << j << ": " << d.cell_count() << " cells (" << 100.0 * d.fraction()
+              << " %), " << d.interval_count() << " intervals, " << d.span_count() << " spans\n";
+    EXPECT_LT(d.fraction(), 0.3);
+    EXPECT_GT(d.cell_count(), 0u);
+  }
+}
+
+TEST(DemandRendering, AllocatesNothingPerCall) {
+  ErtisSimulator& sim = noisy_sim();
+  const PolarGrid& g = sim.grid();
+  const LayeredController ctrl(layout2(), g);
+  const CellDemand d(g, ctrl.cells_read(0));
+  const Scene corr = corridor();
+  const std::vector<PointReflector> points = edge_and_random_reflectors(3);
+  std::vector<float> out(g.size());
+  for (SonarMode mode : {SonarMode::full_chain, SonarMode::fast_path}) {
+    sim.energyscape(corr, Pose2D{-0.5, -0.2, 0.1}, 1, out.data(), mode, &d);  // warm-up
+    g_allocations = 0;
+    g_counting = true;
+    for (int t = 0; t < 3; ++t) {
+      sim.energyscape(corr, Pose2D{-0.5 + 0.1 * t, -0.2, 0.1}, 2 + t, out.data(), mode, &d);
+      sim.energyscape(points.data(), points.size(), 9 + t, out.data(), mode, &d);
+    }
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << name(mode);
+  }
+}
+
+}  // namespace
+}  // namespace afnav::sim
