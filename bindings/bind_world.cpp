@@ -243,6 +243,8 @@ void bind_world(py::module_& parent) {
       .def_readwrite("stop_on_collision", &LoopParams::stop_on_collision)
       .def_readwrite("record_every_ticks", &LoopParams::record_every_ticks)
       .def_readwrite("record_range_pool", &LoopParams::record_range_pool)
+      .def_readwrite("render_only_read_cells", &LoopParams::render_only_read_cells,
+                     "Render only the cells the controller reads (recorded ticks in full); same run either way.")
       .def("validate", &LoopParams::validate);
 
   py::class_<AgentSpec>(m, "AgentSpec", "A person (circle) or AGV (box) walking its own waypoint loop.")

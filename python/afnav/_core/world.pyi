@@ -85,6 +85,30 @@ class GuidanceParams:
     def angular_accel_max_rad_s2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def detour_after_s(self) -> float:
+        ...
+    @detour_after_s.setter
+    def detour_after_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detour_angle_rad(self) -> float:
+        ...
+    @detour_angle_rad.setter
+    def detour_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detour_max_s(self) -> float:
+        ...
+    @detour_max_s.setter
+    def detour_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detour_progress_m(self) -> float:
+        ...
+    @detour_progress_m.setter
+    def detour_progress_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def gamma_1_s(self) -> float:
         ...
     @gamma_1_s.setter
@@ -113,9 +137,9 @@ class WaypointGuidance:
         ...
     def reset(self) -> None:
         ...
-    def step(self, x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, heading_rad: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int, bool]:
+    def step(self, x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, heading_rad: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int, bool, int]:
         """
-        One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished).
+        One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side: 0 none, +1 left, -1 right).
         """
     @property
     def finished(self) -> bool:
@@ -198,6 +222,14 @@ class LoopParams:
     def record_range_pool(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def render_only_read_cells(self) -> bool:
+        """
+        Render only the cells the controller reads (recorded ticks in full); same run either way.
+        """
+    @render_only_read_cells.setter
+    def render_only_read_cells(self, arg0: bool) -> None:
+        ...
+    @property
     def tick_s(self) -> float:
         ...
     @tick_s.setter
@@ -213,7 +245,8 @@ class AgentSpec:
     """
     A person (circle) or AGV (box) walking its own waypoint loop.
     """
-    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    DEFAULT_YIELD_DISTANCE_M: typing.ClassVar[float] = 0.5
+    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
     @property
     def label(self) -> str:
@@ -235,6 +268,9 @@ class AgentSpec:
         ...
     @property
     def width_m(self) -> float:
+        ...
+    @property
+    def yield_distance_m(self) -> float:
         ...
 class WorldSpec:
     """

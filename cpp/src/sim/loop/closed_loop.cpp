@@ -8,6 +8,7 @@
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
 #include "afnav/sim/loop/seeding.hpp"
+#include "afnav/sim/loop/sensor_demands.hpp"
 #include "afnav/sim/world/clearance.hpp"
 #include "afnav/sim/world/world.hpp"
 
@@ -90,6 +91,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   std::vector<std::vector<float>> images(static_cast<std::size_t>(n_sensors), std::vector<float>(grid.size(), 0.0f));
   std::vector<const float*> image_ptrs(static_cast<std::size_t>(n_sensors));
   for (int j = 0; j < n_sensors; ++j) image_ptrs[j] = images[j].data();
+  const SensorDemands demands(policy, n_sensors, grid, lp.render_only_read_cells);  // what the policy reads
   Scene scene;
   r.n_agents = static_cast<int>(setup.world.agents.size());
 
@@ -110,10 +112,11 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     }
     if (n_sensors > 0) {
       world.fill_scene(scene);
+      const bool record = lp.record_every_ticks > 0 && tick % lp.record_every_ticks == 0;  // in full
       for (int j = 0; j < n_sensors; ++j)
-        source->render(scene, sensor_pose_world(pose, setup.sensors[j]), derive_seed(seed, tick, j), images[j].data());
-      if (lp.record_every_ticks > 0 && tick % lp.record_every_ticks == 0)
-        record_frame(r, static_cast<int>(tick), images, grid, lp.record_range_pool);
+        demands.render(*source, j, record, scene, sensor_pose_world(pose, setup.sensors[j]),
+                       derive_seed(seed, tick, j), images[j].data());
+      if (record) record_frame(r, static_cast<int>(tick), images, grid, lp.record_range_pool);
     }
     const PolicyCommand cmd = policy.step(image_ptrs.data(), n_sensors, g.v_m_s, g.omega_rad_s);
 

@@ -2,6 +2,7 @@
 // What turns the sonars' energyscapes and the guidance input (V_i, omega_i) into the robot's command
 // each tick: the layered controller (see layered_policy.hpp) or, as a baseline, the input alone.
 #include <cstdint>
+#include <vector>
 
 namespace afnav::sim {
 
@@ -18,6 +19,10 @@ class CommandPolicy {
   // energyscapes[j], j < n_sensors: sensor j's image this tick.
   virtual PolicyCommand step(const float* const* energyscapes, int n_sensors, double v_in_m_s,
                              double omega_in_rad_s) = 0;
+  // The cells of sensor j's image that step() can read (flat indices range * n_azimuths + azimuth,
+  // sorted, unique) in `cells`, and true; false (the default) if it may read any cell. The loop
+  // renders only these cells (LoopParams::render_only_read_cells).
+  virtual bool cells_read(int /*sensor*/, std::vector<std::uint32_t>& /*cells*/) const { return false; }
 };
 
 // The guidance law alone: the input passes through (layer 0), the sonars are ignored.

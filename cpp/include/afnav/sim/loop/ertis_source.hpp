@@ -13,6 +13,11 @@ class ErtisSource final : public EnergyscapeSource {
   void render(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out) override {
     sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_);
   }
+  // Only the demanded cells are computed (exactly their full-render values); the others are 0.
+  void render_cells(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed,
+                    const CellDemand& demand, float* out) override {
+    sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_, &demand);
+  }
 
  private:
   ErtisSimulator& sim_;

@@ -15,6 +15,11 @@ class LayeredPolicy final : public CommandPolicy {
     const ControllerOutput o = ctrl_.step(energyscapes, v_in_m_s, omega_in_rad_s);
     return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer)};
   }
+  // The controller's region masks and flow-line cells (LayeredController::cells_read).
+  bool cells_read(int sensor, std::vector<std::uint32_t>& cells) const override {
+    cells = ctrl_.cells_read(sensor);
+    return true;
+  }
 
  private:
   LayeredController& ctrl_;

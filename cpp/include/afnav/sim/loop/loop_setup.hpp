@@ -28,6 +28,9 @@ struct LoopParams {
   bool stop_on_collision = false;  // end the run at its first collision
   int record_every_ticks = 0;      // keep every n-th tick's energyscapes (for videos); 0 = none
   int record_range_pool = 8;       // ... max-pooled over this many range bins, >= 1
+  // Render only the cells the policy reads (CommandPolicy::cells_read; recorded ticks in full). The
+  // run is the same either way: the policy sees the same values at the cells it reads.
+  bool render_only_read_cells = true;
   void validate() const;
 };
 
