@@ -350,7 +350,7 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
         if not isinstance(t, dict):
             rd.fail(p, t, "must be a table")
         rd.no_unknown(t, {"label", "shape", "waypoints", "speed_m_s", "radius_m", "length_m", "width_m",
-                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m"}, p)
+                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m", "yield_side_margin_m"}, p)
         wps = rd.points(t, "waypoints", f"{p}.waypoints", minimum=2)
         for j in range(len(wps)):
             if wps[j] == wps[(j + 1) % len(wps)]:
@@ -370,7 +370,9 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
             start_delay_s=rd.number(t, "start_delay_s", f"{p}.start_delay_s", 0.0, non_negative=True),
             loop=rd.boolean(t, "loop", f"{p}.loop", True), reflectivity=refl,
             yield_distance_m=rd.number(t, "yield_distance_m", f"{p}.yield_distance_m",
-                                       _world.AgentSpec.DEFAULT_YIELD_DISTANCE_M, non_negative=True)))
+                                       _world.AgentSpec.DEFAULT_YIELD_DISTANCE_M, non_negative=True),
+            yield_side_margin_m=rd.number(t, "yield_side_margin_m", f"{p}.yield_side_margin_m",
+                                          _world.AgentSpec.DEFAULT_YIELD_SIDE_MARGIN_M, non_negative=True)))
     return spec
 
 

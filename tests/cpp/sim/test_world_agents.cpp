@@ -139,7 +139,7 @@ TEST(WorldAgents, PersonYieldsToARobotInItsPathAndWalksOnWhenItLeaves) {
   }
 }
 
-// An AGV (box) crossing in front of the robot does not stop for a robot beside its path.
+// An AGV (box) does not stop for a robot beside its path, but does for one within the side margin.
 TEST(WorldAgents, AgvIgnoresARobotBesideItsPath) {
   WorldSpec spec;
   AgentSpec agv;
@@ -149,9 +149,16 @@ TEST(WorldAgents, AgvIgnoresARobotBesideItsPath) {
   agv.waypoints_m = {{-3.0, 1.0}, {3.0, 1.0}};
   agv.loop = false;
   spec.agents.push_back(agv);
-  // Robot centre 1.0 m from the path: beyond half width 0.25 + radius 0.2.
+  // Robot centre 1.0 m from the path: beyond half width 0.25 + radius 0.2 + side margin 0.15.
   World world(spec, RobotParams{}, Pose2D{0.0, 0.0, 0.0});
   for (int i = 0; i < 1400; ++i) world.step({0.0, 0.0});  // 14 s: 6 m at 0.5 m/s takes 12 s
   EXPECT_NEAR(world.agent_poses()[0].x_m, 3.0, 1e-3);
   EXPECT_TRUE(world.collisions().empty());
+  // 0.55 m from the path: not touching (0.25 + 0.2 = 0.45) but within the margin (0.6): it stops
+  // with its front (0.4 m) 0.5 m + the robot's radius short of the robot's centre.
+  spec.agents[0].waypoints_m = {{-3.0, 0.55}, {3.0, 0.55}};
+  World near(spec, RobotParams{}, Pose2D{0.0, 0.0, 0.0});
+  for (int i = 0; i < 1400; ++i) near.step({0.0, 0.0});
+  EXPECT_NEAR(near.agent_poses()[0].x_m, -(0.4 + 0.5 + 0.2), 0.006);
+  EXPECT_TRUE(near.collisions().empty());
 }

@@ -46,7 +46,7 @@ inline Eigen::Vector2d agent_velocity(const AgentSpec& spec, AgentMotion& m, con
 // True when the robot's body (a circle at robot_m of robot_radius_m) is in the strip ahead of an
 // agent at p_m moving along unit direction u: from the agent's centre to yield_distance_m beyond
 // its front (its radius, or half its box length), and the agent's half width + the robot's radius
-// to each side. The agent then yields (holds still this step).
+// + yield_side_margin_m to each side. The agent then yields (holds still this step).
 inline bool robot_in_path(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& u,
                           const Eigen::Vector2d& robot_m, double robot_radius_m) {
   if (!(spec.yield_distance_m > 0.0)) return false;
@@ -57,7 +57,7 @@ inline bool robot_in_path(const AgentSpec& spec, const Eigen::Vector2d& p_m, con
   const double ahead_m = d.dot(u);
   const double across_m = std::abs(u.x() * d.y() - u.y() * d.x());
   return ahead_m > 0.0 && ahead_m <= front_m + spec.yield_distance_m + robot_radius_m &&
-         across_m <= half_width_m + robot_radius_m;
+         across_m <= half_width_m + robot_radius_m + spec.yield_side_margin_m;
 }
 
 }  // namespace afnav::sim::detail

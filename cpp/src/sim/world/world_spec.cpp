@@ -19,6 +19,7 @@ void AgentSpec::validate() const {
   require_non_negative(where, "start_delay_s", start_delay_s);
   require_non_negative(where, "reflectivity", reflectivity);
   require_non_negative(where, "yield_distance_m", yield_distance_m);
+  require_non_negative(where, "yield_side_margin_m", yield_side_margin_m);
   if (reflectivity > 1.0) fail_argument(where, "reflectivity", reflectivity, "must be <= 1");
   if (waypoints_m.size() < 2)
     fail_argument(where, "waypoints_m.size()", waypoints_m.size(), "must be >= 2");

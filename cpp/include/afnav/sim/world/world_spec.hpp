@@ -27,7 +27,8 @@ enum class AgentShape { kCircle, kBox };
 // kinematic Box2D body: it pushes the robot (a contact, counted as a collision). It yields as a
 // person does and as an AGV's protective field (ISO 3691-4) makes it: it holds still while the
 // robot's body is in the strip ahead of it, yield_distance_m deep beyond its front and its own
-// half width + the robot's radius to each side of its path; yield_distance_m = 0 never yields
+// half width + the robot's radius + yield_side_margin_m to each side of its path (so it does not
+// brush past a robot beside its path either); yield_distance_m = 0 never yields
 // (walks into the robot blind). See docs/world.md, "Agents".
 struct AgentSpec {
   std::string label = "agent";
@@ -41,6 +42,7 @@ struct AgentSpec {
   bool loop = true;                    // after the last waypoint go back to the first; else stop
   double reflectivity = 1.0;           // in [0, 1]
   double yield_distance_m = 0.5;       // depth of the strip ahead in which the robot stops it [m], >= 0
+  double yield_side_margin_m = 0.15;   // the strip's extra half width beyond touching distance [m], >= 0
   std::vector<Eigen::Vector2d> waypoints_m;  // >= 2 points; the agent starts at the first
   void validate() const;  // throws afnav::InvalidArgument naming the field and value
 };
