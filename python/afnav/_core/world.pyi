@@ -246,7 +246,8 @@ class AgentSpec:
     A person (circle) or AGV (box) walking its own waypoint loop.
     """
     DEFAULT_YIELD_DISTANCE_M: typing.ClassVar[float] = 0.5
-    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    DEFAULT_YIELD_SIDE_MARGIN_M: typing.ClassVar[float] = 0.15
+    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, yield_side_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> None:
         ...
     @property
     def label(self) -> str:
@@ -271,6 +272,9 @@ class AgentSpec:
         ...
     @property
     def yield_distance_m(self) -> float:
+        ...
+    @property
+    def yield_side_margin_m(self) -> float:
         ...
 class WorldSpec:
     """
