@@ -140,7 +140,7 @@ TEST(CellDemand, IntervalsSpansAndCells) {
   g.n_azimuths = 5;
   std::vector<std::uint32_t> cells;
   auto at = [&](int i, int k) { return static_cast<std::uint32_t>(g.index(i, k)); };
-  for (int i : {0, 1, 2, 10, 40, 41, 99}) cells.push_back(at(i, 3));
+  for (int i : {0, 1, 2, 4, 40, 41, 99}) cells.push_back(at(i, 3));
   cells.push_back(at(2, 3));  // a repeat
   cells.push_back(at(50, 0));
   const CellDemand d(g, cells);
@@ -150,13 +150,15 @@ TEST(CellDemand, IntervalsSpansAndCells) {
   ASSERT_EQ(d.intervals_end(3) - d.intervals_begin(3), 4);
   EXPECT_EQ(d.intervals_begin(3)[0].begin, 0);
   EXPECT_EQ(d.intervals_begin(3)[0].end, 3);
-  EXPECT_EQ(d.intervals_begin(3)[1].begin, 10);
+  EXPECT_EQ(d.intervals_begin(3)[1].begin, 4);
   EXPECT_EQ(d.intervals_begin(3)[2].begin, 40);
   EXPECT_EQ(d.intervals_begin(3)[2].end, 42);
   EXPECT_EQ(d.intervals_begin(3)[3].begin, 99);
-  // Spans: 0..3 and 10 share one 16-bin chunk; 40..42 and 99 do not.
+  // Spans (chunks of CellDemand::kSpanChunkBins = 4 bins): 0..3 and 4 cost no more as one span
+  // (2 chunks) than apart; 40..42 and 99 stay apart.
   ASSERT_EQ(d.spans_end(3) - d.spans_begin(3), 3);
-  EXPECT_EQ(d.spans_begin(3)[0].end, 11);
+  EXPECT_EQ(d.spans_begin(3)[0].end, 5);
+  EXPECT_EQ(d.spans_begin(3)[1].begin, 40);
   EXPECT_TRUE(d.contains(41, 3));
   EXPECT_FALSE(d.contains(42, 3));
   EXPECT_TRUE(d.contains(50, 0));

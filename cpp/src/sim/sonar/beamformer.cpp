@@ -22,14 +22,18 @@ constexpr int kChunk = 16;  // complex bins summed in registers
 // aligned(4) allows unaligned loads, may_alias makes reading float arrays through it legal.
 typedef float V8 __attribute__((vector_size(32), aligned(4), may_alias));
 
+constexpr int kNarrowChunk = 4;  // complex bins per step of the tail loop (short demand spans)
+
 // For every run j < n_runs (microphones x taps) with complex weight w = wr + i wi:
 //   beam_a[0 .. 2 count) += wr * run,   beam_b[0 .. 2 count) += wi * run
 // over the complex runs starting at zp + 2 off[j]; the caller forms a + i b (the complex
-// product without shuffles in the loop). Reads up to kChunk - 1 complex samples beyond each run;
-// the buffers are padded for it.
+// product without shuffles in the loop). Bins go kChunk at a time while more than 12 remain, then
+// kNarrowChunk at a time (every bin's sum has the same terms in the same order either way). Reads
+// up to kChunk - 1 complex samples beyond each run; the buffers are padded for it.
 inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const std::int32_t* off, const float* w,
                                                          int n_runs, int count, float* beam_a, float* beam_b) {
-  for (int c0 = 0; c0 < count; c0 += kChunk) {
+  int c0 = 0;
+  for (; count - c0 > 12; c0 += kChunk) {
     V8 a0 = {}, a1 = {}, a2 = {}, a3 = {}, b0 = {}, b1 = {}, b2 = {}, b3 = {};
     for (int m = 0; m < n_runs; ++m) {
       const V8* src = reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
@@ -54,6 +58,16 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
     db[1] = b1;
     db[2] = b2;
     db[3] = b3;
+  }
+  for (; c0 < count; c0 += kNarrowChunk) {
+    V8 a0 = {}, b0 = {};
+    for (int m = 0; m < n_runs; ++m) {
+      const V8 s0 = *reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
+      a0 += w[2 * m] * s0;
+      b0 += w[2 * m + 1] * s0;
+    }
+    *reinterpret_cast<V8*>(beam_a + 2 * c0) = a0;
+    *reinterpret_cast<V8*>(beam_b + 2 * c0) = b0;
   }
 }
 
@@ -160,15 +174,16 @@ std::size_t Beamformer::memory_bytes() const {
 }
 
 void Beamformer::to_polyphase() {
+  // Sample g of a channel goes to row g % D, element g / D: read the channel once, in order, and
+  // write D rows side by side (each row a sequential stream).
   const int dec = decimation_;
+  const int full_q = length_ / dec;  // rows complete up to here
   for (int m = 0; m < n_mics_; ++m) {
-    const std::complex<float>* src = lin_.data() + static_cast<std::ptrdiff_t>(m) * length_;
-    std::complex<float>* dst = poly_.data() + static_cast<std::ptrdiff_t>(m) * dec * poly_length_;
-    for (int p = 0; p < dec; ++p) {
-      std::complex<float>* row = dst + static_cast<std::ptrdiff_t>(p) * poly_length_;
-      int q = 0;
-      for (int g = p; g < length_; g += dec) row[q++] = src[g];
-    }
+    const std::uint64_t* src = reinterpret_cast<const std::uint64_t*>(lin_.data() + static_cast<std::ptrdiff_t>(m) * length_);
+    std::uint64_t* dst = reinterpret_cast<std::uint64_t*>(poly_.data() + static_cast<std::ptrdiff_t>(m) * dec * poly_length_);
+    for (int q = 0; q < full_q; ++q, src += dec)
+      for (int p = 0; p < dec; ++p) dst[static_cast<std::ptrdiff_t>(p) * poly_length_ + q] = src[p];
+    for (int p = 0; p < length_ - full_q * dec; ++p) dst[static_cast<std::ptrdiff_t>(p) * poly_length_ + full_q] = src[p];
   }
 }
 

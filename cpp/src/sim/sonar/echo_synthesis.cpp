@@ -24,8 +24,9 @@ void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_
   const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length();
   const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
   for (std::size_t r = 0; r < n; ++r) {
+    const EchoSource src = echo_source(array, reflectors[r]);  // the emitter half, once per reflector
     for (int m = 0; m < bf.n_mics(); ++m) {
-      const EchoPath e = echo_path(array, m, reflectors[r]);
+      const EchoPath e = echo_path(array, m, reflectors[r], src);
       if (e.amplitude == 0.0) continue;
       const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
       const float a = static_cast<float>(e.amplitude) * p.level;
@@ -63,21 +64,39 @@ NoiseBank::NoiseBank(const std::vector<float>& call_samples, int n_channels, int
   }
 }
 
-void NoiseBank::add(std::uint64_t seed, float sigma, Beamformer& bf) const {
+namespace {
+// dst[j] (+)= sigma * bank[(pos + j) % length] for j < len, with the bank channel and pos of
+// microphone m drawn from state exactly as add() always did.
+template <bool Add>
+void noise_into(const std::vector<std::complex<float>>& bank, int n_channels, int length, std::uint64_t seed,
+                float sigma, Beamformer& bf) {
   std::uint64_t state = seed ^ 0xA0761D6478BD642Full;
-  const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_channels_));
+  const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_channels));
   const int len = bf.window_length();
   for (int m = 0; m < bf.n_mics(); ++m) {
-    const std::complex<float>* src = bank_.data() + static_cast<std::ptrdiff_t>((m + shift) % n_channels_) * length_;
-    int pos = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(length_));
+    const std::complex<float>* src = bank.data() + static_cast<std::ptrdiff_t>((m + shift) % n_channels) * length;
+    int pos = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(length));
     std::complex<float>* dst = bf.channel(m);
     for (int j = 0; j < len;) {
-      const int run = std::min(len - j, length_ - pos);
-      for (int t = 0; t < run; ++t) dst[j + t] += sigma * src[pos + t];
+      const int run = std::min(len - j, length - pos);
+      if constexpr (Add) {
+        for (int t = 0; t < run; ++t) dst[j + t] += sigma * src[pos + t];
+      } else {
+        for (int t = 0; t < run; ++t) dst[j + t] = sigma * src[pos + t];
+      }
       j += run;
       pos = 0;
     }
   }
+}
+}  // namespace
+
+void NoiseBank::add(std::uint64_t seed, float sigma, Beamformer& bf) const {
+  noise_into<true>(bank_, n_channels_, length_, seed, sigma, bf);
+}
+
+void NoiseBank::set(std::uint64_t seed, float sigma, Beamformer& bf) const {
+  noise_into<false>(bank_, n_channels_, length_, seed, sigma, bf);
 }
 
 }  // namespace afnav::sim

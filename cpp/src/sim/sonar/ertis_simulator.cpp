@@ -125,8 +125,8 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
     fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand);
     return;
   }
-  beamformer_.clear_channels();
-  if (noise_) noise_->add(seed, sigma, beamformer_);
+  if (noise_) noise_->set(seed, sigma, beamformer_);  // every sample: no clear needed
+  else beamformer_.clear_channels();
   add_echoes(params_.array, params_.medium, params_.call.fs_hz, pulses_, reflectors, n, beamformer_);
   if (demand != nullptr) beamformer_.run(static_cast<float>(calibration_), out, *demand);
   else beamformer_.run(static_cast<float>(calibration_), out);

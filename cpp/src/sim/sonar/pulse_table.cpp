@@ -26,6 +26,7 @@ PulseTable::PulseTable(const std::vector<float>& call_samples, const CallParams&
   const int len = 2 * half_;
   table_.assign(static_cast<std::size_t>(n_paths_) * frac_steps_ * len, {0.0f, 0.0f});
   peak_.assign(static_cast<std::size_t>(n_paths_), 0.0);
+  log_peak_.assign(peak_.size(), 0.0);
   std::vector<std::complex<float>> shaped(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
   std::vector<double> power(static_cast<std::size_t>(n / 2));
   for (int k = 1; k < n / 2; ++k) power[k] = 2.0 * std::norm(std::complex<double>(spectrum[k]));
@@ -39,6 +40,7 @@ PulseTable::PulseTable(const std::vector<float>& call_samples, const CallParams&
       peak += weighted[k];
     }
     peak_[j] = peak / n;
+    log_peak_[j] = std::log(peak_[j]);
     for (int f = 0; f < frac_steps_; ++f) {
       const double shift = half_ + static_cast<double>(f) / frac_steps_;  // delay in samples
       std::fill(shaped.begin(), shaped.end(), std::complex<float>(0.0f, 0.0f));
@@ -75,7 +77,7 @@ double PulseTable::peak(double path_m) const {
   const int j = std::min(static_cast<int>(x), n_paths_ - 2);
   const double w = x - j;
   // Absorption is exponential in the path: interpolate the logarithm.
-  return std::exp((1.0 - w) * std::log(peak_[j]) + w * std::log(peak_[j + 1]));
+  return std::exp((1.0 - w) * log_peak_[j] + w * log_peak_[j + 1]);
 }
 
 }  // namespace afnav::sim

@@ -2,8 +2,8 @@
 // A cell demand: the energyscape cells a consumer reads (e.g. LayeredController::cells_read), so a
 // renderer can compute only those. Built once (it sorts and merges), read every tick; it holds, per
 // azimuth column, the ascending disjoint intervals [begin, end) of range bins, and the same
-// intervals merged into spans for renderers that compute kSpanChunkBins bins at a time (the full
-// chain's delay-and-sum): two intervals are joined when the span over both costs no more chunks
+// intervals merged into spans for renderers that compute kSpanChunkBins bins at a time (the tail
+// loop of the full chain's delay-and-sum): two intervals are joined when the span over both costs no more chunks
 // than the two apart. A demand is tied to a grid shape (n_ranges x n_azimuths).
 //
 //   afnav::sim::CellDemand demand(sim.grid(), controller.cells_read(j));   // once
@@ -23,7 +23,7 @@ struct RangeInterval {
 
 class CellDemand {
  public:
-  static constexpr int kSpanChunkBins = 16;
+  static constexpr int kSpanChunkBins = 4;
 
   CellDemand() = default;  // no grid, no cells
   // cells: flat indices range * n_azimuths + azimuth on grid, in any order, repeats allowed.

@@ -24,6 +24,30 @@ struct EchoPath {
   double amplitude = 0.0;  // strength * D_emitter * D_mic / (r_emitter * r_mic), before absorption
 };
 
+// The emitter -> reflector half of every microphone's path (the same for all microphones).
+struct EchoSource {
+  double r_e_m = 0.0;                // emitter -> reflector [m]
+  double strength_directivity = 0.0;  // strength * D_emitter
+};
+
+inline EchoSource echo_source(const ArrayParams& array, const PointReflector& reflector) {
+  const Eigen::Vector3d& x = reflector.position_m;
+  return {(x - array.emitter_position_m).norm(),
+          reflector.strength * directivity(array.emitter_directivity_p, array.emitter_position_m, x)};
+}
+
+// echo_path() with the emitter half given (the same numbers, computed once per reflector).
+inline EchoPath echo_path(const ArrayParams& array, int mic, const PointReflector& reflector, const EchoSource& src) {
+  const Eigen::Vector3d& x = reflector.position_m;
+  const Eigen::Vector3d mic_p = array.mic_positions_m.row(mic).transpose();
+  const double r_m = (x - mic_p).norm();
+  EchoPath e;
+  e.path_m = src.r_e_m + r_m;
+  const double spread = src.r_e_m * r_m;
+  e.amplitude = spread > 0.0 ? src.strength_directivity * directivity(array.mic_directivity_p, mic_p, x) / spread : 0.0;
+  return e;
+}
+
 inline EchoPath echo_path(const ArrayParams& array, int mic, const PointReflector& reflector) {
   const Eigen::Vector3d& x = reflector.position_m;
   const Eigen::Vector3d mic_p = array.mic_positions_m.row(mic).transpose();

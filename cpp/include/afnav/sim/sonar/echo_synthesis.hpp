@@ -29,6 +29,8 @@ class NoiseBank {
   NoiseBank(const std::vector<float>& call_samples, int n_channels, int min_length);
   // Adds sigma * noise to every channel of bf.
   void add(std::uint64_t seed, float sigma, Beamformer& bf) const;
+  // Sets every channel of bf to sigma * noise (the same draws as add(); no clear needed first).
+  void set(std::uint64_t seed, float sigma, Beamformer& bf) const;
   std::size_t memory_bytes() const { return bank_.size() * sizeof(std::complex<float>); }
   int length() const { return length_; }
 

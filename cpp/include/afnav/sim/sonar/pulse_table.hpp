@@ -37,6 +37,7 @@ class PulseTable {
   double path_step_m_;
   std::vector<std::complex<float>> table_;  // [path][frac][2H]
   std::vector<double> peak_;                // [path]
+  std::vector<double> log_peak_;            // [path]: log(peak_), for the interpolation in peak()
 };
 
 }  // namespace afnav::sim
