@@ -187,9 +187,10 @@ void Beamformer::to_polyphase() {
   }
 }
 
+void Beamformer::clear_polyphase() { std::fill(poly_.begin(), poly_.end(), std::complex<float>(0.0f, 0.0f)); }
+
 template <bool Complex>
 void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_cpx) {
-  to_polyphase();
   const float* zp = reinterpret_cast<const float*>(poly_.data());
   const std::int32_t* off = offsets_.data();
   float* beam_a = reinterpret_cast<float*>(beam_.data());
@@ -212,12 +213,28 @@ void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_
   }
 }
 
-void Beamformer::run(float scale, float* out) { run_impl<false>(scale, out, nullptr); }
+void Beamformer::run(float scale, float* out) {
+  to_polyphase();
+  run_impl<false>(scale, out, nullptr);
+}
 
 void Beamformer::run(float scale, float* out, const CellDemand& demand) {
   demand.require_shape("Beamformer.run", n_ranges_, n_dirs_);
-  std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
   to_polyphase();
+  run_demand(scale, out, demand);
+}
+
+void Beamformer::run_polyphase(float scale, float* out, const CellDemand* demand) {
+  if (demand == nullptr) {
+    run_impl<false>(scale, out, nullptr);
+    return;
+  }
+  demand->require_shape("Beamformer.run_polyphase", n_ranges_, n_dirs_);
+  run_demand(scale, out, *demand);
+}
+
+void Beamformer::run_demand(float scale, float* out, const CellDemand& demand) {
+  std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
   const float* zp = reinterpret_cast<const float*>(poly_.data());
   const std::int32_t* off = offsets_.data();
   float* beam_a = reinterpret_cast<float*>(beam_.data());
@@ -253,6 +270,9 @@ void Beamformer::run(float scale, float* out, const CellDemand& demand) {
     }
   }
 }
-void Beamformer::run_complex(std::complex<float>* out) { run_impl<true>(1.0f, nullptr, out); }
+void Beamformer::run_complex(std::complex<float>* out) {
+  to_polyphase();
+  run_impl<true>(1.0f, nullptr, out);
+}
 
 }  // namespace afnav::sim

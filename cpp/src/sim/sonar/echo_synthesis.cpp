@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 
+#include "afnav/control/error.hpp"
 #include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/fft.hpp"
 
@@ -16,6 +18,25 @@ namespace afnav::sim {
 namespace {
 AFNAV_CLONES void axpy(float a, const float* x, float* y, int n) {
   for (int t = 0; t < n; ++t) y[t] += a * x[t];
+}
+
+// One echo into D polyphase rows: sub-pulse j (sub + j * 2 stride floats, 2 stride floats, stride
+// a multiple of 4) goes to row (first + j) % D from element (first + j) / D on; rows are row_step
+// floats apart.
+AFNAV_CLONES void axpy_phases(float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first,
+                              int dec) {
+  const int n = 2 * stride;
+  int row = first % dec, q = first / dec;  // of sample first + j, stepped without divisions
+  for (int j = 0; j < dec; ++j, ++row) {
+    if (row == dec) {
+      row = 0;
+      ++q;
+    }
+    const float* x = sub + static_cast<std::ptrdiff_t>(j) * n;
+    float* y = rows + row * row_step + 2 * static_cast<std::ptrdiff_t>(q);
+    for (int t0 = 0; t0 < n; t0 += 8)
+      for (int t = t0; t < t0 + 8; ++t) y[t] += a * x[t];
+  }
 }
 }  // namespace
 
@@ -36,6 +57,52 @@ void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_
       float* dst = reinterpret_cast<float*>(bf.channel(m) + first + l0);
       const float* src = reinterpret_cast<const float*>(p.pulse + l0);
       axpy(a, src, dst, 2 * (l1 - l0));
+    }
+  }
+}
+
+PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
+    : dec_(decimation), length_(pulses.length()) {
+  if (decimation < 1) fail_argument("PolyphasePulses", "decimation", decimation, "must be >= 1");
+  stride_ = ((length_ + dec_ - 1) / dec_ + 3) / 4 * 4;
+  table_.assign(static_cast<std::size_t>(pulses.count()) * dec_ * stride_, {0.0f, 0.0f});
+  for (int e = 0; e < pulses.count(); ++e) {
+    const std::complex<float>* p = pulses.pulse(e);
+    for (int l = 0; l < length_; ++l) table_[(static_cast<std::size_t>(e) * dec_ + l % dec_) * stride_ + l / dec_] = p[l];
+  }
+}
+
+void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
+                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf) {
+  const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
+  if (dec != bf.decimation())
+    fail_argument("add_echoes_polyphase", "decimation", dec, "must equal the beamformer's " + std::to_string(bf.decimation()));
+  const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
+  for (std::size_t r = 0; r < n; ++r) {
+    const EchoSource src = echo_source(array, reflectors[r]);
+    for (int m = 0; m < bf.n_mics(); ++m) {
+      const EchoPath e = echo_path(array, m, reflectors[r], src);
+      if (e.amplitude == 0.0) continue;
+      const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
+      const float a = static_cast<float>(e.amplitude) * p.level;
+      const int first = p.n_first - n_lo;  // window index of pulse[0]
+      if (first >= 0 && first + dec * poly.sub_stride() <= len) {
+        // Samples l = j + D t of the pulse go to window index first + j + D t: row (first + j) % D,
+        // elements from (first + j) / D on, contiguous.
+        float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
+        const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
+        axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows, row_step,
+                    first, dec);
+        continue;
+      }
+      const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
+      for (int l = l0; l < l1; ++l) {
+        const int g = first + l;
+        float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
+        const float* x = reinterpret_cast<const float*>(p.pulse + l);
+        d[0] += a * x[0];
+        d[1] += a * x[1];
+      }
     }
   }
 }
@@ -90,6 +157,32 @@ void noise_into(const std::vector<std::complex<float>>& bank, int n_channels, in
   }
 }
 }  // namespace
+
+void NoiseBank::set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const {
+  std::uint64_t state = seed ^ 0xA0761D6478BD642Full;  // the draws of noise_into()
+  const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_channels_));
+  const int len = bf.window_length(), dec = bf.decimation();
+  for (int m = 0; m < bf.n_mics(); ++m) {
+    const std::complex<float>* src = bank_.data() + static_cast<std::ptrdiff_t>((m + shift) % n_channels_) * length_;
+    int pos = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(length_));
+    std::complex<float>* rows = bf.poly_row(m, 0);
+    const std::ptrdiff_t row_step = bf.poly_row(m, 1 % dec) - rows;  // 0 when dec == 1
+    for (int j = 0; j < len;) {
+      const int run = std::min(len - j, length_ - pos);
+      const std::complex<float>* s = src + pos - j;  // window index g reads s[g]
+      int g = j;
+      const int end = j + run;
+      for (; g < end && g % dec != 0; ++g) rows[(g % dec) * row_step + g / dec] = sigma * s[g];
+      for (; g + dec <= end; g += dec) {  // one element of every row
+        std::complex<float>* d = rows + g / dec;
+        for (int p = 0; p < dec; ++p) d[p * row_step] = sigma * s[g + p];
+      }
+      for (; g < end; ++g) rows[(g % dec) * row_step + g / dec] = sigma * s[g];
+      j = end;
+      pos = 0;
+    }
+  }
+}
 
 void NoiseBank::add(std::uint64_t seed, float sigma, Beamformer& bf) const {
   noise_into<true>(bank_, n_channels_, length_, seed, sigma, bf);

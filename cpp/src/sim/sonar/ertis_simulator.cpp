@@ -74,6 +74,7 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
       beamformer_(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz,
                   grid_ranges(params_.processing.grid), grid_directions(params_.processing.grid),
                   params_.processing.range_block_bins, carrier_hz_, params_.processing.steering),
+      poly_pulses_(pulses_, beamformer_.decimation()),
       extractor_(params_.reflectors, params_.processing.max_reflectors),
       mic_(params_.array, params_.call, params_.medium, call_, recording_length(params_, static_cast<int>(call_.size())),
            max_path_m(params_) / params_.medium.speed_of_sound_m_s) {
@@ -101,7 +102,8 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
 }
 
 std::size_t ErtisSimulator::memory_bytes() const {
-  return pulses_.memory_bytes() + beamformer_.memory_bytes() + (noise_ ? noise_->memory_bytes() : 0) +
+  return pulses_.memory_bytes() + poly_pulses_.memory_bytes() + beamformer_.memory_bytes() +
+         (noise_ ? noise_->memory_bytes() : 0) +
          fast_->memory_bytes() + call_.size() * sizeof(float);
 }
 
@@ -125,11 +127,13 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
     fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand);
     return;
   }
-  if (noise_) noise_->set(seed, sigma, beamformer_);  // every sample: no clear needed
-  else beamformer_.clear_channels();
-  add_echoes(params_.array, params_.medium, params_.call.fs_hz, pulses_, reflectors, n, beamformer_);
-  if (demand != nullptr) beamformer_.run(static_cast<float>(calibration_), out, *demand);
-  else beamformer_.run(static_cast<float>(calibration_), out);
+  // Straight into the delay-and-sum's polyphase channels: noise (every sample, so no clear), then
+  // the echoes; the same values as the linear channels + run() of process().
+  if (noise_) noise_->set_polyphase(seed, sigma, beamformer_);
+  else beamformer_.clear_polyphase();
+  add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, reflectors, n,
+                       beamformer_);
+  beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand);
 }
 
 void ErtisSimulator::mic_signals(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out) {

@@ -66,7 +66,8 @@ PulseTable::Entry PulseTable::entry(double path_m, double delay_samples) const {
   }
   const int j = std::clamp(static_cast<int>(std::lround(path_m / path_step_m_)), 0, n_paths_ - 1);
   Entry e;
-  e.pulse = table_.data() + (static_cast<std::ptrdiff_t>(j) * frac_steps_ + f) * (2 * half_);
+  e.index = j * frac_steps_ + f;
+  e.pulse = table_.data() + static_cast<std::ptrdiff_t>(e.index) * (2 * half_);
   e.n_first = n0 - half_;
   e.level = static_cast<float>(peak(path_m) / peak_[j]);
   return e;

@@ -59,11 +59,24 @@ class Beamformer {
   // demanded cells get exactly run()'s values (the same operations per cell). Throws
   // InvalidArgument if the demand's shape is not n_ranges() x n_directions().
   void run(float scale, float* out, const CellDemand& demand);
+
+  // The polyphase channels the delay-and-sum reads: window sample g (< window_length()) of
+  // microphone m is element g / decimation() of poly_row(m, g % decimation()); the rows are
+  // zero-padded beyond and writers must keep that padding 0. A writer that fills them directly
+  // (the per-tick synthesis) calls run_polyphase(), which skips the copy from the linear channels.
+  int decimation() const { return decimation_; }
+  std::complex<float>* poly_row(int m, int phase) {
+    return poly_.data() + (static_cast<std::ptrdiff_t>(m) * decimation_ + phase) * poly_length_;
+  }
+  void clear_polyphase();
+  // run() (demand null) or run(scale, out, demand) on the polyphase channels as they are.
+  void run_polyphase(float scale, float* out, const CellDemand* demand = nullptr);
   std::size_t memory_bytes() const;
 
  private:
   template <bool Complex>
   void run_impl(float scale, float* out_mag, std::complex<float>* out_cpx);
+  void run_demand(float scale, float* out, const CellDemand& demand);
   void to_polyphase();
 
   struct Run {

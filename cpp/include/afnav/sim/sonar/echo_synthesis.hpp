@@ -21,6 +21,31 @@ namespace afnav::sim {
 void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
                 const PointReflector* reflectors, std::size_t n, Beamformer& bf);
 
+// The pulse table split by sample phase for a beamformer of decimation D: sub-pulse j of every
+// pulse holds pulse[j + D t], t < ceil((2H - j) / D), zero-padded to sub_stride() (a multiple of
+// 4 complex samples, so an echo adds whole AVX vectors), so an echo adds into the beamformer's
+// polyphase rows as D contiguous runs (no copy from linear channels afterwards). The padding adds
+// zeros: values change at most in the sign of a zero, magnitudes not at all.
+class PolyphasePulses {
+ public:
+  PolyphasePulses(const PulseTable& pulses, int decimation);
+  int decimation() const { return dec_; }
+  int sub_stride() const { return stride_; }  // complex samples per sub-pulse, padding included
+  const std::complex<float>* sub(int index, int j) const {
+    return table_.data() + (static_cast<std::ptrdiff_t>(index) * dec_ + j) * stride_;
+  }
+  std::size_t memory_bytes() const { return table_.size() * sizeof(std::complex<float>); }
+
+ private:
+  int dec_, length_, stride_;
+  std::vector<std::complex<float>> table_;  // [pulse][phase j][t < stride_]
+};
+
+// add_echoes() into the polyphase channels of bf (decimation must be poly.decimation()): the same
+// operations on every sample, so run_polyphase() afterwards equals add_echoes() + run().
+void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
+                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf);
+
 // A bank of matched-filtered analytic white noise (unit variance per microphone sample before
 // the filter), made at construction by the same FFT matched filter as process(). Each call takes,
 // for every microphone, a different bank channel at a seeded random circular offset.
@@ -31,6 +56,8 @@ class NoiseBank {
   void add(std::uint64_t seed, float sigma, Beamformer& bf) const;
   // Sets every channel of bf to sigma * noise (the same draws as add(); no clear needed first).
   void set(std::uint64_t seed, float sigma, Beamformer& bf) const;
+  // The same, written into bf's polyphase channels (for run_polyphase()).
+  void set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const;
   std::size_t memory_bytes() const { return bank_.size() * sizeof(std::complex<float>); }
   int length() const { return length_; }
 

@@ -86,6 +86,7 @@ class ErtisSimulator {
   double carrier_hz_;
   PulseTable pulses_;
   Beamformer beamformer_;
+  PolyphasePulses poly_pulses_;  // pulses_ split for beamformer_'s polyphase channels (per-tick synthesis)
   std::unique_ptr<NoiseBank> noise_;
   SceneReflectors extractor_;
   MicSynthesizer mic_;

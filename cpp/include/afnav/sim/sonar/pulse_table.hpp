@@ -22,12 +22,15 @@ class PulseTable {
     const std::complex<float>* pulse;  // 2H samples; pulse[l] belongs to sample n_first + l
     int n_first;                       // first sample index
     float level;                       // peak correction for the exact path (table uses the nearest)
+    int index;                         // which tabulated pulse (0 .. count() - 1)
   };
   // The pulse of an echo whose delay is delay_samples (at fs) after a two-way path of path_m.
   Entry entry(double path_m, double delay_samples) const;
 
   int half_length() const { return half_; }
   int length() const { return 2 * half_; }
+  int count() const { return n_paths_ * frac_steps_; }  // tabulated pulses
+  const std::complex<float>* pulse(int index) const { return table_.data() + static_cast<std::ptrdiff_t>(index) * 2 * half_; }
   // |p_R(0)|: the matched-filter peak of an echo of amplitude 1 after path_m (interpolated).
   double peak(double path_m) const;
   std::size_t memory_bytes() const { return table_.size() * sizeof(std::complex<float>); }
