@@ -36,8 +36,8 @@ def _rss_mb() -> float:
 
 
 def main(args) -> int:
-    from afnav import _core
-    from afnav.sonar import ErtisSimulator, corridor_scene
+    from afnav import _core, layouts
+    from afnav.sonar import CellDemand, ErtisSimulator, corridor_scene
 
     rss0 = _rss_mb()
     t0 = time.perf_counter()
@@ -53,10 +53,18 @@ def main(args) -> int:
     scene, pose = corridor_scene(), (-1.0, 0.2, 0.1)
     n_scene = len(sim.reflectors(scene=scene, sensor_pose=pose)["kinds"])
     g = sim.grid
+    # The cells the layered controller reads from layout 2's front sonar (the most of its three).
+    ctrl = _core.control.LayeredController(layout=list(layouts.load("2")), grid=g)
+    demand = CellDemand(g, ctrl.cells_read(0))
+    dname = f"demand (controller cells of layout 2, sensor 0: {100 * demand.fraction:.1f} % of the grid)"
 
     rows = [
         ("full chain", lambda: sim.energyscape(positions_m=pos, strengths=strength, mode="full")),
         ("fast path", lambda: sim.energyscape(positions_m=pos, strengths=strength, mode="fast")),
+        (f"full chain, {dname}",
+         lambda: sim.energyscape(positions_m=pos, strengths=strength, mode="full", demand=demand)),
+        (f"fast path, {dname}",
+         lambda: sim.energyscape(positions_m=pos, strengths=strength, mode="fast", demand=demand)),
         (f"full chain, corridor scene ({n_scene} reflectors incl. extraction)",
          lambda: sim.energyscape(scene=scene, sensor_pose=pose, mode="full")),
         (f"fast path, corridor scene ({n_scene} reflectors incl. extraction)",
@@ -66,6 +74,8 @@ def main(args) -> int:
          lambda: sim.energyscape(positions_m=np.zeros((0, 3)), mode="full")),
         ("  part: fast path with 0 reflectors (noise tiles + magnitudes)",
          lambda: sim.energyscape(positions_m=np.zeros((0, 3)), mode="fast")),
+        ("  part: full chain with 0 reflectors, demand of layout 2 sensor 0",
+         lambda: sim.energyscape(positions_m=np.zeros((0, 3)), mode="full", demand=demand)),
     ]
     rec = sim.mic_signals(positions_m=pos, strengths=strength)
     rows += [
@@ -74,12 +84,12 @@ def main(args) -> int:
     ]
     print(f"afnav bench sonar: {sim.n_mics} mics, grid {g.n_ranges} x {g.n_azimuths}, {args.reflectors} point "
           f"reflectors, noise_std {args.noise_std}, median of {args.repeat}")
-    print(f"{'what':<74} {'cpu ms':>8} {'wall ms':>8}")
+    print(f"{'what':<92} {'cpu ms':>8} {'wall ms':>8}")
     results = {}
     for name, fn in rows:
         cpu, wall = _time(fn, args.repeat)
         results[name] = cpu
-        print(f"{name:<74} {cpu:8.2f} {wall:8.2f}")
+        print(f"{name:<92} {cpu:8.2f} {wall:8.2f}")
     full, fast = results["full chain"], results["fast path"]
     fixed = results["  part: full chain with 0 reflectors (noise + delay-and-sum + envelope)"]
     print(f"budget: full chain 5 ms -> {'met' if full <= 5.0 else f'missed by {full - 5.0:.2f} ms'}; "
@@ -88,6 +98,9 @@ def main(args) -> int:
           f"{g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 2 complex taps, envelope), "
           f"{(full - fixed) / max(args.reflectors, 1) * 1e3:.1f} us per reflector (32 pulses of "
           f"{2 * sim.params.processing.pulse_half_length_samples} complex samples)")
+    dfull, dfast = results[f"full chain, {dname}"], results[f"fast path, {dname}"]
+    print(f"demand-driven rendering ({demand.cell_count} of {g.n_ranges * g.n_azimuths} cells, the same values "
+          f"there): full chain {full / dfull:.1f}x, fast path {fast / dfast:.1f}x faster than the whole grid")
     print(f"memory: tables and buffers {sim.memory_bytes / 1e6:.1f} MB; peak RSS {rss1:.0f} MB "
           f"(+{rss1 - rss0:.0f} MB building, {build_s:.2f} s); after the runs {_rss_mb():.0f} MB")
     print(f"FFT: KissFFT float ({_core.dependency_versions().split('; ')[-1]}); vectorisation: GCC vector "
