@@ -176,21 +176,29 @@ std::size_t FastPath::memory_bytes() const {
 
 void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
                       float scale, float* out, const CellDemand* demand) {
+  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand);
+  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr);
+}
+
+template <bool kDemand>
+void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
+                           float scale, float* out, const CellDemand* demand) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const double c = medium_.speed_of_sound_m_s;
   // The demanded intervals of column k that meet range bins [i0, i1) (all bins without a demand).
   const RangeInterval whole{0, nr};
   auto column = [&](int k, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
-    if (demand == nullptr) {
+    if constexpr (!kDemand) {
+      (void)k, (void)i0, (void)i1;
       b = &whole;
       e = &whole + 1;
-      return;
+    } else {
+      e = demand->intervals_end(k);
+      b = std::upper_bound(demand->intervals_begin(k), e, i0, [](int i, const RangeInterval& x) { return i < x.end; });
+      const RangeInterval* last = b;
+      while (last < e && last->begin < i1) ++last;
+      e = last;
     }
-    e = demand->intervals_end(k);
-    b = std::upper_bound(demand->intervals_begin(k), e, i0, [](int i, const RangeInterval& x) { return i < x.end; });
-    const RangeInterval* last = b;
-    while (last < e && last->begin < i1) ++last;
-    e = last;
   };
   if (noise_std > 0.0f && n_tiles_ > 0) {
     // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
@@ -227,7 +235,7 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
         }
       }
     }
-  } else if (demand == nullptr) {
+  } else if (!kDemand) {
     std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
   } else {
     for (int k = 0; k < na; ++k)
@@ -312,6 +320,11 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
       if (contiguous) {
         const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
         const float* r1 = r0 + 2 * n_sub_;
+        if constexpr (!kDemand) {
+          two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                       b1 - b0);
+          continue;
+        }
         for (; ib < ie; ++ib) {
           const int e0 = std::max(ib->begin, bins[b0]) - bins[0], e1 = std::min(ib->end, bins[b1 - 1] + 1) - bins[0];
           two_row_axpy(d + 2 * bins[e0], r0 + 2 * taps[e0], r1 + 2 * taps[e0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
@@ -332,7 +345,7 @@ void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint
       }
     }
   }
-  if (demand != nullptr) {
+  if constexpr (kDemand) {
     // Only the demanded cells: the same magnitude per cell as magnitudes() below, straight into out.
     std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
     for (int k = 0; k < na; ++k) {

@@ -56,6 +56,9 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
+  template <bool kDemand>
+  void render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+                   float scale, float* out, const CellDemand* demand);
   // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
   // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
   std::size_t psf_at(int s, int q, int tap) const {
