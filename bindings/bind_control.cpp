@@ -179,6 +179,8 @@ void bind_control(py::module_& parent) {
                      "CA, OA and RCF count each cell's amplitude above this floor [amplitude]")
       .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
                      "no usable sensor: stop (else pass the input through)")
+      .def_readwrite("steering_full_speed_m_s", &ControllerParams::steering_full_speed_m_s,
+                     "OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full")
       .def("regions", &ControllerParams::regions, "The regions in effect.")
       .def("validate", &ControllerParams::validate, "Throws ValueError naming the field and value.");
 

@@ -40,7 +40,7 @@ default_regions = _k.default_regions
 
 _PRESET = "controller.toml"
 _SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "geometry")
-_TOP_LEVEL = ("energy_cap", "clutter_floor", "stop_when_blind")
+_TOP_LEVEL = ("energy_cap", "clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
 
 
 def fields(obj) -> list[str]:

@@ -386,6 +386,14 @@ class ControllerParams:
     def energy_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def steering_full_speed_m_s(self) -> float:
+        """
+        OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full
+        """
+    @steering_full_speed_m_s.setter
+    def steering_full_speed_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def stop_when_blind(self) -> bool:
         """
         no usable sensor: stop (else pass the input through)

@@ -20,32 +20,35 @@ Command collision_avoidance(int consecutive_ticks, int turn_sign, bool rear_occu
   return c;
 }
 
-Command obstacle_avoidance(const RegionSums& oa, const ObstacleAvoidanceParams& p, Command input) {
+Command obstacle_avoidance(const RegionSums& oa, const ObstacleAvoidanceParams& p, Command input,
+                           double steer_scale) {
   Command c;
   // The paper prints omega_i + lambda ratio; with mask +1 = left and omega > 0 = left that turns
   // towards the obstacle, so afnav subtracts (docs/controller.md, "OA steering sign").
-  c.omega_rad_s = input.omega_rad_s - p.lambda_rad_m2_s * oa.steering_ratio_per_m2();
+  c.omega_rad_s = input.omega_rad_s - steer_scale * p.lambda_rad_m2_s * oa.steering_ratio_per_m2();
   c.v_m_s = input.v_m_s * std::clamp(1.0 - p.mu_per_amplitude * oa.sum, 0.0, 1.0);
   return c;
 }
 
-Command reactive_corridor(const RegionSums& rcf, const ReactiveCorridorParams& p, Command input) {
+Command reactive_corridor(const RegionSums& rcf, const ReactiveCorridorParams& p, Command input,
+                          double steer_scale) {
   Command c;
-  c.omega_rad_s = input.omega_rad_s - p.lambda_rad_m2_s * rcf.steering_ratio_per_m2();
+  c.omega_rad_s = input.omega_rad_s - steer_scale * p.lambda_rad_m2_s * rcf.steering_ratio_per_m2();
   c.v_m_s = input.v_m_s;
   return c;
 }
 
 Command flow_single_wall(double d_s_m, bool has_d_p, double d_p_m, const FlowFollowingParams& p,
-                         Command input) {
+                         Command input, double steer_scale) {
   Command c = input;
-  if (has_d_p) c.omega_rad_s = input.omega_rad_s + p.lambda_rad_per_m_s * (d_s_m - d_p_m);
+  if (has_d_p) c.omega_rad_s = input.omega_rad_s + steer_scale * p.lambda_rad_per_m_s * (d_s_m - d_p_m);
   return c;
 }
 
-Command flow_corridor(double d_l_m, double d_r_m, const FlowFollowingParams& p, Command input) {
+Command flow_corridor(double d_l_m, double d_r_m, const FlowFollowingParams& p, Command input,
+                      double steer_scale) {
   Command c = input;
-  c.omega_rad_s = input.omega_rad_s + p.lambda_rad_per_m_s * (std::abs(d_l_m) - std::abs(d_r_m));
+  c.omega_rad_s = input.omega_rad_s + steer_scale * p.lambda_rad_per_m_s * (std::abs(d_l_m) - std::abs(d_r_m));
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "afnav/control/controller/layered_controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -165,6 +166,9 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
 
   Command command = input;
   bool single_wall_acted = false;
+  const double steer = p.steering_full_speed_m_s > 0.0
+                           ? std::clamp(input.v_m_s / p.steering_full_speed_m_s, 0.0, 1.0)
+                           : 1.0;  // see ControllerParams::steering_full_speed_m_s
   if (out.n_sensors_used == 0) {
     out.status = StepStatus::blind;
     out.layer = ActiveLayer::blind;
@@ -182,16 +186,16 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     const WallPeak& r = out.peaks.right;
     if (out.oa.active) {
       out.layer = ActiveLayer::obstacle_avoidance;
-      command = obstacle_avoidance(out.oa.sums, p.oa, input);
+      command = obstacle_avoidance(out.oa.sums, p.oa, input, steer);
     } else if (out.rcf.active) {
       out.layer = ActiveLayer::reactive_corridor;
-      command = reactive_corridor(out.rcf.sums, p.rcf, input);
+      command = reactive_corridor(out.rcf.sums, p.rcf, input, steer);
     } else if (l.found && r.found && l.gamma > p.aff.threshold_corridor && r.gamma > p.aff.threshold_corridor) {
       out.layer = ActiveLayer::flow_corridor;
       out.has_corridor = true;
       out.d_l_m = std::abs(l.d_m);
       out.d_r_m = std::abs(r.d_m);
-      command = flow_corridor(out.d_l_m, out.d_r_m, p.aff, input);
+      command = flow_corridor(out.d_l_m, out.d_r_m, p.aff, input, steer);
     } else {
       const WallPeak* best = nullptr;
       if (l.found && l.gamma > p.aff.threshold_single) best = &l;

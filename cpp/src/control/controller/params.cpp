@@ -77,6 +77,7 @@ void ControllerParams::validate() const {
   const char* where = "ControllerParams";
   require_positive(where, "energy_cap", energy_cap);
   require_non_negative(where, "clutter_floor", clutter_floor);
+  require_non_negative(where, "steering_full_speed_m_s", steering_full_speed_m_s);
   if (!(clutter_floor < energy_cap)) fail_argument(where, "clutter_floor", clutter_floor, "must be < energy_cap");
   if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");
   if (ca.omega_rad_s > limits.omega_max_rad_s)

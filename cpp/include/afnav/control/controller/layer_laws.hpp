@@ -20,19 +20,26 @@ int collision_turn_sign(const RegionSums& ca, int previous);
 Command collision_avoidance(int consecutive_ticks, int turn_sign, bool rear_occupied,
                             const CollisionAvoidanceParams& p);
 
-// OA: omega = omega_i - lambda ratio (steer away from the side with more energy),
+// steer_scale multiplies every layer's steering correction (the lambda term): 1 is the paper's law;
+// the controller passes clamp(V_i / ControllerParams::steering_full_speed_m_s, 0, 1) (see there).
+
+// OA: omega = omega_i - steer_scale lambda ratio (steer away from the side with more energy),
 // V = V_i clamp(1 - mu sum, 0, 1) (OA only slows down, it never reverses the input).
-Command obstacle_avoidance(const RegionSums& oa, const ObstacleAvoidanceParams& p, Command input);
+Command obstacle_avoidance(const RegionSums& oa, const ObstacleAvoidanceParams& p, Command input,
+                           double steer_scale = 1.0);
 
-// RCF: omega = omega_i - lambda ratio, V = V_i.
-Command reactive_corridor(const RegionSums& rcf, const ReactiveCorridorParams& p, Command input);
+// RCF: omega = omega_i - steer_scale lambda ratio, V = V_i.
+Command reactive_corridor(const RegionSums& rcf, const ReactiveCorridorParams& p, Command input,
+                          double steer_scale = 1.0);
 
-// AFF single wall: omega = omega_i + lambda (d_s - d_p) when d_p is usable, else omega_i; V = V_i.
+// AFF single wall: omega = omega_i + steer_scale lambda (d_s - d_p) when d_p is usable, else
+// omega_i; V = V_i. (The controller passes steer_scale 1: the drift per tick vanishes at rest.)
 Command flow_single_wall(double d_s_m, bool has_d_p, double d_p_m, const FlowFollowingParams& p,
-                         Command input);
+                         Command input, double steer_scale = 1.0);
 
-// AFF corridor: omega = omega_i + lambda (d_l - d_r), d_l and d_r distances (>= 0); V = V_i.
-Command flow_corridor(double d_l_m, double d_r_m, const FlowFollowingParams& p, Command input);
+// AFF corridor: omega = omega_i + steer_scale lambda (d_l - d_r), d_l and d_r distances (>= 0); V = V_i.
+Command flow_corridor(double d_l_m, double d_r_m, const FlowFollowingParams& p, Command input,
+                      double steer_scale = 1.0);
 
 struct LimitedCommand {
   Command command;

@@ -81,6 +81,12 @@ struct ControllerParams {
   // AFF reads the flow lines unfloored (its wall scatterers are weaker than the floor).
   double clutter_floor = 0.05;
   bool stop_when_blind = true;  // no usable sensor: V = 0, omega = 0 (else pass the input through)
+  // OA, RCF and the AFF corridor law scale their steering correction (the lambda term) by
+  // clamp(V_i / steering_full_speed_m_s, 0, 1): the paper's law whenever the input drives forward
+  // at this speed or more, and no correction when the input turns on the spot (V_i <= 0). A turn in
+  // place needs none (the robot is round), and an uncorrected law cancels it and holds the robot
+  // still facing the obstacle (seen with sparse waypoints). 0: the paper's law at every speed.
+  double steering_full_speed_m_s = 0.0;  // [m/s], >= 0 (0: off, the paper's law; 0.05 fades below 5 cm/s)
 
   ControllerRegions regions() const { return custom_regions ? *custom_regions : default_regions(geometry); }
   void validate() const;  // every sub-struct, the regions, and CA's rates within the limits
