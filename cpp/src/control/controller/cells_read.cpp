@@ -1,4 +1,8 @@
 // LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
+// step_impl() reads a sensor's image only through its SensorMasks: scan_region() over the CA,
+// CA-rear, OA and RCF runs and scan_flow_lines() over the AFF line cells. A new read of the image
+// must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
+// tests, which render only these cells, would catch a miss).
 #include <algorithm>
 #include <string>
 
