@@ -94,8 +94,8 @@ def main(args) -> int:
     fixed = results["  part: full chain with 0 reflectors (noise + delay-and-sum + envelope)"]
     print(f"budget: full chain 5 ms -> {'met' if full <= 5.0 else f'missed by {full - 5.0:.2f} ms'}; "
           f"fast path {full / fast:.1f}x faster than the full chain")
-    print(f"where the full chain's time goes: {fixed:.2f} ms fixed (noise, polyphase layout, delay-and-sum of "
-          f"{g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 2 complex taps, envelope), "
+    print(f"where the full chain's time goes: {fixed:.2f} ms fixed (noise into the polyphase channels, "
+          f"delay-and-sum of {g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 2 complex taps, envelope), "
           f"{(full - fixed) / max(args.reflectors, 1) * 1e3:.1f} us per reflector (32 pulses of "
           f"{2 * sim.params.processing.pulse_half_length_samples} complex samples)")
     dfull, dfast = results[f"full chain, {dname}"], results[f"fast path, {dname}"]
