@@ -59,7 +59,7 @@ def test_corridor_with_doors_walls_face_inwards():
 def test_agents_are_in_the_scene_and_push_the_robot():
     spec = W.WorldSpec()
     spec.add_agent(W.AgentSpec(label="person", shape="circle", waypoints_m=np.array([[3.0, 0.0], [-3.0, 0.0]]),
-                               speed_m_s=1.0, radius_m=0.25, loop=False))
+                               speed_m_s=1.0, radius_m=0.25, loop=False, yield_distance_m=0.0))  # blind
     spec.add_agent(W.AgentSpec(label="agv", shape="box", waypoints_m=np.array([[0.0, 5.0], [4.0, 5.0]]),
                                speed_m_s=0.5))
     w = W.World(spec)
@@ -77,7 +77,8 @@ def test_guidance_converges_within_limits():
     x = y = h = 0.0
     vs = []
     for _ in range(400):
-        v, om, idx, done = g.step(x, y, h, 0.1)
+        v, om, idx, done, detour = g.step(x, y, h, 0.1)
+        assert detour == 0  # a free approach makes progress: no detour
         if done:
             break
         assert 0 <= v <= 0.3 and abs(om) <= 1.0

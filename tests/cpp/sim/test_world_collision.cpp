@@ -62,6 +62,7 @@ TEST(WorldCollision, CircleObstacleAndAgentCollide) {
   person.speed_m_s = 1.0;
   person.waypoints_m = {{0.0, 3.0}, {0.0, -3.0}};  // walks across the robot's start
   person.loop = false;
+  person.yield_distance_m = 0.0;  // blind: it does not stop for the robot
   spec.agents.push_back(person);
   World world(spec, RobotParams{}, Pose2D{0.0, 0.0, 0.0});
   for (int i = 0; i < 1000; ++i) world.step({0.0, 0.0});  // standing still: the person walks into it
