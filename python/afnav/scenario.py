@@ -157,6 +157,8 @@ _MISSING = _Missing()
 _SURFACE = {"reflectivity", "roughness", "label"}
 _ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel_max_m_s2",
                  "angular_accel_max_rad_s2", "mass_kg")
+# The guidance's share of the robot's turn-rate limit unless [guidance] sets omega_max_rad_s.
+GUIDANCE_TURN_SHARE = 0.5
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
                     "detour_angle_rad", "detour_max_s")
@@ -185,10 +187,14 @@ class Scenario:
         g = _fill(_Reader(self.source), _world.GuidanceParams(), self.data.get("guidance", {}), _GUIDANCE_FIELDS,
                   "guidance")
         r = self.robot_params()
-        # Unless given, the guidance shares the robot's limits.
-        for k in ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2"):
-            if k not in self.data.get("guidance", {}):
+        # Unless given, the guidance shares the robot's limits, but turns at most GUIDANCE_TURN_SHARE
+        # of the robot's turn rate (the reactive layers keep the rest, docs/world.md).
+        given = self.data.get("guidance", {})
+        for k in ("v_max_m_s", "accel_max_m_s2", "angular_accel_max_rad_s2"):
+            if k not in given:
                 setattr(g, k, getattr(r, k))
+        if "omega_max_rad_s" not in given:
+            g.omega_max_rad_s = GUIDANCE_TURN_SHARE * r.omega_max_rad_s
         return g
 
     def start_zone(self) -> _world.StartZone:

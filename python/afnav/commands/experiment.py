@@ -55,7 +55,7 @@ def main(args) -> int:
     summary = summarise(records, meta)
     written = write_tables(records, summary, args.out)
     if not args.no_figures:
-        written += write_figures(records, scenario, args.out)
+        written += write_figures(records, scenario, args.out, sonar=meta["sonar"])
     print(json.dumps({k: summary[k] for k in ("runs", "runs_with_collision", "collisions", "deadlocks", "timeouts",
                                                "waypoints_reached_fraction", "min_clearance_m")}, indent=1))
     print(f"{len(plan)} runs in the plan; this invocation took {wall_s:.1f} s; wrote {len(written)} files to {args.out}")

@@ -114,14 +114,14 @@ def metrics_comparison(summary: dict, path: Path) -> Path:
     ax.set_xticks(xs, names, rotation=45, fontsize=8)
     ax.set_title("share of time each layer acted", fontsize=10)
     ax.legend(fontsize=7, ncol=3, loc="lower right")
-    fig.suptitle(f"{summary.get('scenario', '')}: layouts (blue) and baselines (grey), "
-                 f"{summary.get('sonar', '')}", fontsize=11)
+    sonar = f", {summary['sonar']}" if summary.get("sonar") else ""
+    fig.suptitle(f"{summary.get('scenario', '')}: layouts (blue) and baselines (grey){sonar}", fontsize=11)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
 
-def write_figures(records: list[dict], scenario, out_dir: Path) -> list[Path]:
+def write_figures(records: list[dict], scenario, out_dir: Path, sonar: str = "") -> list[Path]:
     from ..scenario import load_scenario
     from .report import summarise
 
@@ -137,5 +137,6 @@ def write_figures(records: list[dict], scenario, out_dir: Path) -> list[Path]:
     for variant in sorted({r["spec"]["variant"] for r in records} - {PAPER}):
         rs = [r for r in records if r["spec"]["variant"] == variant]
         written.append(layout_trajectories(rs, scenario, out_dir, variant, fig_dir / f"trajectories_{variant}.png"))
-    written.append(metrics_comparison(summarise(records, {"scenario": scenario.name}), fig_dir / "metrics.png"))
+    written.append(metrics_comparison(summarise(records, {"scenario": scenario.name, "sonar": sonar}),
+                                      fig_dir / "metrics.png"))
     return written

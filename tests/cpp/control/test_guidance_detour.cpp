@@ -32,15 +32,15 @@ TEST(GuidanceDetour, StalledRobotDetoursToTheSideItIsTurnedTo) {
   EXPECT_EQ(o.detour_side, 0);
   o = hold(g, 0.0, 0.0, 0.1, 3);
   EXPECT_EQ(o.detour_side, 1);
-  // Held long enough for the rate limits to settle: the law now steers to bearing + 1.2 rad, so
-  // omega_i has the sign of the rotated bearing error (left) and grows with it.
+  // Held long enough for the rate limits to settle: the law now steers to bearing + 1.2 rad, a
+  // bearing error of 1.1 rad, so omega_i = k alpha saturates at the turn-rate limit, to the left.
   o = hold(g, 0.0, 0.0, 0.1, 20);
-  EXPECT_GT(o.omega_rad_s, 0.5);
+  EXPECT_NEAR(o.omega_rad_s, p.omega_max_rad_s, 1e-12);
   // Mirror: heading right of the bearing detours right.
   WaypointGuidance m({{5.0, 0.0}}, p);
   o = hold(m, 0.0, 0.0, -0.1, 170);
   EXPECT_EQ(o.detour_side, -1);
-  EXPECT_LT(o.omega_rad_s, -0.5);
+  EXPECT_NEAR(o.omega_rad_s, -p.omega_max_rad_s, 1e-12);
 }
 
 TEST(GuidanceDetour, ProgressEndsTheDetourAndAProgressingRobotNeverDetours) {

@@ -5,7 +5,10 @@ namespace afnav {
 
 struct GuidanceParams {
   double v_max_m_s = 0.3;                 // speed limit of the guidance output [m/s], > 0
-  double omega_max_rad_s = 1.0;           // turn-rate limit [rad/s], > 0
+  // Turn-rate limit [rad/s], > 0: half the robot's 1 rad/s by default, so that the reactive layers,
+  // which add their corrections to this input within the robot's limit, keep authority over the
+  // waypoint's pull (docs/world.md, "Waypoint guidance").
+  double omega_max_rad_s = 0.5;
   double accel_max_m_s2 = 0.5;            // |dV/dt| limit [m/s^2], > 0
   double angular_accel_max_rad_s2 = 2.0;  // |domega/dt| limit [rad/s^2], > 0
   double acceptance_radius_m = 0.4;       // a waypoint counts as reached within this distance [m], > 0
