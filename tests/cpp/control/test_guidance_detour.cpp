@@ -66,6 +66,11 @@ TEST(GuidanceDetour, SwitchesSidesAfterMaxTimeAndResetsPerWaypoint) {
   const GuidanceOutput o = hold(g, 4.8, 0.0, 0.0, 1);
   EXPECT_EQ(o.waypoint_index, 1);
   EXPECT_EQ(o.detour_side, 0);
+  // Stalled again, a detour of the last waypoint; reaching it ends the detour with the list.
+  ASSERT_NE(hold(g, 4.8, 0.0, 0.0, 160).detour_side, 0);
+  const GuidanceOutput done = hold(g, 5.0, 4.8, 0.0, 1);
+  EXPECT_TRUE(done.finished);
+  EXPECT_EQ(done.detour_side, 0);
 }
 
 TEST(GuidanceDetour, DisabledByZeroAndValidated) {

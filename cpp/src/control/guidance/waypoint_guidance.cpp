@@ -112,6 +112,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
   out.waypoint_index = index_;
   out.reached_count = index_;
   out.finished = index_ >= n;
+  if (out.finished) detour_side_ = 0;  // no waypoint left to detour round
   out.detour_side = detour_side_;
   return out;
 }
