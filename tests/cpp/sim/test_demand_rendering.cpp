@@ -20,6 +20,8 @@
 
 namespace afnav::sim {
 namespace {
+using testing::corridor;
+using testing::wall;
 using testing::at_polar;
 using testing::kDeg;
 
@@ -34,26 +36,6 @@ SensorMount mount_deg(double alpha_deg, double beta_deg, double l_m) {
 // Table I layout 2 (front and two sides) and layout 10 (two front corners and a rear sonar).
 std::vector<SensorMount> layout2() { return {mount_deg(0, -20, 0.14), mount_deg(90, -10, 0.10), mount_deg(-90, -5, 0.08)}; }
 std::vector<SensorMount> layout10() { return {mount_deg(45, -10, 0.06), mount_deg(-45, 10, 0.06), mount_deg(-180, 0, 0.0)}; }
-
-WallSegment wall(double ax, double ay, double bx, double by) {
-  WallSegment w;
-  w.a_m = {ax, ay};
-  w.b_m = {bx, by};
-  return w;
-}
-
-Scene corridor() {
-  Scene s;
-  s.segments.push_back(wall(-3, -1, 4, -1));
-  s.segments.push_back(wall(4, -1, 4, 1));
-  s.segments.push_back(wall(4, 1, 1.8, 1));
-  s.segments.push_back(wall(1.0, 1, -3, 1));
-  CircleObstacle c;
-  c.center_m = {2.5, -0.3};
-  c.radius_m = 0.15;
-  s.circles.push_back(c);
-  return s;
-}
 
 // Reflectors everywhere, including the grid's edges: 0.5 m and 5 m, +-90 deg, and just beyond.
 std::vector<PointReflector> edge_and_random_reflectors(std::uint32_t seed) {

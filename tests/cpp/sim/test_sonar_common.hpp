@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "afnav/sim/scene.hpp"
 #include "afnav/sim/sonar/ertis_simulator.hpp"
 
 namespace afnav::sim::testing {
@@ -61,5 +62,26 @@ inline double correlation(const std::vector<float>& a, const std::vector<float>&
 }
 
 constexpr double kDeg = M_PI / 180.0;
+
+inline WallSegment wall(double ax, double ay, double bx, double by) {
+  WallSegment w;
+  w.a_m = {ax, ay};
+  w.b_m = {bx, by};
+  return w;
+}
+
+// A 2 m wide corridor along x with a closed end at x = 4, a door-like gap on the left and a post.
+inline Scene corridor() {
+  Scene s;
+  s.segments.push_back(wall(-3, -1, 4, -1));
+  s.segments.push_back(wall(4, -1, 4, 1));
+  s.segments.push_back(wall(4, 1, 1.8, 1));
+  s.segments.push_back(wall(1.0, 1, -3, 1));
+  CircleObstacle c;
+  c.center_m = {2.5, -0.3};
+  c.radius_m = 0.15;
+  s.circles.push_back(c);
+  return s;
+}
 
 }  // namespace afnav::sim::testing

@@ -9,31 +9,12 @@
 
 namespace afnav::sim {
 namespace {
+using testing::corridor;
+using testing::wall;
 using testing::argmax;
 using testing::correlation;
 using testing::default_sim;
 using testing::kDeg;
-
-WallSegment wall(double ax, double ay, double bx, double by) {
-  WallSegment w;
-  w.a_m = {ax, ay};
-  w.b_m = {bx, by};
-  return w;
-}
-
-// A 2 m wide corridor along x with a closed end at x = 4 and a door-like gap on the left.
-Scene corridor() {
-  Scene s;
-  s.segments.push_back(wall(-3, -1, 4, -1));
-  s.segments.push_back(wall(4, -1, 4, 1));
-  s.segments.push_back(wall(4, 1, 1.8, 1));
-  s.segments.push_back(wall(1.0, 1, -3, 1));
-  CircleObstacle c;
-  c.center_m = {2.5, -0.3};
-  c.radius_m = 0.15;
-  s.circles.push_back(c);
-  return s;
-}
 
 Pose2D sensor_pose(const SensorMount& mount, const Pose2D& robot) {
   const Eigen::Vector2d p = mount.position_m();
