@@ -38,27 +38,36 @@ AFNAV_CLONES void axpy_phases(float a, const float* sub, int stride, float* rows
       for (int t = t0; t < t0 + 8; ++t) y[t] += a * x[t];
   }
 }
+
+// Calls place(m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
+// amplitude; first is the window index of the pulse's sample 0 (relative to window start n_lo). The
+// emitter half of each path is computed once per reflector. Shared by both channel layouts.
+template <typename Place>
+inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
+                          const PointReflector* reflectors, std::size_t n, int n_mics, int n_lo, Place&& place) {
+  const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
+  for (std::size_t r = 0; r < n; ++r) {
+    const EchoSource src = echo_source(array, reflectors[r]);
+    for (int m = 0; m < n_mics; ++m) {
+      const EchoPath e = echo_path(array, m, reflectors[r], src);
+      if (e.amplitude == 0.0) continue;
+      const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
+      place(m, p, static_cast<float>(e.amplitude) * p.level, p.n_first - n_lo);
+    }
+  }
+}
 }  // namespace
 
 void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
                 const PointReflector* reflectors, std::size_t n, Beamformer& bf) {
   const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length();
-  const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
-  for (std::size_t r = 0; r < n; ++r) {
-    const EchoSource src = echo_source(array, reflectors[r]);  // the emitter half, once per reflector
-    for (int m = 0; m < bf.n_mics(); ++m) {
-      const EchoPath e = echo_path(array, m, reflectors[r], src);
-      if (e.amplitude == 0.0) continue;
-      const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
-      const float a = static_cast<float>(e.amplitude) * p.level;
-      const int first = p.n_first - n_lo;  // channel index of pulse[0]
-      const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);
-      if (l0 >= l1) continue;
-      float* dst = reinterpret_cast<float*>(bf.channel(m) + first + l0);
-      const float* src = reinterpret_cast<const float*>(p.pulse + l0);
-      axpy(a, src, dst, 2 * (l1 - l0));
-    }
-  }
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo,
+                [&](int m, const PulseTable::Entry& p, float a, int first) {
+                  const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);
+                  if (l0 >= l1) return;
+                  float* dst = reinterpret_cast<float*>(bf.channel(m) + first + l0);
+                  axpy(a, reinterpret_cast<const float*>(p.pulse + l0), dst, 2 * (l1 - l0));
+                });
 }
 
 PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
@@ -77,34 +86,26 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
   const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
   if (dec != bf.decimation())
     fail_argument("add_echoes_polyphase", "decimation", dec, "must equal the beamformer's " + std::to_string(bf.decimation()));
-  const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
-  for (std::size_t r = 0; r < n; ++r) {
-    const EchoSource src = echo_source(array, reflectors[r]);
-    for (int m = 0; m < bf.n_mics(); ++m) {
-      const EchoPath e = echo_path(array, m, reflectors[r], src);
-      if (e.amplitude == 0.0) continue;
-      const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
-      const float a = static_cast<float>(e.amplitude) * p.level;
-      const int first = p.n_first - n_lo;  // window index of pulse[0]
-      if (first >= 0 && first + dec * poly.sub_stride() <= len) {
-        // Samples l = j + D t of the pulse go to window index first + j + D t: row (first + j) % D,
-        // elements from (first + j) / D on, contiguous.
-        float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
-        const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
-        axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows, row_step,
-                    first, dec);
-        continue;
-      }
-      const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
-      for (int l = l0; l < l1; ++l) {
-        const int g = first + l;
-        float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
-        const float* x = reinterpret_cast<const float*>(p.pulse + l);
-        d[0] += a * x[0];
-        d[1] += a * x[1];
-      }
-    }
-  }
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo,
+                [&](int m, const PulseTable::Entry& p, float a, int first) {
+                  if (first >= 0 && first + dec * poly.sub_stride() <= len) {
+                    // Samples l = j + D t of the pulse go to window index first + j + D t: row
+                    // (first + j) % D, elements from (first + j) / D on, contiguous.
+                    float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
+                    const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
+                    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows,
+                                row_step, first, dec);
+                    return;
+                  }
+                  const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
+                  for (int l = l0; l < l1; ++l) {
+                    const int g = first + l;
+                    float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
+                    const float* x = reinterpret_cast<const float*>(p.pulse + l);
+                    d[0] += a * x[0];
+                    d[1] += a * x[1];
+                  }
+                });
 }
 
 NoiseBank::NoiseBank(const std::vector<float>& call_samples, int n_channels, int min_length)
