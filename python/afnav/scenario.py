@@ -441,12 +441,47 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     return sc
 
 
-def load_scenario(scenario) -> Scenario:
-    """A Scenario from a path, the name of a shipped scenario, a dict, or a Scenario (returned as is)."""
+def parse_override(text: str) -> tuple[list[str], object]:
+    """``"controller.memory.horizon_s=0"`` -> (["controller", "memory", "horizon_s"], 0): a dotted key
+    path and a TOML value (a number, true/false, a quoted string, an array or an inline table)."""
+    key, sep, value = str(text).partition("=")
+    path = [k.strip() for k in key.split(".")]
+    if not sep or not all(path):
+        raise ScenarioError(f"--set {text!r}: expected KEY.PATH=VALUE, e.g. controller.memory.horizon_s=0")
+    try:
+        return path, tomllib.loads(f"v = {value.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        raise ScenarioError(f"--set {text!r}: the value {value.strip()!r} is not a TOML value "
+                            "(quote strings: name=\"x\")") from None
+
+
+def apply_overrides(data: dict, overrides, source: str = "scenario") -> dict:
+    """A copy of the scenario table ``data`` with every override (``"a.b.c=value"`` strings or
+    (path, value) pairs) set; missing tables are created. A key path through a non-table fails."""
+    out = copy.deepcopy(data)
+    for item in overrides:
+        path, value = parse_override(item) if isinstance(item, str) else item
+        table = out
+        for i, k in enumerate(path[:-1]):
+            nxt = table.setdefault(k, {})
+            if not isinstance(nxt, dict):
+                raise ScenarioError(f"{source}: --set {'.'.join(path)}: {'.'.join(path[:i + 1])} = {nxt!r} is not a table")
+            table = nxt
+        table[path[-1]] = value
+    return out
+
+
+def load_scenario(scenario, overrides=()) -> Scenario:
+    """A Scenario from a path, the name of a shipped scenario, a dict, or a Scenario (returned as is).
+    ``overrides``: ``"key.path=value"`` strings (TOML values) set on the file's table before it is
+    checked, as ``afnav run/experiment --set`` does; every error then names the key path."""
     if isinstance(scenario, Scenario):
-        return scenario
+        if not overrides:
+            return scenario
+        return parse_scenario(apply_overrides(scenario.data, overrides, scenario.source),
+                              f"{scenario.source} with --set {' '.join(map(str, overrides))}")
     if isinstance(scenario, dict):
-        return parse_scenario(scenario)
+        return parse_scenario(apply_overrides(scenario, overrides) if overrides else scenario)
     text = str(scenario)
     path = Path(text)
     if not path.suffix and not path.exists():
@@ -462,6 +497,9 @@ def load_scenario(scenario) -> Scenario:
         data = tomllib.loads(raw.decode("utf-8"))
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{source}: not valid TOML: {e}") from None
+    if overrides:
+        data = apply_overrides(data, overrides, source)
+        source = f"{source} with --set {' '.join(map(str, overrides))}"
     return parse_scenario(data, source)
 
 

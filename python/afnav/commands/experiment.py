@@ -22,6 +22,8 @@ def add_arguments(p) -> None:
     p.add_argument("--first-seed", type=int, default=1, help="seed of the first run; run k uses first-seed + k [1]")
     p.add_argument("--seeds", default=None, help="explicit comma-separated seeds (overrides --runs/--first-seed)")
     p.add_argument("--fast", action="store_true", help="fast sonar path instead of the full chain")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="change one scenario value (TOML), e.g. --set controller.memory.horizon_s=0; repeatable")
     p.add_argument("--no-baselines", action="store_true", help="skip the single-sensor and guidance-only baselines")
     p.add_argument("--workers", type=int, default=None, help=f"local worker processes [all cores: {os.cpu_count()}]")
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (tcp://host:port): run there instead")
@@ -39,7 +41,7 @@ def main(args) -> int:
     seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else None
     plan = make_plan(layouts=[s.strip() for s in args.layouts.split(",") if s.strip()], runs_per_layout=args.runs,
                      first_seed=args.first_seed, seeds=seeds, baselines=not args.no_baselines, fast=args.fast)
-    scenario = load_scenario(args.scenario)
+    scenario = load_scenario(args.scenario, args.overrides)
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     if args.report_only:
@@ -50,7 +52,7 @@ def main(args) -> int:
         plan = done
     records = run_plan(plan, scenario, args.out, workers=args.workers, scheduler=args.scheduler)
     wall_s = time.perf_counter() - t0
-    meta = {"scenario": str(args.scenario), "sonar": "fast path" if args.fast else "full chain",
+    meta = {"scenario": str(args.scenario), "overrides": list(args.overrides), "sonar": "fast path" if args.fast else "full chain",
             "wall_clock_s_this_invocation": wall_s, "runs_in_plan": len(plan)}
     summary = summarise(records, meta)
     written = write_tables(records, summary, args.out)

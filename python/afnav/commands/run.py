@@ -18,6 +18,8 @@ def add_arguments(p) -> None:
     p.add_argument("--out", required=True, type=Path, help="output folder")
     p.add_argument("--fast", action="store_true", default=None, help="fast sonar path instead of the full chain")
     p.add_argument("--layout", default=None, help="sensor layout (Table I name) instead of the scenario's")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="change one scenario value (TOML), e.g. --set controller.memory.horizon_s=0; repeatable")
     p.add_argument("--guidance-only", action="store_true", help="the guidance law alone: no sonar, no layers")
     p.add_argument("--timeout", type=float, default=None, help="simulated-time limit [s] (default: the scenario's)")
     p.add_argument("--stop-on-collision", action="store_true", default=None, help="end the run at its first collision")
@@ -33,7 +35,7 @@ def main(args) -> int:
     from ..plots import trajectory
     from ..scenario import load_scenario, run_scenario
 
-    sc = load_scenario(args.scenario)
+    sc = load_scenario(args.scenario, args.overrides)
     t0 = time.perf_counter()
     result = run_scenario(sc, seed=args.seed, fast=args.fast, layout=args.layout, reactive=not args.guidance_only,
                           timeout_s=args.timeout, stop_on_collision=args.stop_on_collision,
