@@ -122,6 +122,15 @@ void bind_control(py::module_& parent) {
       .def_readwrite("lambda_rad_m2_s", &ObstacleAvoidanceParams::lambda_rad_m2_s, "lambda_OA [rad m^2/s]")
       .def_readwrite("mu_per_amplitude", &ObstacleAvoidanceParams::mu_per_amplitude,
                      "mu_OA [1/(amplitude x cell)]");
+  params_class<EchoMemoryParams>(m, "EchoMemoryParams",
+                                 "Echo memory: obstacles seen, moved with the robot's motion, kept while unobservable.")
+      .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept this long [s]; 0: off")
+      .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")
+      .def_readwrite("record_radius_m", &EchoMemoryParams::record_radius_m, "echoes this close to the centre and above T_OA are remembered [m]")
+      .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
+      .def_readwrite("visible_margin_m", &EchoMemoryParams::visible_margin_m, "observable from the first range + this [m]")
+      .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
+      .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
       .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");
@@ -172,11 +181,14 @@ void bind_control(py::module_& parent) {
       .def_readwrite("oa", &ControllerParams::oa)
       .def_readwrite("rcf", &ControllerParams::rcf)
       .def_readwrite("aff", &ControllerParams::aff)
+      .def_readwrite("memory", &ControllerParams::memory)
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
       .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
       .def_readwrite("clutter_floor", &ControllerParams::clutter_floor,
                      "CA, OA and RCF count each cell's amplitude above this floor [amplitude]")
+      .def_readwrite("clutter_floor_row_fraction", &ControllerParams::clutter_floor_row_fraction,
+                     "in [0, 1): a cell's floor is max(clutter_floor, this x its range row's peak); 0: absolute floor")
       .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
                      "no usable sensor: stop (else pass the input through)")
       .def_readwrite("steering_full_speed_m_s", &ControllerParams::steering_full_speed_m_s,
@@ -204,6 +216,7 @@ void bind_control(py::module_& parent) {
       .def_readonly("signed_inv_r2", &RegionSums::signed_inv_r2, "sum E M / r^2 [1/m^2]")
       .def_readonly("cells", &RegionSums::cells)
       .def_readonly("sanitised", &RegionSums::sanitised)
+      .def_readonly("remembered", &RegionSums::remembered, "echoes from the echo memory counted in")
       .def_property_readonly("steering_ratio_per_m2", &RegionSums::steering_ratio_per_m2);
   py::class_<LayerReport>(m, "LayerReport")
       .def_readonly("active", &LayerReport::active)
@@ -246,7 +259,8 @@ void bind_control(py::module_& parent) {
       .def_readonly("sensors_used", &ControllerOutput::sensors_used)
       .def_readonly("n_sensors_used", &ControllerOutput::n_sensors_used)
       .def_readonly("n_sensors_missing", &ControllerOutput::n_sensors_missing)
-      .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells);
+      .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells)
+      .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds");
 
   py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
       .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),

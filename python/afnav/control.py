@@ -39,8 +39,8 @@ FlowFollowingParams = _k.FlowFollowingParams
 default_regions = _k.default_regions
 
 _PRESET = "controller.toml"
-_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "geometry")
-_TOP_LEVEL = ("energy_cap", "clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
+_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "geometry")
+_TOP_LEVEL = ("energy_cap", "clutter_floor", "clutter_floor_row_fraction", "stop_when_blind", "steering_full_speed_m_s")
 
 
 def fields(obj) -> list[str]:
@@ -117,6 +117,7 @@ class LayerState:
     signed_inv_r2: float    # sum E M / r^2 [1/m^2]
     cells: int              # mask cells read
     sanitised: int          # of those, NaN, negative or above the cap
+    remembered: int = 0     # echoes from the echo memory counted in
 
 
 @dataclass(frozen=True)
@@ -142,13 +143,14 @@ class StepResult:
     n_sensors_missing: int
     sanitised_cells: int            # masked cell reads that were NaN, negative or above the cap
     input_sanitised: bool           # v_in or omega_in was not finite (used as 0)
+    remembered_echoes: int          # echoes the echo memory holds after this tick (0: memory off)
     v_limited: bool                 # the layer's V was clamped into [v_min, v_max]
     omega_limited: bool             # the layer's |omega| was clamped to omega_max
 
 
 def _layer_state(report) -> LayerState:
     s = report.sums
-    return LayerState(report.active, s.peak, s.sum, s.signed_sum, s.signed_inv_r2, s.cells, s.sanitised)
+    return LayerState(report.active, s.peak, s.sum, s.signed_sum, s.signed_inv_r2, s.cells, s.sanitised, s.remembered)
 
 
 def _peak(p):
@@ -199,7 +201,8 @@ class LayeredController:
             ca_consecutive=o.ca_consecutive, ca_turn_sign=o.ca_turn_sign,
             sensors_used=tuple(j for j in range(self._c.sensor_count) if o.sensors_used >> j & 1),
             n_sensors_missing=o.n_sensors_missing, sanitised_cells=o.sanitised_cells,
-            input_sanitised=o.input_sanitised, v_limited=o.v_limited, omega_limited=o.omega_limited)
+            input_sanitised=o.input_sanitised, v_limited=o.v_limited, omega_limited=o.omega_limited,
+            remembered_echoes=o.remembered_echoes)
 
     def mark_stale(self, sensor: int, stale: bool = True) -> None:
         """Ignore sensor ``sensor`` (index into the layout) from now on, or use it again."""

@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions']
+__all__: list[str] = ['ActiveLayer', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -137,6 +137,76 @@ class ObstacleAvoidanceParams:
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class EchoMemoryParams:
+    """
+    Echo memory: obstacles seen, moved with the robot's motion, kept while unobservable.
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def capacity(self) -> int:
+        """
+        most echoes held
+        """
+    @capacity.setter
+    def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon_s(self) -> float:
+        """
+        an unobservable echo is kept this long [s]; 0: off
+        """
+    @horizon_s.setter
+    def horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_distance_m(self) -> float:
+        """
+        dropped beyond this distance from the centre [m]
+        """
+    @max_distance_m.setter
+    def max_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_radius_m(self) -> float:
+        """
+        echoes this close to the centre and above T_OA are remembered [m]
+        """
+    @record_radius_m.setter
+    def record_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tick_period_s(self) -> float:
+        """
+        time between ticks [s]
+        """
+    @tick_period_s.setter
+    def tick_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def visible_margin_m(self) -> float:
+        """
+        observable from the first range + this [m]
+        """
+    @visible_margin_m.setter
+    def visible_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def visible_margin_rad(self) -> float:
+        """
+        observable this far inside the azimuth edges [rad]
+        """
+    @visible_margin_rad.setter
+    def visible_margin_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ReactiveCorridorParams:
     """
@@ -349,6 +419,7 @@ class ControllerParams:
     ca: CollisionAvoidanceParams
     geometry: RegionGeometry
     limits: RobotLimits
+    memory: EchoMemoryParams
     oa: ObstacleAvoidanceParams
     rcf: ReactiveCorridorParams
     def __init__(self) -> None:
@@ -368,6 +439,14 @@ class ControllerParams:
         """
     @clutter_floor.setter
     def clutter_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clutter_floor_row_fraction(self) -> float:
+        """
+        in [0, 1): a cell's floor is max(clutter_floor, this x its range row's peak); 0: absolute floor
+        """
+    @clutter_floor_row_fraction.setter
+    def clutter_floor_row_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def custom_regions(self) -> ControllerRegions | None:
@@ -522,6 +601,11 @@ class RegionSums:
         largest cell amplitude
         """
     @property
+    def remembered(self) -> int:
+        """
+        echoes from the echo memory counted in
+        """
+    @property
     def sanitised(self) -> int:
         ...
     @property
@@ -637,6 +721,11 @@ class ControllerOutput:
     @property
     def rcf(self) -> LayerReport:
         ...
+    @property
+    def remembered_echoes(self) -> int:
+        """
+        echoes the echo memory holds
+        """
     @property
     def sanitised_cells(self) -> int:
         ...

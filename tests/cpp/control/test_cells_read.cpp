@@ -20,8 +20,12 @@ std::vector<std::uint32_t> expected_cells(const LayeredController& c, int j) {
   const PolarGrid& g = c.grid();
   const SensorMount& mount = c.layout()[static_cast<std::size_t>(j)];
   const ControllerRegions regions = c.params().regions();
+  Region record;  // the echo memory's: a disc round the robot's centre (when the memory is on)
+  record.include = {Disc{c.params().memory.record_radius_m, 0.0, 0.0}};
+  const Region* none = &regions.ca;
+  const Region* memory = c.params().memory.horizon_s > 0.0 ? &record : none;
   std::vector<char> read(g.size(), 0);
-  for (const Region* r : {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf}) {
+  for (const Region* r : {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf, memory}) {
     const TernaryMask m = ternary_mask(*r, mount, g);
     for (std::size_t q = 0; q < g.size(); ++q) read[q] |= m.values[q] != 0;
   }

@@ -64,7 +64,11 @@ TEST_P(EveryLayout, ObstacleAheadLeftTurnsRightAndSlowsDown) {
 }
 
 TEST_P(EveryLayout, ObstacleInsideTheCaDiscStopsRotatesAwayAndReversesAfterFourTicks) {
-  LayeredController& c = controller_for(GetParam());
+  // The paper's CA alone: with the echo memory on, the image's near flank of this obstacle (at the
+  // edge of the 0.5 m blind range) would rightly be held after the image clears.
+  ControllerParams paper;
+  paper.memory.horizon_s = 0.0;
+  LayeredController c(table1_layout(GetParam()), PolarGrid{}, paper);
   const Scene s = render_scene(c.layout(), c.grid(), {{0.7, 0.1, 1.0}}, kNoise);
   for (int tick = 1; tick <= 6; ++tick) {
     const ControllerOutput o = c.step(s.data(), kVin, kOmegaIn);

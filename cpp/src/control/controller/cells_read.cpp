@@ -1,6 +1,7 @@
 // LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
 // step_impl() reads a sensor's image only through its SensorMasks: scan_region() over the CA,
-// CA-rear, OA and RCF runs and scan_flow_lines() over the AFF line cells. A new read of the image
+// CA-rear, OA, RCF and echo-memory record runs, scan_flow_lines() over the AFF line cells and, with a row-relative
+// clutter floor, row_clutter_floors() over the whole rows 0..region_rows-1. A new read of the image
 // must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
 // tests, which render only these cells, would catch a miss).
 #include <algorithm>
@@ -28,7 +29,12 @@ std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
   append_runs(m.ca_rear, cells);
   append_runs(m.oa, cells);
   append_runs(m.rcf, cells);
+  append_runs(m.record, cells);
   cells.insert(cells.end(), m.aff.cell.begin(), m.aff.cell.end());
+  if (params_.clutter_floor_row_fraction > 0.0) {
+    const std::uint32_t n_cells = static_cast<std::uint32_t>(m.region_rows) * static_cast<std::uint32_t>(grid_.n_azimuths);
+    for (std::uint32_t c = 0; c < n_cells; ++c) cells.push_back(c);
+  }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   return cells;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "afnav/control/controller/layer_laws.hpp"
+#include "afnav/control/controller/row_floor.hpp"
 #include "afnav/control/controller/wall_peaks.hpp"
 #include "afnav/control/error.hpp"
 
@@ -47,7 +48,7 @@ struct SteadyClock {
 }  // namespace
 
 LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid grid, ControllerParams params)
-    : layout_(std::move(layout)), grid_(grid), params_(std::move(params)) {
+    : layout_(std::move(layout)), grid_(grid), params_(std::move(params)), memory_(params_.memory) {
   validate_layout(layout_);
   validate_grid_size(grid_);
   params_.validate();
@@ -59,10 +60,18 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     lateral_m_[static_cast<std::size_t>(per_side - 1 - q)] = -d;  // right side, ascending
     lateral_m_[static_cast<std::size_t>(per_side + q)] = d;       // left side, ascending
   }
-  const ControllerRegions regions = params_.regions();
+  regions_ = params_.regions();
+  const ControllerRegions& regions = regions_;
   masks_.reserve(layout_.size());
+  Region record;
+  record.include = {Disc{params_.memory.record_radius_m, 0.0, 0.0}};
+  const bool remember = params_.memory.horizon_s > 0.0;
   for (const SensorMount& mount : layout_)
-    masks_.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_, aff));
+    masks_.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_, aff,
+                                        remember ? &record : nullptr));
+  row_floor_.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
+  first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
+  first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
 }
 
 bool LayeredController::set_stale(int sensor, bool stale) {
@@ -80,6 +89,8 @@ void LayeredController::reset() {
   ca_turn_sign_ = 1;
   has_d_p_ = false;
   d_p_m_ = 0.0;
+  memory_.clear();
+  last_command_ = Command{};
 }
 
 MaskStatistics LayeredController::mask_statistics(int sensor) const {
@@ -112,6 +123,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   const ControllerParams& p = params_;
   const float cap = static_cast<float>(p.energy_cap);
   const float floor = static_cast<float>(p.clutter_floor);
+  const float row_fraction = static_cast<float>(p.clutter_floor_row_fraction);
   ControllerOutput out;
   out.n_lateral = n_lateral_;
 
@@ -125,9 +137,17 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   const auto t0 = Clock::now();
   const int n_sensors = sensor_count();
   std::array<bool, kMaxSensors> use{};
-  for (int j = 0; j < n_sensors; ++j) {
+  for (int j = 0; j < n_sensors; ++j)
     use[static_cast<std::size_t>(j)] =
         energyscapes != nullptr && energyscapes[j] != nullptr && !stale_[static_cast<std::size_t>(j)];
+  // Echo memory (echo_memory.hpp): move what it holds by the last command and keep only what no
+  // used sensor can observe now; this tick's activating echoes are added below.
+  const bool remember = p.memory.horizon_s > 0.0;
+  if (remember) {
+    memory_.predict(last_command_.v_m_s, last_command_.omega_rad_s, p.memory.tick_period_s);
+    memory_.forget_observable(layout_, use.data(), grid_);
+  }
+  for (int j = 0; j < n_sensors; ++j) {
     if (!use[static_cast<std::size_t>(j)]) {
       ++out.n_sensors_missing;
       continue;
@@ -136,12 +156,27 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     out.sensors_used |= 1u << j;
     const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
     const float* e = energyscapes[j];
-    out.ca.sums.add(scan_region(m.ca, e, cap, floor));
-    out.ca_rear.sums.add(scan_region(m.ca_rear, e, cap, floor));
-    out.oa.sums.add(scan_region(m.oa, e, cap, floor));
-    out.rcf.sums.add(scan_region(m.rcf, e, cap, floor));
+    float* row_floor = row_floor_.data();  // the absolute floor everywhere unless row-relative
+    if (row_fraction > 0.f) row_clutter_floors(e, m.region_rows, grid_.n_azimuths, cap, floor, row_fraction, row_floor);
+    const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
+    LayerReport* reports[4] = {&out.ca, &out.ca_rear, &out.oa, &out.rcf};
+    for (int q = 0; q < 4; ++q) reports[q]->sums.add(scan_region(*region_masks[q], e, cap, row_floor));
+    if (remember)
+      remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
+                             layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
+                             memory_);
   }
   const auto t1 = Clock::now();
+
+  // Echo memory: what it still holds (seen before this tick, unobservable now) counts in the regions
+  // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
+  // corridor, reads the live images alone.
+  if (remember) {
+    memory_.add_to(regions_.ca, out.ca.sums);
+    memory_.add_to(regions_.ca_rear, out.ca_rear.sums);
+    memory_.add_to(regions_.oa, out.oa.sums);
+  }
+  out.remembered_echoes = static_cast<int>(memory_.size());
 
   // Gamma(d) = sum_j Gamma_j(d).
   std::array<double, kMaxLateralDistances> gamma_j{};
@@ -220,6 +255,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   const LimitedCommand limited = limit_command(command, p.limits);
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;
+  last_command_ = limited.command;
   out.v_limited = limited.v_limited;
   out.omega_limited = limited.omega_limited;
   const auto t3 = Clock::now();

@@ -66,17 +66,34 @@ void FlowFollowingParams::validate() const {
   require_positive(where, "max_wall_jump_m", max_wall_jump_m);
 }
 
+void EchoMemoryParams::validate() const {
+  const char* where = "EchoMemoryParams";
+  require_non_negative(where, "horizon_s", horizon_s);
+  require_positive(where, "tick_period_s", tick_period_s);
+  require_positive(where, "record_radius_m", record_radius_m);
+  require_positive(where, "max_distance_m", max_distance_m);
+  if (!(record_radius_m <= max_distance_m))
+    fail_argument(where, "record_radius_m", record_radius_m, "must be <= max_distance_m = " + detail::to_text(max_distance_m));
+  require_non_negative(where, "visible_margin_m", visible_margin_m);
+  require_non_negative(where, "visible_margin_rad", visible_margin_rad);
+  if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
+  if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
+}
+
 void ControllerParams::validate() const {
   limits.validate();
   ca.validate();
   oa.validate();
   rcf.validate();
   aff.validate();
+  memory.validate();
   geometry.validate();
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";
   require_positive(where, "energy_cap", energy_cap);
   require_non_negative(where, "clutter_floor", clutter_floor);
+  if (!(clutter_floor_row_fraction >= 0.0 && clutter_floor_row_fraction < 1.0))
+    fail_argument(where, "clutter_floor_row_fraction", clutter_floor_row_fraction, "must be in [0, 1)");
   require_non_negative(where, "steering_full_speed_m_s", steering_full_speed_m_s);
   if (!(clutter_floor < energy_cap)) fail_argument(where, "clutter_floor", clutter_floor, "must be < energy_cap");
   if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");

@@ -12,6 +12,7 @@ void RegionSums::add(const RegionSums& o) {
   signed_inv_r2 += o.signed_inv_r2;
   cells += o.cells;
   sanitised += o.sanitised;
+  remembered += o.remembered;
 }
 
 double RegionSums::steering_ratio_per_m2() const {
@@ -52,11 +53,10 @@ inline RunTotals sum_run(const float* e, int n, float cap, float floor) {
 // Vector accumulators carried across runs (sum, signed, signed / r^2, peak, valid count): a run
 // costs its cells plus a broadcast of its weights, not a horizontal reduction. They are flushed to
 // double every kFlushRuns runs, which bounds the float rounding of the sums.
-RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, float floor) {
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, const float* row_floor) {
   constexpr std::size_t kFlushRuns = 32;
   const v4f zero = {0.f, 0.f, 0.f, 0.f};
   const v4f capv = {cap, cap, cap, cap};
-  const v4f floorv = {floor, floor, floor, floor};
   const v4i izero = {0, 0, 0, 0};
   v4f sum = zero, sgn = zero, sgn_r2 = zero, peak = zero;
   v4i ok = izero;  // -1 per valid cell read by the vector loop
@@ -78,6 +78,8 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap,
   for (std::size_t q = 0; q < n_runs; ++q) {
     const MaskRun& run = mask.runs[q];
     const float* e = energyscape + run.start;
+    const float floor = row_floor[run.row];
+    const v4f floorv = {floor, floor, floor, floor};
     const float ws = static_cast<float>(run.sign), wr = run.sign * run.inv_r2_per_m2;
     const v4f vws = {ws, ws, ws, ws}, vwr = {wr, wr, wr, wr};
     const int n = run.length;
@@ -121,13 +123,13 @@ RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap,
   return out;
 }
 #else
-RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, float floor) {
+RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, const float* row_floor) {
   RegionSums out;
   double sum = 0.0, signed_sum = 0.0, signed_inv_r2 = 0.0;
   float peak = 0.f;
   std::uint32_t sanitised = 0;
   for (const MaskRun& run : mask.runs) {
-    const RunTotals t = sum_run(energyscape + run.start, run.length, cap, floor);
+    const RunTotals t = sum_run(energyscape + run.start, run.length, cap, row_floor[run.row]);
     const double s = t.sum;
     sum += s;
     signed_sum += run.sign * s;

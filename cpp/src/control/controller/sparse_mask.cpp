@@ -28,6 +28,7 @@ RunMask run_mask(const TernaryMask& mask) {
       while (end < g.n_azimuths && mask.at(i, end) == s) ++end;
       MaskRun run;
       run.start = static_cast<std::uint32_t>(g.index(i, k));
+      run.row = static_cast<std::uint32_t>(i);
       run.length = static_cast<std::uint16_t>(end - k);
       run.sign = s;
       run.inv_r2_per_m2 = inv_r2;
@@ -117,17 +118,19 @@ std::vector<TernaryMask> region_masks(const std::vector<const Region*>& regions,
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
                                const ControllerRegions& regions, const double* d_m, int n,
-                               const FlowFollowingParams& aff) {
+                               const FlowFollowingParams& aff, const Region* record) {
   mount.validate();
   grid.validate();
-  const Region* all[4] = {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf};
+  const Region empty{};
+  const int n_regions = record != nullptr ? 5 : 4;
+  const Region* all[5] = {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf, record != nullptr ? record : &empty};
   std::vector<const Region*> fast;
-  for (const Region* r : all)
-    if (!has_lateral_line(*r)) fast.push_back(r);
+  for (int i = 0; i < n_regions; ++i)
+    if (!has_lateral_line(*all[i])) fast.push_back(all[i]);
   const std::vector<TernaryMask> fast_masks = region_masks(fast, mount, grid);
-  RunMask runs[4];
+  RunMask runs[5];
   std::size_t q = 0;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < n_regions; ++i) {
     // Regions with LateralLine primitives take ternary_mask()'s nearest-cell rule.
     runs[i] = has_lateral_line(*all[i]) ? run_mask(ternary_mask(*all[i], mount, grid))
                                         : run_mask(fast_masks[q++]);
@@ -137,7 +140,10 @@ SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
   m.ca_rear = std::move(runs[1]);
   m.oa = std::move(runs[2]);
   m.rcf = std::move(runs[3]);
+  m.record = std::move(runs[4]);
   m.aff = flow_line_masks(mount, grid, d_m, n, aff);
+  for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf, &m.record})
+    m.region_rows = std::max(m.region_rows, r->rows_spanned());
   return m;
 }
 

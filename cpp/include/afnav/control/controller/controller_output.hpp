@@ -67,6 +67,7 @@ struct ControllerOutput {
   int n_sensors_used = 0;
   int n_sensors_missing = 0;       // nullptr or marked stale
   std::uint32_t sanitised_cells = 0;  // masked cell reads that were NaN, negative, or above the cap
+  int remembered_echoes = 0;       // echoes the echo memory holds after this tick (0 when it is off)
 };
 
 // Time spent in the parts of a tick (LayeredController::step_profiled), for the benchmark.

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "afnav/control/controller/controller_output.hpp"
+#include "afnav/control/controller/echo_memory.hpp"
+#include "afnav/control/controller/layer_laws.hpp"
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/controller/sparse_mask.hpp"
 #include "afnav/control/polar_grid.hpp"
@@ -42,7 +44,7 @@ class LayeredController {
   // A stale sensor is ignored until marked fresh again. Returns false for an index out of range.
   bool set_stale(int sensor, bool stale);
   bool stale(int sensor) const;
-  // Forgets the CA count, the CA direction and d_p; stale marks stay.
+  // Forgets the CA count, the CA direction, d_p, the echo memory and the last command; stale marks stay.
   void reset();
 
   int sensor_count() const { return static_cast<int>(layout_.size()); }
@@ -53,12 +55,14 @@ class LayeredController {
   double lateral_distance_m(int i) const { return lateral_m_[static_cast<std::size_t>(i)]; }
   MaskStatistics mask_statistics(int sensor) const;
   const SensorMasks& masks(int sensor) const { return masks_[static_cast<std::size_t>(sensor)]; }
-  // Every cell a tick can read from sensor j's energyscape (the CA, CA-rear, OA and RCF region runs
-  // and the AFF flow-line cells): flat indices range * n_azimuths + azimuth, sorted, unique. A
-  // renderer may leave every other cell out. Throws InvalidArgument for a sensor out of range.
+  // Every cell a tick can read from sensor j's energyscape (the CA, CA-rear, OA and RCF region runs,
+  // the AFF flow-line cells and, with a row-relative clutter floor, every cell of the range rows the
+  // regions span): flat indices range * n_azimuths + azimuth, sorted, unique. A renderer may leave
+  // every other cell out. Throws InvalidArgument for a sensor out of range.
   std::vector<std::uint32_t> cells_read(int sensor) const;
 
   // State carried between ticks.
+  const EchoMemory& memory() const { return memory_; }
   int ca_consecutive() const { return ca_consecutive_; }
   bool has_previous_wall() const { return has_d_p_; }
   double previous_wall_m() const { return d_p_m_; }
@@ -72,6 +76,12 @@ class LayeredController {
   PolarGrid grid_;
   ControllerParams params_;
   std::vector<SensorMasks> masks_;
+  ControllerRegions regions_;     // the regions in effect (the echo memory tests its echoes against them)
+  std::vector<float> row_floor_;  // clutter floor per range row of the sensor being read (row_floor.hpp)
+  std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
+  std::vector<float> first_amplitude_;
+  EchoMemory memory_;
+  Command last_command_;          // the previous tick's output (what the robot did since)
   int n_lateral_ = 0;
   std::array<double, kMaxLateralDistances> lateral_m_{};
   std::array<bool, kMaxSensors> stale_{};

@@ -67,26 +67,41 @@ struct FlowFollowingParams {
   int lateral_distance_count() const;  // 2 x the number of d in [d_min, d_max]
 };
 
+// Echo memory (echo_memory.hpp; an afnav addition, docs/controller.md "Echo memory").
+struct EchoMemoryParams {
+  double horizon_s = 3.0;           // an unobservable echo is kept this long [s]; 0: no memory (the paper)
+  double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
+  double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
+  double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
+  double visible_margin_m = 0.02;   // observable needs range >= the grid's first range + this [m]
+  double visible_margin_rad = 0.035;  // and azimuth this far inside the grid's edges [rad] (2 deg)
+  int capacity = 4096;              // most echoes held (the oldest is replaced)
+  void validate() const;
+};
+
 struct ControllerParams {
   RobotLimits limits;
   CollisionAvoidanceParams ca;
   ObstacleAvoidanceParams oa;
   ReactiveCorridorParams rcf;
   FlowFollowingParams aff;
+  EchoMemoryParams memory;
   RegionGeometry geometry;                         // builds the default regions
   std::optional<ControllerRegions> custom_regions;  // replaces them when set
   double energy_cap = 1000.0;  // cells above this (and +inf) count as this amplitude
-  // CA, OA and RCF count each cell's amplitude above this floor: the sidelobes of the array's
-  // point-spread function (-10..-20 dB of a strong echo, over the echo's whole range row) and noise.
-  // AFF reads the flow lines unfloored (its wall scatterers are weaker than the floor).
-  double clutter_floor = 0.05;
+  // CA, OA and RCF count each cell's amplitude above its range row's clutter floor,
+  // max(clutter_floor, clutter_floor_row_fraction x the row's largest amplitude) (row_floor.hpp):
+  // the sidelobes of the array's point-spread function (about -20 dB of a strong echo, over the
+  // echo's whole range row) and noise. AFF reads the flow lines unfloored.
+  double clutter_floor = 0.05;               // absolute floor [amplitude], >= 0
+  double clutter_floor_row_fraction = 0.0;   // in [0, 1); 0: the absolute floor alone
   bool stop_when_blind = true;  // no usable sensor: V = 0, omega = 0 (else pass the input through)
   // OA, RCF and the AFF corridor law scale their steering correction (the lambda term) by
   // clamp(V_i / steering_full_speed_m_s, 0, 1): the paper's law whenever the input drives forward
   // at this speed or more, and no correction when the input turns on the spot (V_i <= 0). A turn in
   // place needs none (the robot is round), and an uncorrected law cancels it and holds the robot
   // still facing the obstacle (seen with sparse waypoints). 0: the paper's law at every speed.
-  double steering_full_speed_m_s = 0.0;  // [m/s], >= 0 (0: off, the paper's law; 0.05 fades below 5 cm/s)
+  double steering_full_speed_m_s = 0.05;  // [m/s], >= 0 (0: off, the paper's law; 0.05 fades below 5 cm/s)
 
   ControllerRegions regions() const { return custom_regions ? *custom_regions : default_regions(geometry); }
   void validate() const;  // every sub-struct, the regions, and CA's rates within the limits

@@ -16,6 +16,7 @@ namespace afnav {
 
 struct MaskRun {
   std::uint32_t start = 0;    // flat index [range * n_azimuths + azimuth] of the first cell
+  std::uint32_t row = 0;      // its range row (start / n_azimuths)
   std::uint16_t length = 0;   // cells in the run (same range row, consecutive azimuths)
   std::int8_t sign = 0;       // +1 left of the robot's x axis, -1 right
   float inv_r2_per_m2 = 0.f;  // 1 / r^2 of the row [1/m^2]
@@ -24,6 +25,7 @@ struct MaskRun {
 struct RunMask {
   std::vector<MaskRun> runs;
   std::size_t cells = 0;      // sum of the runs' lengths
+  int rows_spanned() const { return runs.empty() ? 0 : static_cast<int>(runs.back().row) + 1; }  // 1 + last row
 };
 
 // The non-zero cells of a ternary mask as runs.
@@ -47,11 +49,13 @@ LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const
 // Everything one sensor's tick reads.
 struct SensorMasks {
   RunMask ca, ca_rear, oa, rcf;
+  RunMask record;       // where the echo memory takes its echoes from (empty when it is off)
   LineMasks aff;
+  int region_rows = 0;  // 1 + the last range row of any region (rows a row-relative floor needs)
 };
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
                                const ControllerRegions& regions, const double* d_m, int n,
-                               const FlowFollowingParams& aff);
+                               const FlowFollowingParams& aff, const Region* record = nullptr);
 
 }  // namespace afnav

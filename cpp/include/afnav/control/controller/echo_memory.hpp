@@ -1,0 +1,65 @@
+#pragma once
+// Echo memory: the controller's short-term memory of obstacles it saw and can no longer see.
+//
+// eRTIS is blind within 0.5 m (the emitter's ring-down) and outside its 180 deg field of view, so an
+// obstacle that the CA, OA or RCF regions saw vanishes from every image once it comes closer than
+// that, or slips beside the robot; the guidance then steers into it (docs/controller.md, "Echo
+// memory"). The memory keeps the robot-frame position of the nearest echo of every azimuth within
+// record_radius_m of the robot's centre and above T_OA, moves it with the robot's own motion as the
+// acoustic-flow model moves a stationary reflector, and hands it to the CA and OA regions while no
+// used sensor can observe its place. An echo is forgotten as soon
+// as a sensor can observe its place again (the live image is then the truth), when it is older
+// than the horizon, or when it is farther from the robot's centre than max_distance_m.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "afnav/control/controller/params.hpp"
+#include "afnav/control/controller/region_sums.hpp"
+#include "afnav/control/polar_grid.hpp"
+#include "afnav/control/regions.hpp"
+#include "afnav/control/sensor_mount.hpp"
+
+namespace afnav {
+
+struct RememberedEcho {
+  Eigen::Vector2d position_m{0.0, 0.0};  // robot frame (x forward, y left) [m]
+  float amplitude = 0.f;                 // above its row's clutter floor when seen [amplitude]
+  float age_s = 0.f;                     // time since it was last seen [s]
+};
+
+class EchoMemory {
+ public:
+  explicit EchoMemory(const EchoMemoryParams& params);
+
+  // The robot moved with (v, omega) for dt: every echo moves the opposite way in the robot frame
+  // (exact unicycle arc) and ages by dt; echoes past the horizon or max_distance_m are dropped.
+  void predict(double v_m_s, double omega_rad_s, double dt_s);
+  // Drops the echoes that some sensor flagged in `used` can observe (range in the grid and azimuth
+  // within it, both with the params' margins): the live image speaks for those places.
+  void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
+  // Remembers an echo seen now; when full, it replaces the oldest.
+  void add(const Eigen::Vector2d& position_m, float amplitude);
+  // Adds the echoes inside `region` to `sums` as cells of their amplitude (side by y, 1/r^2 by the
+  // distance from the robot's centre, at least 0.1 m), and counts them in sums.remembered. Echoes
+  // added since the last predict() (age 0, so in the live image) are left out.
+  void add_to(const Region& region, RegionSums& sums) const;
+
+  void clear() { echoes_.clear(); }
+  std::size_t size() const { return echoes_.size(); }
+  const std::vector<RememberedEcho>& echoes() const { return echoes_; }
+
+ private:
+  EchoMemoryParams params_;
+  std::vector<RememberedEcho> echoes_;  // capacity reserved once: no allocation per tick
+};
+
+// The nearest cell of every azimuth column of a run mask (the sensor's record region) whose amplitude is above its row's
+// floor by more than `threshold`, as robot-frame points with that above-floor amplitude, into
+// memory. first_row is scratch of grid.n_azimuths ints.
+void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
+                            float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
+                            float* first_amplitude, EchoMemory& memory);
+
+}  // namespace afnav

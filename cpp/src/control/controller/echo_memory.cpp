@@ -1,0 +1,118 @@
+#include "afnav/control/controller/echo_memory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace afnav {
+
+EchoMemory::EchoMemory(const EchoMemoryParams& params) : params_(params) {
+  echoes_.reserve(static_cast<std::size_t>(std::max(params_.capacity, 0)));
+}
+
+void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
+  if (echoes_.empty()) return;
+  const double dtheta = omega_rad_s * dt_s;
+  // Displacement of the robot over dt, in the frame it started from (exact for constant v, omega).
+  Eigen::Vector2d t;
+  if (std::abs(omega_rad_s) < 1e-9) {
+    t = {v_m_s * dt_s, 0.0};
+  } else {
+    const double radius = v_m_s / omega_rad_s;
+    t = {radius * std::sin(dtheta), radius * (1.0 - std::cos(dtheta))};
+  }
+  const double c = std::cos(dtheta), s = std::sin(dtheta);
+  const double max_d2 = params_.max_distance_m * params_.max_distance_m;
+  const float dt = static_cast<float>(dt_s);
+  const float horizon = static_cast<float>(params_.horizon_s);
+  auto keep = echoes_.begin();
+  for (RememberedEcho& e : echoes_) {
+    const Eigen::Vector2d q = e.position_m - t;
+    e.position_m = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};  // R(-dtheta) q
+    e.age_s += dt;
+    if (e.age_s <= horizon && e.position_m.squaredNorm() <= max_d2) *keep++ = e;
+  }
+  echoes_.erase(keep, echoes_.end());
+}
+
+void EchoMemory::forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid) {
+  if (echoes_.empty()) return;
+  const double r_lo = grid.r_min_m + params_.visible_margin_m, r_hi = grid.r_max_m;
+  const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi;
+  const double az_lo = grid.az_min_rad + params_.visible_margin_rad;
+  const double az_hi = grid.az_max_rad - params_.visible_margin_rad;
+  // A field of view narrower than pi is the set of directions counter-clockwise of az_lo and
+  // clockwise of az_hi: two cross products instead of an atan2 per echo and sensor.
+  const bool narrow = az_hi - az_lo < M_PI;
+  const Eigen::Vector2d lo(std::cos(az_lo), std::sin(az_lo)), hi(std::cos(az_hi), std::sin(az_hi));
+  auto observable = [&](const Eigen::Vector2d& p) {
+    for (std::size_t j = 0; j < layout.size(); ++j) {
+      if (!used[j]) continue;
+      const Eigen::Vector2d q = layout[j].to_sensor(p);
+      const double r2 = q.squaredNorm();
+      if (r2 < r2_lo || r2 > r2_hi) continue;
+      if (narrow ? (lo.x() * q.y() - lo.y() * q.x() >= 0.0 && q.x() * hi.y() - q.y() * hi.x() >= 0.0)
+                 : [&] { const double az = std::atan2(q.y(), q.x()); return az >= az_lo && az <= az_hi; }())
+        return true;
+    }
+    return false;
+  };
+  echoes_.erase(std::remove_if(echoes_.begin(), echoes_.end(),
+                               [&](const RememberedEcho& e) { return observable(e.position_m); }),
+                echoes_.end());
+}
+
+void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude) {
+  if (params_.capacity <= 0) return;
+  RememberedEcho e;
+  e.position_m = position_m;
+  e.amplitude = amplitude;
+  if (echoes_.size() < static_cast<std::size_t>(params_.capacity)) {
+    echoes_.push_back(e);
+    return;
+  }
+  auto oldest = std::max_element(echoes_.begin(), echoes_.end(),
+                                 [](const RememberedEcho& a, const RememberedEcho& b) { return a.age_s < b.age_s; });
+  *oldest = e;
+}
+
+void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
+  for (const RememberedEcho& e : echoes_) {
+    if (e.age_s <= 0.f || !region.contains(e.position_m)) continue;  // age 0: in this tick's image
+    const double a = e.amplitude;
+    const double r = std::max(e.position_m.norm(), 0.1);
+    const int side = side_of(e.position_m);
+    sums.peak = std::max(sums.peak, a);
+    sums.sum += a;
+    sums.signed_sum += side * a;
+    sums.signed_inv_r2 += side * a / (r * r);
+    ++sums.remembered;
+  }
+}
+
+void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
+                            float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
+                            float* first_amplitude, EchoMemory& memory) {
+  const int n_az = grid.n_azimuths;
+  std::fill(first_row, first_row + n_az, -1);
+  for (const MaskRun& run : mask.runs) {  // ascending rows: the first hit of a column is its nearest
+    // A cell counts when its raw value exceeds floor + threshold (NaN and negatives never do; the
+    // cap applies to the amplitude kept). Most cells do not: skip four at a time.
+    const float level = row_floor[run.row] + threshold;
+    const float* e = energyscape + run.start;
+    const int az0 = static_cast<int>(run.start - run.row * static_cast<std::uint32_t>(n_az));
+    int c = 0;
+    for (; c + 4 <= run.length; c += 4)
+      if (e[c] > level || e[c + 1] > level || e[c + 2] > level || e[c + 3] > level) break;
+    for (; c < run.length; ++c) {
+      const int az = az0 + c;
+      if (!(e[c] > level) || first_row[az] >= 0) continue;
+      first_row[az] = static_cast<int>(run.row);
+      first_amplitude[az] = above_floor(sanitise_amplitude(e[c], cap), row_floor[run.row]);
+    }
+  }
+  for (int az = 0; az < n_az; ++az)
+    if (first_row[az] >= 0)
+      memory.add(mount.to_robot(grid.range_m(first_row[az]), grid.azimuth_rad(az)), first_amplitude[az]);
+}
+
+}  // namespace afnav

@@ -1,0 +1,177 @@
+// Echo memory (echo_memory.hpp): remembered echoes move exactly as a stationary point moves in the
+// frame of a robot driving (v, omega) (checked against the world-frame pose integrated in small
+// steps), are forgotten where a used sensor can observe them, and keep the robot off an obstacle it
+// saw and can no longer see. The closed-loop case also runs without the memory, which must collide.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "afnav/control/controller/echo_memory.hpp"
+#include "afnav/control/controller/layer_regions.hpp"
+#include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/error.hpp"
+#include "test_controller_scene.hpp"
+
+namespace afnav {
+namespace {
+using test::Reflector;
+using test::render_scene;
+using test::table1_layout;
+
+struct Pose {
+  double x = 0.0, y = 0.0, heading = 0.0;
+};
+
+// The robot's pose after driving (v, omega) for dt from `p`, by 10000 Euler steps in the world frame.
+Pose integrate(Pose p, double v, double omega, double dt) {
+  const int n = 10000;
+  const double h = dt / n;
+  for (int i = 0; i < n; ++i) {
+    const double mid = p.heading + 0.5 * omega * h;
+    p.x += v * h * std::cos(mid);
+    p.y += v * h * std::sin(mid);
+    p.heading += omega * h;
+  }
+  return p;
+}
+
+Eigen::Vector2d world_to_robot(const Pose& p, const Eigen::Vector2d& w) {
+  const double c = std::cos(p.heading), s = std::sin(p.heading);
+  const Eigen::Vector2d d = w - Eigen::Vector2d(p.x, p.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+EchoMemoryParams on(double horizon_s = 5.0) {
+  EchoMemoryParams m;
+  m.horizon_s = horizon_s;
+  return m;
+}
+}  // namespace
+
+TEST(EchoMemory, PredictMovesAStationaryPointAsTheRobotMoves) {
+  const Pose start{0.3, -0.2, 0.4};
+  const Eigen::Vector2d world(1.1, 0.7);
+  for (const auto& [v, omega] : std::vector<std::pair<double, double>>{{0.3, 0.0}, {0.3, 0.5}, {0.0, -1.0}, {-0.1, 0.5}}) {
+    EchoMemory mem(on());
+    mem.add(world_to_robot(start, world), 1.f);
+    Pose truth = start;
+    for (int tick = 0; tick < 12; ++tick) {
+      mem.predict(v, omega, 0.1);
+      truth = integrate(truth, v, omega, 0.1);
+    }
+    ASSERT_EQ(mem.size(), 1u);
+    const Eigen::Vector2d expect = world_to_robot(truth, world);
+    EXPECT_NEAR(mem.echoes()[0].position_m.x(), expect.x(), 1e-7) << v << " " << omega;
+    EXPECT_NEAR(mem.echoes()[0].position_m.y(), expect.y(), 1e-7) << v << " " << omega;
+    EXPECT_NEAR(mem.echoes()[0].age_s, 1.2f, 1e-5);
+  }
+}
+
+TEST(EchoMemory, ForgetsPastTheHorizonBeyondMaxDistanceAndTheOldestWhenFull) {
+  EchoMemoryParams p = on(0.25);
+  p.capacity = 2;
+  EchoMemory mem(p);
+  mem.add({0.3, 0.0}, 1.f);
+  mem.predict(0.0, 0.0, 0.1);
+  mem.add({0.4, 0.0}, 2.f);
+  mem.add({0.5, 0.0}, 3.f);  // full: replaces the oldest (the first)
+  ASSERT_EQ(mem.size(), 2u);
+  EXPECT_FLOAT_EQ(mem.echoes()[0].amplitude, 3.f);
+  EXPECT_FLOAT_EQ(mem.echoes()[1].amplitude, 2.f);
+  mem.predict(0.0, 0.0, 0.1);
+  mem.predict(0.0, 0.0, 0.1);
+  EXPECT_EQ(mem.size(), 2u);  // ages 0.2 and 0.2 <= 0.25
+  mem.predict(0.0, 0.0, 0.1);
+  EXPECT_EQ(mem.size(), 0u);
+  EchoMemory far(on());
+  far.add({1.5, 0.0}, 1.f);
+  far.predict(-0.2, 0.0, 1.0);  // backs away 0.2 m: the echo is now 1.7 m > 1.6 m away
+  EXPECT_EQ(far.size(), 0u);
+}
+
+TEST(EchoMemory, ForgetsOnlyWhatAUsedSensorCanObserve) {
+  const std::vector<SensorMount> layout = table1_layout(1);  // one sensor, 0.18 m ahead, looking forward
+  const PolarGrid grid;
+  const bool used[1] = {true}, unused[1] = {false};
+  EchoMemory mem(on());
+  mem.add({1.18, 0.0}, 1.f);    // 1 m ahead of the sensor: observable
+  mem.add({0.5, 0.1}, 1.f);     // 0.33 m from the sensor: inside its 0.5 m blind range
+  mem.add({0.1, 0.6}, 1.f);     // 97 deg off boresight: outside the field of view
+  mem.add({-1.0, 0.0}, 1.f);    // behind
+  mem.forget_observable(layout, unused, grid);
+  EXPECT_EQ(mem.size(), 4u) << "a sensor that is not used observes nothing";
+  mem.forget_observable(layout, used, grid);
+  ASSERT_EQ(mem.size(), 3u);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_NE(e.position_m.x(), 1.18);
+}
+
+TEST(EchoMemory, AddsOnlyEchoesOlderThanThisTickToARegion) {
+  const ControllerRegions regions = default_regions(RegionGeometry{});
+  EchoMemory mem(on());
+  mem.add({0.5, -0.1}, 0.4f);  // in CA, on the right
+  RegionSums fresh;
+  mem.add_to(regions.ca, fresh);
+  EXPECT_EQ(fresh.remembered, 0u) << "an echo added this tick is in this tick's image";
+  mem.predict(0.0, 0.0, 0.1);
+  RegionSums ca, rcf;
+  mem.add_to(regions.ca, ca);
+  mem.add_to(regions.rcf, rcf);
+  EXPECT_EQ(ca.remembered, 1u);
+  EXPECT_FLOAT_EQ(static_cast<float>(ca.peak), 0.4f);
+  EXPECT_LT(ca.signed_inv_r2, 0.0);  // right side
+  EXPECT_NEAR(ca.signed_inv_r2, -0.4 / (0.25 + 0.01), 1e-6);
+  EXPECT_EQ(rcf.remembered, 0u);
+}
+
+TEST(EchoMemory, ParamsValidateNameTheField) {
+  EchoMemoryParams p;
+  p.horizon_s = -1.0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p = EchoMemoryParams{};
+  p.tick_period_s = 0.0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("tick_period_s"), std::string::npos) << e.what();
+  }
+  p = EchoMemoryParams{};
+  p.capacity = 0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+}
+
+// A post ahead-left, beyond the RCF bands, that a single forward sonar sees until the robot passes it
+// and it leaves the field of view; then the guidance turns left, round and into it. Without the memory
+// the robot drives into the post; with it, CA stops it. The images are rendered each tick from the
+// true pose, integrated from the controller's own commands.
+TEST(EchoMemory, KeepsTheRobotOffAnObstacleItCanNoLongerSee) {
+  const Eigen::Vector2d post(1.5, 0.72);
+  auto run = [&](double horizon_s) {
+    ControllerParams params;
+    params.memory = on(horizon_s);
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    Pose pose;
+    double closest = 1e9;
+    int remembered_ticks = 0;
+    bool abeam = false;
+    for (int tick = 0; tick < 100; ++tick) {
+      const Eigen::Vector2d p = world_to_robot(pose, post);
+      const auto scene = render_scene(c.layout(), c.grid(), {{p.x(), p.y(), 0.3}}, 1e-3);
+      abeam = abeam || p.x() <= 0.0;
+      const double omega_in = abeam ? 0.75 : 0.0;  // once the post is abeam, a left arc through it
+      const ControllerOutput out = c.step(scene.data(), 0.3, omega_in);
+      remembered_ticks += out.ca.sums.remembered + out.oa.sums.remembered > 0 ? 1 : 0;
+      pose = integrate(pose, out.v_m_s, out.omega_rad_s, 0.1);
+      closest = std::min(closest, world_to_robot(pose, post).norm());
+    }
+    return std::make_pair(closest, remembered_ticks);
+  };
+  const auto [without, none] = run(0.0);
+  const auto [with, used] = run(3.0);
+  EXPECT_EQ(none, 0);
+  EXPECT_LT(without, 0.2) << "without the memory the robot (radius 0.2 m) hits the post";
+  EXPECT_GT(used, 0) << "the memory acted";
+  EXPECT_GT(with, 0.3) << "with the memory it keeps off it";
+}
+
+}  // namespace afnav
