@@ -297,6 +297,20 @@ void bind_control(py::module_& parent) {
           }, py::arg("sensor"),
           "Flat indices (range * n_azimuths + azimuth, sorted, unique) of every cell a tick reads from "
           "sensor j's energyscape: the CA, CA-rear, OA, RCF regions and the AFF flow lines.")
+      .def("remembered_echoes", [](const LayeredController& c) {
+            const auto& echoes = c.memory().echoes();
+            py::array_t<double> a({static_cast<py::ssize_t>(echoes.size()), static_cast<py::ssize_t>(4)});
+            auto v = a.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < echoes.size(); ++i) {
+              const auto k = static_cast<py::ssize_t>(i);
+              v(k, 0) = echoes[i].position_m.x();
+              v(k, 1) = echoes[i].position_m.y();
+              v(k, 2) = echoes[i].amplitude;
+              v(k, 3) = echoes[i].age_s;
+            }
+            return a;
+          },
+          "The echo memory after the last tick: (n, 4) rows x_m, y_m (robot frame), amplitude, age_s.")
       .def_property_readonly("ca_consecutive", &LayeredController::ca_consecutive)
       .def_property_readonly("has_previous_wall", &LayeredController::has_previous_wall)
       .def_property_readonly("previous_wall_m", &LayeredController::previous_wall_m)

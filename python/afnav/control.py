@@ -239,6 +239,11 @@ class LayeredController:
         """The AFF lateral distances d [m], ascending: right side (< 0), then left (> 0)."""
         return self._d
 
+    def remembered_echoes(self) -> np.ndarray:
+        """The echo memory after the last tick (docs/controller.md "Echo memory"): an (n, 4) array of
+        rows x_m, y_m (robot frame, at the last tick's pose), amplitude, age_s."""
+        return self._c.remembered_echoes()
+
     @property
     def ca_consecutive(self) -> int:
         return self._c.ca_consecutive

@@ -758,6 +758,10 @@ class LayeredController:
         """
     def mask_statistics(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> dict:
         ...
+    def remembered_echoes(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The echo memory after the last tick: (n, 4) rows x_m, y_m (robot frame), amplitude, age_s.
+        """
     def reset(self) -> None:
         ...
     def set_stale(self, sensor: typing.SupportsInt | typing.SupportsIndex, stale: bool) -> bool:
