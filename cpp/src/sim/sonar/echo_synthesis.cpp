@@ -1,6 +1,7 @@
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -23,18 +24,20 @@ AFNAV_CLONES void axpy(float a, const float* x, float* y, int n) {
 // One echo into D polyphase rows: sub-pulse j (sub + j * 2 stride floats, 2 stride floats, stride
 // a multiple of 4) goes to row (first + j) % D from element (first + j) / D on; rows are row_step
 // floats apart.
+// Only elements [begin, begin + 4 n_vec) of each sub-pulse are added (the whole sub-pulse when
+// begin = 0 and n_vec = stride / 4).
 AFNAV_CLONES void axpy_phases(float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first,
-                              int dec) {
-  const int n = 2 * stride;
+                              int dec, int begin, int n_vec) {
+  const int n = 2 * stride, len = 8 * n_vec;
   int row = first % dec, q = first / dec;  // of sample first + j, stepped without divisions
   for (int j = 0; j < dec; ++j, ++row) {
     if (row == dec) {
       row = 0;
       ++q;
     }
-    const float* x = sub + static_cast<std::ptrdiff_t>(j) * n;
-    float* y = rows + row * row_step + 2 * static_cast<std::ptrdiff_t>(q);
-    for (int t0 = 0; t0 < n; t0 += 8)
+    const float* x = sub + static_cast<std::ptrdiff_t>(j) * n + 2 * begin;
+    float* y = rows + row * row_step + 2 * (static_cast<std::ptrdiff_t>(q) + begin);
+    for (int t0 = 0; t0 < len; t0 += 8)
       for (int t = t0; t < t0 + 8; ++t) y[t] += a * x[t];
   }
 }
@@ -79,32 +82,62 @@ PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
     const std::complex<float>* p = pulses.pulse(e);
     for (int l = 0; l < length_; ++l) table_[(static_cast<std::size_t>(e) * dec_ + l % dec_) * stride_ + l / dec_] = p[l];
   }
+  // Kept windows centred on the pulse's centre (sample H = length / 2, element H / D of a sub-pulse).
+  const int nv = vectors();
+  const double centre = 0.5 * length_ / dec_;
+  begin_.assign(static_cast<std::size_t>(nv) + 1, 0);
+  for (int v = 1; v <= nv; ++v)
+    begin_[v] = std::clamp(static_cast<int>(std::lround(centre - 2.0 * v)), 0, stride_ - 4 * v);
+  tail_.assign(static_cast<std::size_t>(pulses.count()) * (nv + 1), 0.0f);
+  for (int e = 0; e < pulses.count(); ++e)
+    for (int v = 1; v <= nv; ++v) {
+      float worst = 0.0f;
+      for (int j = 0; j < dec_; ++j)
+        for (int t = 0; t < stride_; ++t)
+          if (t < begin_[v] || t >= begin_[v] + 4 * v) worst = std::max(worst, std::abs(sub(e, j)[t]));
+      tail_[static_cast<std::size_t>(e) * (nv + 1) + v] = worst;
+    }
 }
 
+namespace {
+// One echo (pulse p, amplitude a, pulse sample 0 at window index first) into microphone m's
+// polyphase rows.
+inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, Beamformer& bf, int m,
+                            const PulseTable::Entry& p, float a, int first, float tail_threshold) {
+  const int len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
+  if (first >= 0 && first + dec * poly.sub_stride() <= len) {
+    // Samples l = j + D t of the pulse go to window index first + j + D t: row
+    // (first + j) % D, elements from (first + j) / D on, contiguous.
+    float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
+    const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
+    const int v = tail_threshold > 0.0f ? poly.kept_vectors(p.index, std::abs(a), tail_threshold) : poly.vectors();
+    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows, row_step, first, dec,
+                poly.kept_begin(v), v);
+    return;
+  }
+  const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
+  for (int l = l0; l < l1; ++l) {
+    const int g = first + l;
+    float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
+    const float* x = reinterpret_cast<const float*>(p.pulse + l);
+    d[0] += a * x[0];
+    d[1] += a * x[1];
+  }
+}
+
+void check_decimation(const char* where, const PolyphasePulses& poly, const Beamformer& bf) {
+  if (poly.decimation() != bf.decimation())
+    fail_argument(where, "decimation", poly.decimation(), "must equal the beamformer's " + std::to_string(bf.decimation()));
+}
+}  // namespace
+
 void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
-                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf) {
-  const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
-  if (dec != bf.decimation())
-    fail_argument("add_echoes_polyphase", "decimation", dec, "must equal the beamformer's " + std::to_string(bf.decimation()));
-  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo,
+                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf,
+                          float tail_threshold) {
+  check_decimation("add_echoes_polyphase", poly, bf);
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), bf.window_start(),
                 [&](int m, const PulseTable::Entry& p, float a, int first) {
-                  if (first >= 0 && first + dec * poly.sub_stride() <= len) {
-                    // Samples l = j + D t of the pulse go to window index first + j + D t: row
-                    // (first + j) % D, elements from (first + j) / D on, contiguous.
-                    float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
-                    const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
-                    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows,
-                                row_step, first, dec);
-                    return;
-                  }
-                  const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
-                  for (int l = l0; l < l1; ++l) {
-                    const int g = first + l;
-                    float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
-                    const float* x = reinterpret_cast<const float*>(p.pulse + l);
-                    d[0] += a * x[0];
-                    d[1] += a * x[1];
-                  }
+                  place_polyphase(pulses, poly, bf, m, p, a, first, tail_threshold);
                 });
 }
 
@@ -130,6 +163,9 @@ NoiseBank::NoiseBank(const std::vector<float>& call_samples, int n_channels, int
     for (int k = 1; k < length_ / 2; ++k) spec[k] = norm * x[k] * std::conj(c[k]);
     ifft.transform(spec.data(), bank_.data() + static_cast<std::ptrdiff_t>(ch) * length_);
   }
+  double power = 0.0;
+  for (const std::complex<float>& v : bank_) power += std::norm(std::complex<double>(v));
+  rms_ = bank_.empty() ? 0.0 : std::sqrt(power / static_cast<double>(bank_.size()));
 }
 
 namespace {
@@ -159,15 +195,53 @@ void noise_into(const std::vector<std::complex<float>>& bank, int n_channels, in
 }
 }  // namespace
 
+void NoiseBank::prepare_polyphase(int decimation) {
+  if (decimation < 1) fail_argument("NoiseBank.prepare_polyphase", "decimation", decimation, "must be >= 1");
+  poly_dec_ = decimation;
+  poly_stride_ = (length_ + decimation - 1) / decimation;
+  poly_bank_.assign(static_cast<std::size_t>(n_channels_) * decimation * poly_stride_, {0.0f, 0.0f});
+  for (int ch = 0; ch < n_channels_; ++ch)
+    for (int s = 0; s < length_; ++s)
+      poly_bank_[(static_cast<std::size_t>(ch) * decimation + s % decimation) * poly_stride_ + s / decimation] =
+          bank_[static_cast<std::size_t>(ch) * length_ + s];
+}
+
+namespace {
+// d[e] = sigma * s[e], e < n (complex values as float pairs; vectorised).
+AFNAV_CLONES void scale_copy(float sigma, const float* __restrict s, float* __restrict d, int n) {
+  for (int e = 0; e < 2 * n; ++e) d[e] = sigma * s[e];
+}
+}  // namespace
+
 void NoiseBank::set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const {
   std::uint64_t state = seed ^ 0xA0761D6478BD642Full;  // the draws of noise_into()
   const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_channels_));
   const int len = bf.window_length(), dec = bf.decimation();
   for (int m = 0; m < bf.n_mics(); ++m) {
-    const std::complex<float>* src = bank_.data() + static_cast<std::ptrdiff_t>((m + shift) % n_channels_) * length_;
+    const int ch = (m + shift) % n_channels_;
+    const std::complex<float>* src = bank_.data() + static_cast<std::ptrdiff_t>(ch) * length_;
     int pos = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(length_));
     std::complex<float>* rows = bf.poly_row(m, 0);
     const std::ptrdiff_t row_step = bf.poly_row(m, 1 % dec) - rows;  // 0 when dec == 1
+    if (dec == poly_dec_ && len <= length_) {
+      // Row p holds window samples g = p + D e, i.e. bank samples pos + p + D e (mod length): one
+      // contiguous run of the bank's phase (pos + p) % D, and a second one after the wrap.
+      for (int p = 0; p < dec && p < len; ++p) {
+        const int n_row = (len - p + dec - 1) / dec;
+        std::complex<float>* d = rows + p * row_step;
+        int s = pos + p, e = 0;
+        while (e < n_row) {
+          if (s >= length_) s -= length_;
+          const int count = std::min(n_row - e, (length_ - s + dec - 1) / dec);
+          const std::complex<float>* b =
+              poly_bank_.data() + (static_cast<std::size_t>(ch) * dec + s % dec) * poly_stride_ + s / dec;
+          scale_copy(sigma, reinterpret_cast<const float*>(b), reinterpret_cast<float*>(d + e), count);
+          e += count;
+          s += dec * count;
+        }
+      }
+      continue;
+    }
     for (int j = 0; j < len;) {
       const int run = std::min(len - j, length_ - pos);
       const std::complex<float>* s = src + pos - j;  // window index g reads s[g]

@@ -80,6 +80,9 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
            max_path_m(params_) / params_.medium.speed_of_sound_m_s) {
   if (params_.noise_std > 0.0)
     noise_ = std::make_unique<NoiseBank>(call_, n_mics(), beamformer_.window_length());
+  by_arrival_.reserve(params_.processing.max_reflectors);
+  sorted_.reserve(params_.processing.max_reflectors);
+  if (noise_) noise_->prepare_polyphase(beamformer_.decimation());
 
   // Calibration: the reference reflector (strength 1, 1 m, boresight) through the same synthesis
   // and beamformer, sampled at every sample around its echo; its envelope peak becomes 1.
@@ -129,11 +132,32 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
   }
   // Straight into the delay-and-sum's polyphase channels: noise (every sample, so no clear), then
   // the echoes; the same values as the linear channels + run() of process().
+  // Echoes by arrival time (emitter -> reflector -> array origin): consecutive echoes then add into
+  // neighbouring samples of every channel and use neighbouring pulses of the table (both stay in
+  // cache). The order is fixed by the reflectors alone, so runs stay reproducible.
+  by_arrival_.clear();
+  for (std::size_t r = 0; r < n; ++r) {
+    const Eigen::Vector3d& x = reflectors[r].position_m;
+    by_arrival_.push_back({(x - params_.array.emitter_position_m).norm() + x.norm(), static_cast<std::uint32_t>(r)});
+  }
+  std::sort(by_arrival_.begin(), by_arrival_.end());
+  sorted_.clear();
+  for (const auto& v : by_arrival_) sorted_.push_back(reflectors[v.second]);
   if (noise_) noise_->set_polyphase(seed, sigma, beamformer_);
   else beamformer_.clear_polyphase();
-  add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, reflectors, n,
-                       beamformer_);
+  add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, sorted_.data(), n,
+                       beamformer_, pulse_tail_threshold());
   beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand);
+}
+
+float ErtisSimulator::pulse_tail_threshold() const {
+  const double sigma = params_.noise_std;
+  // A left-out sample of at most t in every microphone changes a beam by at most M t (the steering
+  // taps' weights have |w0| + |w1| = 1), the beam's noise RMS is sqrt(M) sigma rms(bank): so
+  // t = fraction x sigma rms(bank) / sqrt(M) keeps every cell within fraction x its noise RMS.
+  if (!noise_ || !(sigma > 0.0)) return 0.0f;
+  return static_cast<float>(params_.processing.pulse_tail_noise_fraction * sigma * noise_->rms() /
+                            std::sqrt(static_cast<double>(n_mics())));
 }
 
 void ErtisSimulator::mic_signals(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out) {

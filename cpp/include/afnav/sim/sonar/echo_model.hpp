@@ -36,15 +36,21 @@ inline EchoSource echo_source(const ArrayParams& array, const PointReflector& re
           reflector.strength * directivity(array.emitter_directivity_p, array.emitter_position_m, x)};
 }
 
-// echo_path() with the emitter half given (the same numbers, computed once per reflector).
+// echo_path() with the emitter half given (the same numbers, computed once per reflector). The
+// microphone's directivity reuses r_m (directivity() computes the same norm) and is exactly 1 for
+// an omnidirectional microphone (p = 0), so it is skipped then: bit-identical to echo_path().
 inline EchoPath echo_path(const ArrayParams& array, int mic, const PointReflector& reflector, const EchoSource& src) {
   const Eigen::Vector3d& x = reflector.position_m;
   const Eigen::Vector3d mic_p = array.mic_positions_m.row(mic).transpose();
-  const double r_m = (x - mic_p).norm();
+  const Eigen::Vector3d v = x - mic_p;
+  const double r_m = v.norm();
   EchoPath e;
   e.path_m = src.r_e_m + r_m;
   const double spread = src.r_e_m * r_m;
-  e.amplitude = spread > 0.0 ? src.strength_directivity * directivity(array.mic_directivity_p, mic_p, x) / spread : 0.0;
+  if (!(spread > 0.0)) return e;
+  const double p = array.mic_directivity_p;
+  const double d_mic = p == 0.0 ? 1.0 : std::max(0.0, (1.0 - p) + p * (r_m > 0.0 ? v.x() / r_m : 1.0));
+  e.amplitude = src.strength_directivity * d_mic / spread;
   return e;
 }
 

@@ -34,17 +34,38 @@ class PolyphasePulses {
   const std::complex<float>* sub(int index, int j) const {
     return table_.data() + (static_cast<std::ptrdiff_t>(index) * dec_ + j) * stride_;
   }
-  std::size_t memory_bytes() const { return table_.size() * sizeof(std::complex<float>); }
+  std::size_t memory_bytes() const { return (table_.size() + tail_.size() / 2) * sizeof(std::complex<float>); }
+
+  // Per-echo truncation: an echo may add only elements [kept_begin(v), kept_begin(v) + 4 v) of
+  // every sub-pulse (v = 1 .. vectors(); v = vectors() is the whole pulse), the 4 v samples per
+  // phase nearest the pulse's centre. tail(index, v) is the largest |sample| of pulse `index` left
+  // out that way (0 for v = vectors()). kept_vectors() is the smallest v whose left-out samples,
+  // scaled by `amplitude`, stay at or below `threshold` (vectors() when threshold is 0).
+  int vectors() const { return stride_ / 4; }
+  int kept_begin(int v) const { return begin_[static_cast<std::size_t>(v)]; }
+  float tail(int index, int v) const { return tail_[static_cast<std::size_t>(index) * (vectors() + 1) + v]; }
+  int kept_vectors(int index, float amplitude, float threshold) const {
+    const float* t = tail_.data() + static_cast<std::size_t>(index) * (vectors() + 1);
+    int v = 1;
+    while (v < vectors() && amplitude * t[v] > threshold) ++v;
+    return v;
+  }
 
  private:
   int dec_, length_, stride_;
   std::vector<std::complex<float>> table_;  // [pulse][phase j][t < stride_]
+  std::vector<int> begin_;                  // [v]: first kept element of a sub-pulse
+  std::vector<float> tail_;                 // [pulse][v]: largest |left-out sample|
 };
 
 // add_echoes() into the polyphase channels of bf (decimation must be poly.decimation()): the same
 // operations on every sample, so run_polyphase() afterwards equals add_echoes() + run().
+// tail_threshold > 0 truncates each echo (PolyphasePulses::kept_vectors): the samples of its pulse
+// left out are all at most tail_threshold in magnitude (channel units); 0 keeps every pulse whole.
+// Echoes clipped at the window's ends are always kept whole.
 void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
-                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf);
+                          const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf,
+                          float tail_threshold = 0.0f);
 
 // A bank of matched-filtered analytic white noise (unit variance per microphone sample before
 // the filter), made at construction by the same FFT matched filter as process(). Each call takes,
@@ -58,12 +79,20 @@ class NoiseBank {
   void set(std::uint64_t seed, float sigma, Beamformer& bf) const;
   // The same, written into bf's polyphase channels (for run_polyphase()).
   void set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const;
-  std::size_t memory_bytes() const { return bank_.size() * sizeof(std::complex<float>); }
+  // Keeps a copy of the bank split by sample phase for beamformers of this decimation, so that
+  // set_polyphase() writes every polyphase row as contiguous runs (the same values).
+  void prepare_polyphase(int decimation);
+  std::size_t memory_bytes() const { return (bank_.size() + poly_bank_.size()) * sizeof(std::complex<float>); }
   int length() const { return length_; }
+  // RMS magnitude of one bank sample (complex): sigma * rms() is a channel's noise RMS.
+  double rms() const { return rms_; }
 
  private:
   int n_channels_, length_;
+  double rms_ = 0.0;
   std::vector<std::complex<float>> bank_;  // [channel][length]
+  int poly_dec_ = 0, poly_stride_ = 0;
+  std::vector<std::complex<float>> poly_bank_;  // [channel][phase][poly_stride_]: bank sample phase + D e
 };
 
 // splitmix64: a tiny, well-mixed generator for seeds and hash-based positions.

@@ -14,6 +14,12 @@ struct ProcessingParams {
   // Echo-domain synthesis (full chain): each echo's matched-filter pulse is kept over
   // +-pulse_half_length_samples (192 at 450 kHz keeps its range sidelobes down to about -40 dB).
   int pulse_half_length_samples = 192;
+  // Per echo (per tick, with noise), the pulse is cut to the part around its centre outside of
+  // which every left-out sample, summed coherently over the microphones, stays below
+  // pulse_tail_noise_fraction x the image's noise RMS (so it changes no cell by more than that:
+  // 0.1 = 20 dB below the noise floor). Weak echoes get short pulses; 0 keeps every pulse whole;
+  // without noise pulses are always whole.
+  double pulse_tail_noise_fraction = 0.1;
   int fractional_delay_steps = 16;       // sub-sample delay resolution of the pulse table (1/16 sample)
   double pulse_table_path_step_m = 0.2;  // two-way path spacing of the absorption table [m]
   int range_block_bins = 96;             // cache block of the beamformer [range bins]

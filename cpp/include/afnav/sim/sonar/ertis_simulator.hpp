@@ -11,6 +11,7 @@
 #include <complex>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +50,9 @@ class ErtisSimulator {
   // Power centroid of the matched-filter spectrum |C(f)|^2 [Hz]: the beamformer's carrier.
   double carrier_hz() const { return carrier_hz_; }
   std::size_t memory_bytes() const;  // tables and buffers held
+  // Per-microphone magnitude (channel units) that the left-out samples of a truncated echo pulse
+  // stay within in the full chain (ProcessingParams::pulse_tail_noise_fraction); 0 without noise.
+  float pulse_tail_threshold() const;
 
   // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
   // the sensor frame; valid until the next call that takes a Scene.
@@ -88,6 +92,8 @@ class ErtisSimulator {
   Beamformer beamformer_;
   PolyphasePulses poly_pulses_;  // pulses_ split for beamformer_'s polyphase channels (per-tick synthesis)
   std::unique_ptr<NoiseBank> noise_;
+  std::vector<std::pair<double, std::uint32_t>> by_arrival_;  // scratch of the per-tick synthesis:
+  std::vector<PointReflector> sorted_;                         // the reflectors by arrival time
   SceneReflectors extractor_;
   MicSynthesizer mic_;
   double calibration_ = 1.0;
