@@ -115,13 +115,19 @@ inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& pol
                 poly.kept_begin(v), v);
     return;
   }
-  const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);  // clipped at the window's ends
-  for (int l = l0; l < l1; ++l) {
-    const int g = first + l;
-    float* d = reinterpret_cast<float*>(bf.poly_row(m, g % dec) + g / dec);
-    const float* x = reinterpret_cast<const float*>(p.pulse + l);
-    d[0] += a * x[0];
-    d[1] += a * x[1];
+  // Clipped at the window's ends: the same sub-pulse runs, each cut to the window's samples.
+  if (first >= len || first + plen <= 0) return;
+  const int stride = poly.sub_stride();
+  for (int j = 0; j < dec; ++j) {
+    const int g0 = first + j;                                  // window index of sub-pulse element 0
+    const int row = ((g0 % dec) + dec) % dec, q = (g0 - row) / dec;  // g0 = row + D q (q may be < 0)
+    const int n_row = (len - row + dec - 1) / dec;               // elements of this row in the window
+    // Elements t of sub-pulse j: pulse sample j + D t < plen, window element q + t in [0, n_row).
+    const int t0 = std::max(0, -q), t1 = std::min({(plen - j + dec - 1) / dec, n_row - q, stride});
+    if (t0 >= t1) continue;
+    float* y = reinterpret_cast<float*>(bf.poly_row(m, row) + q);
+    const float* x = reinterpret_cast<const float*>(poly.sub(p.index, j));
+    for (int e = 2 * t0; e < 2 * t1; ++e) y[e] += a * x[e];
   }
 }
 

@@ -21,7 +21,7 @@ class PulseTable {
   struct Entry {
     const std::complex<float>* pulse;  // 2H samples; pulse[l] belongs to sample n_first + l
     int n_first;                       // first sample index
-    float level;                       // peak correction for the exact path (table uses the nearest)
+    float level;                       // peak(path) / peak of the tabulated path (exp of a small log difference, by polynomial)
     int index;                         // which tabulated pulse (0 .. count() - 1)
   };
   // The pulse of an echo whose delay is delay_samples (at fs) after a two-way path of path_m.
