@@ -6,6 +6,7 @@
 
 #include "afnav/control/error.hpp"
 
+
 // The hot loop is compiled twice, for AVX2 + FMA and for baseline x86-64 (SSE2), and picked once
 // at load time from the CPU's features (__builtin_cpu_supports), so a default build (no
 // -march=native) still uses AVX2 and FMA where the CPU has them. (GCC's target_clones cannot ask
@@ -24,6 +25,15 @@ typedef float V8 __attribute__((vector_size(32), aligned(4), may_alias));
 
 constexpr int kNarrowChunk = 4;  // complex bins per step of the tail loop (short demand spans)
 
+// acc + w * s as one fused multiply-add per float (one rounding), the same on every CPU: hardware
+// FMA in the AVX2 build, the correctly rounded fmaf in the baseline one.
+// acc + w * s as one fused multiply-add per float (one rounding), the same on every CPU: in the
+// AVX2 + FMA build the loop becomes one vfmadd, in the baseline build it calls the correctly
+// rounded fmaf.
+inline __attribute__((always_inline)) void fma8(V8& acc, float w, const V8& s) {
+  for (int i = 0; i < 8; ++i) acc[i] = __builtin_fmaf(w, s[i], acc[i]);
+}
+
 // For every run j < n_runs (microphones x taps) with complex weight w = wr + i wi:
 //   beam_a[0 .. 2 count) += wr * run,   beam_b[0 .. 2 count) += wi * run
 // over the complex runs starting at zp + 2 off[j]; the caller forms a + i b (the complex
@@ -39,14 +49,14 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
       const V8* src = reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
       const float wr = w[2 * m], wi = w[2 * m + 1];
       const V8 s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
-      a0 += wr * s0;
-      a1 += wr * s1;
-      a2 += wr * s2;
-      a3 += wr * s3;
-      b0 += wi * s0;
-      b1 += wi * s1;
-      b2 += wi * s2;
-      b3 += wi * s3;
+      fma8(a0, wr, s0);
+      fma8(a1, wr, s1);
+      fma8(a2, wr, s2);
+      fma8(a3, wr, s3);
+      fma8(b0, wi, s0);
+      fma8(b1, wi, s1);
+      fma8(b2, wi, s2);
+      fma8(b3, wi, s3);
     }
     V8* da = reinterpret_cast<V8*>(beam_a + 2 * c0);
     V8* db = reinterpret_cast<V8*>(beam_b + 2 * c0);
@@ -63,8 +73,8 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
     V8 a0 = {}, b0 = {};
     for (int m = 0; m < n_runs; ++m) {
       const V8 s0 = *reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
-      a0 += w[2 * m] * s0;
-      b0 += w[2 * m + 1] * s0;
+      fma8(a0, w[2 * m], s0);
+      fma8(b0, w[2 * m + 1], s0);
     }
     *reinterpret_cast<V8*>(beam_a + 2 * c0) = a0;
     *reinterpret_cast<V8*>(beam_b + 2 * c0) = b0;

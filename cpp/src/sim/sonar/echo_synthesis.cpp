@@ -17,17 +17,33 @@
 
 namespace afnav::sim {
 namespace {
-AFNAV_CLONES void axpy(float a, const float* x, float* y, int n) {
-  for (int t = 0; t < n; ++t) y[t] += a * x[t];
+// y = fma(a, x, y) for n floats: the same rounding as the polyphase synthesis (axpy_phases).
+void axpy_baseline(float a, const float* x, float* y, int n) {
+  for (int t = 0; t < n; ++t) y[t] = __builtin_fmaf(a, x[t], y[t]);
 }
+using Axpy = void (*)(float, const float*, float*, int);
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2,fma"))) void axpy_avx2(float a, const float* x, float* y, int n) {
+  for (int t = 0; t < n; ++t) y[t] = __builtin_fmaf(a, x[t], y[t]);
+}
+Axpy pick_axpy() {
+  __builtin_cpu_init();
+  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? axpy_avx2 : axpy_baseline;
+}
+const Axpy axpy = pick_axpy();
+#else
+const Axpy axpy = axpy_baseline;
+#endif
 
 // One echo into D polyphase rows: sub-pulse j (sub + j * 2 stride floats, 2 stride floats, stride
 // a multiple of 4) goes to row (first + j) % D from element (first + j) / D on; rows are row_step
 // floats apart.
 // Only elements [begin, begin + 4 n_vec) of each sub-pulse are added (the whole sub-pulse when
-// begin = 0 and n_vec = stride / 4).
-AFNAV_CLONES void axpy_phases(float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first,
-                              int dec, int begin, int n_vec) {
+// begin = 0 and n_vec = stride / 4), y = fma(a, x, y) per float: one rounding, the same on every
+// CPU (hardware FMA in the AVX2 build, the correctly rounded fmaf otherwise).
+inline __attribute__((always_inline)) void axpy_phases_body(float a, const float* sub, int stride, float* rows,
+                                                            std::ptrdiff_t row_step, int first, int dec, int begin,
+                                                            int n_vec) {
   const int n = 2 * stride, len = 8 * n_vec;
   int row = first % dec, q = first / dec;  // of sample first + j, stepped without divisions
   for (int j = 0; j < dec; ++j, ++row) {
@@ -38,9 +54,28 @@ AFNAV_CLONES void axpy_phases(float a, const float* sub, int stride, float* rows
     const float* x = sub + static_cast<std::ptrdiff_t>(j) * n + 2 * begin;
     float* y = rows + row * row_step + 2 * (static_cast<std::ptrdiff_t>(q) + begin);
     for (int t0 = 0; t0 < len; t0 += 8)
-      for (int t = t0; t < t0 + 8; ++t) y[t] += a * x[t];
+      for (int t = t0; t < t0 + 8; ++t) y[t] = __builtin_fmaf(a, x[t], y[t]);
   }
 }
+using AxpyPhases = void (*)(float, const float*, int, float*, std::ptrdiff_t, int, int, int, int);
+void axpy_phases_baseline(float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first,
+                          int dec, int begin, int n_vec) {
+  axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2,fma"))) void axpy_phases_avx2(float a, const float* sub, int stride, float* rows,
+                                                          std::ptrdiff_t row_step, int first, int dec, int begin,
+                                                          int n_vec) {
+  axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
+}
+AxpyPhases pick_axpy_phases() {
+  __builtin_cpu_init();
+  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? axpy_phases_avx2 : axpy_phases_baseline;
+}
+const AxpyPhases axpy_phases = pick_axpy_phases();
+#else
+const AxpyPhases axpy_phases = axpy_phases_baseline;
+#endif
 
 // Calls place(m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
 // amplitude; first is the window index of the pulse's sample 0 (relative to window start n_lo). The
@@ -127,7 +162,7 @@ inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& pol
     if (t0 >= t1) continue;
     float* y = reinterpret_cast<float*>(bf.poly_row(m, row) + q);
     const float* x = reinterpret_cast<const float*>(poly.sub(p.index, j));
-    for (int e = 2 * t0; e < 2 * t1; ++e) y[e] += a * x[e];
+    axpy(a, x + 2 * t0, y + 2 * t0, 2 * (t1 - t0));
   }
 }
 
