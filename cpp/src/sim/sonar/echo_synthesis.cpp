@@ -80,12 +80,21 @@ const AxpyPhases axpy_phases = axpy_phases_baseline;
 // Calls place(m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
 // amplitude; first is the window index of the pulse's sample 0 (relative to window start n_lo). The
 // emitter half of each path is computed once per reflector. Shared by both channel layouts.
+// Reflectors all of whose echoes lie outside the window [0, len) (beyond the grid's last range)
+// are skipped whole: |x - mic| is within the largest microphone radius of |x|, so their paths and
+// pulses need not be computed (place() would add nothing).
 template <typename Place>
 inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
-                          const PointReflector* reflectors, std::size_t n, int n_mics, int n_lo, Place&& place) {
+                          const PointReflector* reflectors, std::size_t n, int n_mics, int n_lo, int len,
+                          Place&& place) {
   const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
+  double mic_radius_m = 0.0;
+  for (int m = 0; m < n_mics; ++m) mic_radius_m = std::max(mic_radius_m, array.mic_positions_m.row(m).norm());
+  const double margin = mic_radius_m * samples_per_m + 2.0;  // samples, with rounding to spare
   for (std::size_t r = 0; r < n; ++r) {
     const EchoSource src = echo_source(array, reflectors[r]);
+    const double centre = (src.r_e_m + reflectors[r].position_m.norm()) * samples_per_m - pulses.half_length() - n_lo;
+    if (centre - margin >= len || centre + margin + pulses.length() <= 0.0) continue;
     for (int m = 0; m < n_mics; ++m) {
       const EchoPath e = echo_path(array, m, reflectors[r], src);
       if (e.amplitude == 0.0) continue;
@@ -99,7 +108,7 @@ inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, 
 void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
                 const PointReflector* reflectors, std::size_t n, Beamformer& bf) {
   const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length();
-  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo,
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo, len,
                 [&](int m, const PulseTable::Entry& p, float a, int first) {
                   const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);
                   if (l0 >= l1) return;
@@ -176,7 +185,7 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
                           const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf,
                           float tail_threshold) {
   check_decimation("add_echoes_polyphase", poly, bf);
-  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), bf.window_start(),
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), bf.window_start(), bf.window_length(),
                 [&](int m, const PulseTable::Entry& p, float a, int first) {
                   place_polyphase(pulses, poly, bf, m, p, a, first, tail_threshold);
                 });
