@@ -103,7 +103,7 @@ const SumRuns sum_runs = sum_runs_baseline;
 
 Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std::vector<double>& ranges_m,
                        const std::vector<Eigen::Vector3d>& directions, int range_block_bins, double carrier_hz,
-                       Steering steering)
+                       Steering steering, double single_tap_max_abs_azimuth_rad)
     : n_mics_(static_cast<int>(array.mic_positions_m.rows())),
       n_dirs_(static_cast<int>(directions.size())),
       n_ranges_(static_cast<int>(ranges_m.size())),
@@ -122,6 +122,14 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   weights_.assign(static_cast<std::size_t>(n_dirs_) * n_mics_ * 2 * n_taps_, 0.0f);
   const double w0 = 2.0 * M_PI * carrier_hz / fs;
   int k_min = INT_MAX, k_max = INT_MIN;
+  // Directions within single_tap_max_abs_azimuth_rad of boresight take one tap (carrier phase),
+  // stored compactly at the start of their blocks of offsets and weights.
+  taps_.assign(static_cast<std::size_t>(n_dirs_), n_taps_);
+  if (n_taps_ == 2)
+    for (int d = 0; d < n_dirs_; ++d)
+      if (directions[d].x() > 0.0 &&
+          std::abs(std::atan2(directions[d].y(), directions[d].x())) < single_tap_max_abs_azimuth_rad)
+        taps_[d] = 1;
   for (int d = 0; d < n_dirs_; ++d)
     for (int m = 0; m < n_mics_; ++m) {
       const Eigen::Vector3d p = array.mic_positions_m.row(m).transpose() + array.emitter_position_m;
@@ -129,7 +137,13 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       const std::size_t dm = static_cast<std::size_t>(d) * n_mics_ + m;
       float* w = weights_.data() + 2 * n_taps_ * dm;
       int kk;
-      if (steering == Steering::linear_baseband) {
+      if (taps_[d] == 1 && n_taps_ == 2) {
+        kk = static_cast<int>(std::lround(tau));
+        const std::complex<double> t0 = std::polar(1.0, w0 * (tau - kk));
+        w = weights_.data() + static_cast<std::size_t>(d) * n_mics_ * 2 * n_taps_ + 2 * m;
+        w[0] = static_cast<float>(t0.real());
+        w[1] = static_cast<float>(t0.imag());
+      } else if (steering == Steering::linear_baseband) {
         kk = static_cast<int>(std::floor(tau));
         const double f = tau - kk;
         const std::complex<double> t0 = std::polar(1.0 - f, w0 * f), t1 = std::polar(f, -w0 * (1.0 - f));
@@ -146,7 +160,7 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       }
       k[dm] = kk;
       k_min = std::min(k_min, kk);
-      k_max = std::max(k_max, kk + n_taps_ - 1);
+      k_max = std::max(k_max, kk + taps_[d] - 1);
     }
   decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
   n_lo_ = n.front() + k_min;
@@ -163,12 +177,21 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   offsets_.resize(runs_.size() * n_dirs_ * n_mics_ * n_taps_);
   std::size_t o = 0;
   for (const Run& r : runs_)
-    for (int d = 0; d < n_dirs_; ++d)
+    for (int d = 0; d < n_dirs_; ++d) {
+      const std::size_t block = o;
       for (int m = 0; m < n_mics_; ++m)
         for (int tap = 0; tap < n_taps_; ++tap) {
-          const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] + tap - n_lo_;
-          offsets_[o++] = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
+          const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] + std::min(tap, taps_[d] - 1) - n_lo_;
+          const std::int32_t off = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
+          if (taps_[d] == n_taps_) {
+            offsets_[o++] = off;
+          } else {  // one tap: microphone m at block + m (the rest of the block repeats valid offsets)
+            offsets_[block + m] = off;
+            offsets_[block + n_mics_ + m] = off;
+            ++o;
+          }
         }
+    }
   lin_.assign(static_cast<std::size_t>(n_mics_) * length_, {0.0f, 0.0f});
   poly_.assign(static_cast<std::size_t>(n_mics_) * decimation_ * poly_length_, {0.0f, 0.0f});
   int longest = 0;
@@ -207,7 +230,7 @@ void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_
   float* beam_b = beam_a + beam_.size();  // second half
   for (const Run& r : runs_) {
     for (int d = 0; d < n_dirs_; ++d, off += n_taps_ * n_mics_) {
-      sum_runs(zp, off, weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2, n_taps_ * n_mics_,
+      sum_runs(zp, off, weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2, taps_[d] * n_mics_,
                r.count, beam_a, beam_b);
       for (int t = 0; t < r.count; ++t) {
         const std::size_t idx = static_cast<std::size_t>(r.i_first + t) * n_dirs_ + d;
@@ -264,7 +287,7 @@ void Beamformer::run_demand(float scale, float* out, const CellDemand& demand) {
       const RangeInterval* ie = demand.intervals_end(d);
       for (const RangeInterval* sp = sb + cursor; sp < se && sp->begin < r_end; ++sp) {
         const int a = std::max(sp->begin, r.i_first), b = std::min(sp->end, r_end);
-        sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, n_taps_ * n_mics_, b - a, beam_a,
+        sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, taps_[d] * n_mics_, b - a, beam_a,
                  beam_b);
         // The demanded cells of [a, b): the intervals inside this span.
         const RangeInterval* iv = std::upper_bound(ib, ie, a, [](int i, const RangeInterval& x) { return i < x.end; });

@@ -27,6 +27,8 @@ void ProcessingParams::validate() const {
   if (pulse_half_length_samples < 8) fail_argument(where, "pulse_half_length_samples", pulse_half_length_samples, "must be >= 8");
   if (!(pulse_tail_noise_fraction >= 0.0 && pulse_tail_noise_fraction <= 1.0))
     fail_argument(where, "pulse_tail_noise_fraction", pulse_tail_noise_fraction, "must be in [0, 1]");
+  if (!(single_tap_max_abs_azimuth_rad >= 0.0 && single_tap_max_abs_azimuth_rad <= M_PI / 2))
+    fail_argument(where, "single_tap_max_abs_azimuth_rad", single_tap_max_abs_azimuth_rad, "must be in [0, pi/2]");
   if (fractional_delay_steps < 1) fail_argument(where, "fractional_delay_steps", fractional_delay_steps, "must be >= 1");
   require_positive(where, "pulse_table_path_step_m", pulse_table_path_step_m);
   if (range_block_bins < 8) fail_argument(where, "range_block_bins", range_block_bins, "must be >= 8");

@@ -73,7 +73,8 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
               params_.processing.fractional_delay_steps, params_.processing.pulse_half_length_samples),
       beamformer_(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz,
                   grid_ranges(params_.processing.grid), grid_directions(params_.processing.grid),
-                  params_.processing.range_block_bins, carrier_hz_, params_.processing.steering),
+                  params_.processing.range_block_bins, carrier_hz_, params_.processing.steering,
+                  params_.processing.single_tap_max_abs_azimuth_rad),
       poly_pulses_(pulses_, beamformer_.decimation()),
       extractor_(params_.reflectors, params_.processing.max_reflectors),
       mic_(params_.array, params_.call, params_.medium, call_, recording_length(params_, static_cast<int>(call_.size())),
@@ -91,7 +92,7 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   for (int n = static_cast<int>(2.0 * 0.97 * fs / c); n <= static_cast<int>(2.0 * 1.03 * fs / c); ++n)
     ranges.push_back(c * n / (2.0 * fs));
   Beamformer ref(params_.array, c, fs, ranges, {Eigen::Vector3d(1.0, 0.0, 0.0)}, 1024, carrier_hz_,
-                 params_.processing.steering);
+                 params_.processing.steering, params_.processing.single_tap_max_abs_azimuth_rad);
   PointReflector unit;
   add_echoes(params_.array, params_.medium, fs, pulses_, &unit, 1, ref);
   std::vector<std::complex<float>> beam(ranges.size());
@@ -202,7 +203,8 @@ void ErtisSimulator::process_directions(const float* recording, int channels, in
     dirs.push_back(steering_vector(az_el[i].x(), az_el[i].y()));
   }
   Beamformer bf(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz, grid_ranges(grid()), dirs,
-                params_.processing.range_block_bins, carrier_hz_, params_.processing.steering);
+                params_.processing.range_block_bins, carrier_hz_, params_.processing.steering,
+                params_.processing.single_tap_max_abs_azimuth_rad);
   MatchedFilter mf(call_, samples, bf.window_start() + bf.window_length());
   mf.apply(recording, bf);
   bf.run(static_cast<float>(calibration_), out);

@@ -39,7 +39,13 @@ class Beamformer {
   // centroid of the matched-filter spectrum, see ErtisSimulator); steering: see above.
   Beamformer(const ArrayParams& array, double speed_of_sound_m_s, double fs_hz,
              const std::vector<double>& ranges_m, const std::vector<Eigen::Vector3d>& directions,
-             int range_block_bins, double carrier_hz, Steering steering = Steering::carrier_phase);
+             int range_block_bins, double carrier_hz, Steering steering = Steering::carrier_phase,
+             double single_tap_max_abs_azimuth_rad = 0.0);
+  // single_tap_max_abs_azimuth_rad (linear_baseband only): directions in front (x > 0) within
+  // this azimuth of boresight take one tap (carrier_phase: whole-sample envelope, exact carrier
+  // phase), where the beam is narrow; the flat beams beyond keep the interpolated envelope.
+  // 0: two taps everywhere.
+  int taps(int direction) const { return taps_[static_cast<std::size_t>(direction)]; }
 
   int n_mics() const { return n_mics_; }
   int n_ranges() const { return n_ranges_; }
@@ -86,7 +92,8 @@ class Beamformer {
   int decimation_ = 1, n_lo_ = 0, length_ = 0, poly_length_ = 0;
   std::vector<Run> runs_;
   std::vector<std::int32_t> offsets_;       // [run][direction][mic][tap < n_taps_], complex-sample offsets into poly_
-  std::vector<float> weights_;              // [direction][mic][tap < n_taps_][re, im]
+  std::vector<float> weights_;              // [direction][mic][tap < n_taps_][re, im] (one-tap directions: [mic][re, im] first)
+  std::vector<int> taps_;                   // [direction]: taps used (n_taps_, or 1 near boresight)
   std::vector<std::complex<float>> lin_;    // [mic][window]
   std::vector<std::complex<float>> poly_;   // [mic][phase][poly_length]
   std::vector<std::complex<float>> beam_;   // one run's beam (scratch): [real-weight part | imaginary-weight part]

@@ -28,6 +28,9 @@ struct ProcessingParams {
   // (also interpolates the envelope; about twice the delay-and-sum cost), or whole_sample as on
   // the eRTIS hardware (up to 4 degrees off near endfire, docs/sonar.md).
   Steering steering = Steering::linear_baseband;
+  // With linear_baseband: grid azimuths within this angle of boresight use one tap (carrier_phase)
+  // where the beam is narrow (half the delay-and-sum work there); 0 = two taps everywhere.
+  double single_tap_max_abs_azimuth_rad = 1.0471976;  // 60 deg
   std::size_t max_reflectors = 4096;     // most reflectors per energyscape; more are dropped
   void validate() const;
 };
