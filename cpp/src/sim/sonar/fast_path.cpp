@@ -30,6 +30,18 @@ AFNAV_CLONES void two_row_axpy(float* __restrict d, const float* __restrict x, c
   }
 }
 
+// For n azimuths, x = (u[k] - u_k) / du + offset: PSF row q[k] = floor(x) and weight w1[k] = x - q
+// (vectorised; the same operations as one by one).
+AFNAV_CLONES void column_rows(const double* __restrict u, double u_k, double du, double offset, int* __restrict q,
+                              float* __restrict w1, int n) {
+  for (int k = 0; k < n; ++k) {
+    const double x = (u[k] - u_k) / du + offset;
+    const double f = std::floor(x);
+    q[k] = static_cast<int>(f);
+    w1[k] = static_cast<float>(x - f);
+  }
+}
+
 // m[t] = scale |a[t]| for n interleaved complex values.
 void magnitudes_baseline(const float* a, float* m, int n, float scale) {
   for (int t = 0; t < n; ++t) m[t] = scale * std::sqrt(a[2 * t] * a[2 * t] + a[2 * t + 1] * a[2 * t + 1]);
@@ -129,6 +141,9 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
   u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
+  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
+  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
+  col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -200,6 +215,26 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       e = last;
     }
   };
+  // The same intervals for the echoes, which come by arrival time, so the first range bin an echo
+  // touches never decreases: a cursor per column replaces the binary search (i0 >= floor).
+  if constexpr (kDemand) std::fill(col_cursor_.begin(), col_cursor_.end(), 0u);
+  auto echo_column = [&](int k, int floor_bin, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
+    if constexpr (!kDemand) {
+      (void)k, (void)floor_bin, (void)i0, (void)i1;
+      b = &whole;
+      e = &whole + 1;
+    } else {
+      const RangeInterval* first = demand->intervals_begin(k);
+      e = demand->intervals_end(k);
+      std::uint32_t& c = col_cursor_[static_cast<std::size_t>(k)];
+      while (first + c < e && first[c].end <= floor_bin) ++c;
+      b = first + c;
+      while (b < e && b->end <= i0) ++b;
+      const RangeInterval* last = b;
+      while (last < e && last->begin < i1) ++last;
+      e = last;
+    }
+  };
   if (noise_std > 0.0f && n_tiles_ > 0) {
     // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
     // weights (a1, a2), |a1|^2 + |a2|^2 = 1, so the block keeps the full chain's covariance.
@@ -248,6 +283,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
   constexpr int kMaxBins = 512;
   int bins[kMaxBins], taps[kMaxBins];
   std::complex<float> phases[kMaxBins];
+  double frac[kMaxBins];
   n = std::min(n, order_.capacity());
   order_.clear();
   for (std::size_t r = 0; r < n; ++r) {
@@ -288,34 +324,44 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       // Exact carrier phase of this bin relative to the echo (the bin's own carrier is common to
       // every echo and drops out of the magnitude): exp(i w0 dn) = exp(i w0 eps) exp(i w0 j), the
       // second factor is in the passband PSF.
-      const double ph = 2.0 * M_PI * carrier_hz_ * (dn - j) / fs_hz_;
-      phases[nb] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
+      frac[nb] = dn - j;
       ++nb;
     }
     if (nb == 0) continue;
     // Bins one apart and taps one apart (every bin step D samples): one contiguous run per column.
     bool contiguous = true;
     for (int b = 1; b < nb && contiguous; ++b) contiguous = bins[b] == bins[0] + b && jt[b] == jt[0] + b * dec_;
+    // Carrier phases (only bin 0's is used by a contiguous run).
+    for (int b = 0; b < (contiguous ? 1 : nb); ++b) {
+      const double ph = 2.0 * M_PI * carrier_hz_ * frac[b] / fs_hz_;
+      phases[b] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
+    }
     const float cr = phases[0].real(), ci = phases[0].imag();
     const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
     const int n_half_du = (n_du_ - 1) / 2;
+    // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
+    column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
     for (int k = 0; k < na; ++k) {
-      // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
-      const double x = (u_[k] - u_k) / du_ + n_half_du;
-      const int q = static_cast<int>(std::floor(x));
+      const int q = col_q_[static_cast<std::size_t>(k)];
       if (q < 0 || q + 1 >= n_du_) continue;
       const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
       const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
       if (lo > hi) continue;  // both rows below the threshold
       int b0 = 0, b1 = nb;    // bins whose taps lie in [lo, hi] (taps ascend with b)
-      while (b0 < b1 && jt[b0] < lo) ++b0;
-      while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+      if (contiguous) {       // taps jt[0] + D b: the same bounds without scanning
+        if (lo > jt[0]) b0 = std::min(nb, (lo - jt[0] + dec_ - 1) / dec_);
+        b1 = hi < jt[0] ? 0 : std::min(nb, (hi - jt[0]) / dec_ + 1);
+        b1 = std::max(b1, b0);
+      } else {
+        while (b0 < b1 && jt[b0] < lo) ++b0;
+        while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+      }
       if (b0 >= b1) continue;
       // The demanded bins among bins[b0 .. b1).
       const RangeInterval *ib, *ie;
-      column(k, bins[b0], bins[b1 - 1] + 1, ib, ie);
+      echo_column(k, bins[0], bins[b0], bins[b1 - 1] + 1, ib, ie);
       if (ib == ie) continue;
-      const float w1 = static_cast<float>(x - q), w0 = 1.0f - w1;
+      const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       if (contiguous) {
         const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
