@@ -136,6 +136,22 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
           row_hi_[r] = static_cast<std::int16_t>(std::max<int>(row_hi_[r], j));
         }
   }
+  // Per (slice, tap phase, row pair q / q + 1): the taps of that phase that are significant in
+  // either row, as sub-table indices [t_lo, t_hi] (taps ph + D t); t_lo > t_hi: neither row is.
+  pair_t_lo_.assign(static_cast<std::size_t>(n_slices_) * dec_ * n_du_, std::numeric_limits<std::int16_t>::max());
+  pair_t_hi_.assign(pair_t_lo_.size(), -1);
+  for (int s = 0; s < n_slices_; ++s)
+    for (int q = 0; q + 1 < n_du_; ++q) {
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;
+      for (int ph = 0; ph < dec_; ++ph) {
+        const std::size_t i = (static_cast<std::size_t>(s) * dec_ + ph) * n_du_ + q;
+        auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+        pair_t_lo_[i] = static_cast<std::int16_t>(-floor_div(ph - lo, dec_));  // ceil((lo - ph) / D)
+        pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
+      }
+    }
   bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
   for (int i = 0; i < grid_.n_ranges; ++i)
     bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
@@ -341,18 +357,19 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     const int n_half_du = (n_du_ - 1) / 2;
     // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
     column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
+    const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
+    const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
     for (int k = 0; k < na; ++k) {
       const int q = col_q_[static_cast<std::size_t>(k)];
       if (q < 0 || q + 1 >= n_du_) continue;
-      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
-      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-      if (lo > hi) continue;  // both rows below the threshold
-      int b0 = 0, b1 = nb;    // bins whose taps lie in [lo, hi] (taps ascend with b)
-      if (contiguous) {       // taps jt[0] + D b: the same bounds without scanning
-        if (lo > jt[0]) b0 = std::min(nb, (lo - jt[0] + dec_ - 1) / dec_);
-        b1 = hi < jt[0] ? 0 : std::min(nb, (hi - jt[0]) / dec_ + 1);
-        b1 = std::max(b1, b0);
+      int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
+      if (contiguous) {     // from the tabulated bounds of this phase, without scanning
+        b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
+        b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
       } else {
+        const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+        const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+        if (lo > hi) continue;  // both rows below the threshold
         while (b0 < b1 && jt[b0] < lo) ++b0;
         while (b1 > b0 && jt[b1 - 1] > hi) --b1;
       }

@@ -75,6 +75,7 @@ class FastPath {
   std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
+  std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
   std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
