@@ -32,8 +32,8 @@ AFNAV_CLONES void two_row_axpy(float* __restrict d, const float* __restrict x, c
 
 // For n azimuths, x = (u[k] - u_k) / du + offset: PSF row q[k] = floor(x) and weight w1[k] = x - q
 // (vectorised; the same operations as one by one).
-AFNAV_CLONES void column_rows(const double* __restrict u, double u_k, double du, double offset, int* __restrict q,
-                              float* __restrict w1, int n) {
+void column_rows_baseline(const double* __restrict u, double u_k, double du, double offset, int* __restrict q,
+                          float* __restrict w1, int n) {
   for (int k = 0; k < n; ++k) {
     const double x = (u[k] - u_k) / du + offset;
     const double f = std::floor(x);
@@ -41,6 +41,29 @@ AFNAV_CLONES void column_rows(const double* __restrict u, double u_k, double du,
     w1[k] = static_cast<float>(x - f);
   }
 }
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same IEEE operations four azimuths at a time (GCC does not vectorise floor by itself).
+__attribute__((target("avx2"))) void column_rows_avx2(const double* __restrict u, double u_k, double du,
+                                                      double offset, int* __restrict q, float* __restrict w1, int n) {
+  const __m256d vk = _mm256_set1_pd(u_k), vd = _mm256_set1_pd(du), vo = _mm256_set1_pd(offset);
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d x = _mm256_add_pd(_mm256_div_pd(_mm256_sub_pd(_mm256_loadu_pd(u + k), vk), vd), vo);
+    const __m256d f = _mm256_floor_pd(x);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(q + k), _mm256_cvttpd_epi32(f));
+    _mm_storeu_ps(w1 + k, _mm256_cvtpd_ps(_mm256_sub_pd(x, f)));
+  }
+  column_rows_baseline(u + k, u_k, du, offset, q + k, w1 + k, n - k);
+}
+void column_rows(const double* u, double u_k, double du, double offset, int* q, float* w1, int n) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? column_rows_avx2 : column_rows_baseline)(u, u_k, du, offset, q, w1, n);
+}
+#else
+void column_rows(const double* u, double u_k, double du, double offset, int* q, float* w1, int n) {
+  column_rows_baseline(u, u_k, du, offset, q, w1, n);
+}
+#endif
 
 // m[t] = scale |a[t]| for n interleaved complex values.
 void magnitudes_baseline(const float* a, float* m, int n, float scale) {
