@@ -56,38 +56,6 @@ PulseTable::PulseTable(const std::vector<float>& call_samples, const CallParams&
   }
 }
 
-namespace {
-// exp(u) for the small |u| of a level correction (|u| <= 0.1: within 2e-12 relative, far below
-// float precision; larger u falls back to std::exp).
-inline double exp_small(double u) {
-  if (!(std::abs(u) <= 0.1)) return std::exp(u);
-  return 1.0 + u * (1.0 + u * (0.5 + u * (1.0 / 6 + u * (1.0 / 24 + u * (1.0 / 120 + u * (1.0 / 720))))));
-}
-}  // namespace
-
-PulseTable::Entry PulseTable::entry(double path_m, double delay_samples) const {
-  // Rounding of non-negative values as floor(x + 0.5) (a conversion instead of a libm call).
-  const double fl = std::floor(delay_samples);
-  int n0 = static_cast<int>(fl);
-  int f = static_cast<int>((delay_samples - fl) * frac_steps_ + 0.5);
-  if (f >= frac_steps_) {
-    f = 0;
-    ++n0;
-  }
-  const double x = std::clamp(path_m / path_step_m_, 0.0, n_paths_ - 1.0);
-  const int j = std::min(static_cast<int>(x + 0.5), n_paths_ - 1);
-  Entry e;
-  e.index = j * frac_steps_ + f;
-  e.pulse = table_.data() + static_cast<std::ptrdiff_t>(e.index) * (2 * half_);
-  e.n_first = n0 - half_;
-  // peak(path_m) / peak_[j] = exp(log peak(path_m) - log peak_[j]), the exponent small (the path
-  // is within half a table step of node j).
-  const int k = std::min(static_cast<int>(x), n_paths_ - 2);
-  const double w = x - k;
-  e.level = static_cast<float>(exp_small((1.0 - w) * log_peak_[k] + w * log_peak_[k + 1] - log_peak_[j]));
-  return e;
-}
-
 double PulseTable::peak(double path_m) const {
   const double x = std::clamp(path_m / path_step_m_, 0.0, n_paths_ - 1.0);
   const int j = std::min(static_cast<int>(x), n_paths_ - 2);
