@@ -257,17 +257,17 @@ void Beamformer::run(float scale, float* out, const CellDemand& demand) {
   run_demand(scale, out, demand);
 }
 
-void Beamformer::run_polyphase(float scale, float* out, const CellDemand* demand) {
+void Beamformer::run_polyphase(float scale, float* out, const CellDemand* demand, bool clear_outside) {
   if (demand == nullptr) {
     run_impl<false>(scale, out, nullptr);
     return;
   }
   demand->require_shape("Beamformer.run_polyphase", n_ranges_, n_dirs_);
-  run_demand(scale, out, *demand);
+  run_demand(scale, out, *demand, clear_outside);
 }
 
-void Beamformer::run_demand(float scale, float* out, const CellDemand& demand) {
-  std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
+void Beamformer::run_demand(float scale, float* out, const CellDemand& demand, bool clear_outside) {
+  if (clear_outside) std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
   const float* zp = reinterpret_cast<const float*>(poly_.data());
   const std::int32_t* off = offsets_.data();
   float* beam_a = reinterpret_cast<float*>(beam_.data());

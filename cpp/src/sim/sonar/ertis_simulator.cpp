@@ -116,19 +116,19 @@ const std::vector<PointReflector>& ErtisSimulator::reflectors(const Scene& scene
 }
 
 void ErtisSimulator::energyscape(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out, SonarMode mode,
-                                 const CellDemand* demand) {
+                                 const CellDemand* demand, bool clear_outside) {
   if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   const auto& r = extractor_.extract(scene, pose);
-  energyscape(r.data(), r.size(), seed, out, mode, demand);
+  energyscape(r.data(), r.size(), seed, out, mode, demand, clear_outside);
 }
 
 void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float* out,
-                                 SonarMode mode, const CellDemand* demand) {
+                                 SonarMode mode, const CellDemand* demand, bool clear_outside) {
   if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   n = std::min(n, params_.processing.max_reflectors);
   const float sigma = static_cast<float>(params_.noise_std);
   if (mode == SonarMode::fast_path) {
-    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand);
+    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand, clear_outside);
     return;
   }
   // Straight into the delay-and-sum's polyphase channels: noise (every sample, so no clear), then
@@ -148,7 +148,7 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
   else beamformer_.clear_polyphase();
   add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, sorted_.data(), n,
                        beamformer_, pulse_tail_threshold());
-  beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand);
+  beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand, clear_outside);
 }
 
 float ErtisSimulator::pulse_tail_threshold() const {

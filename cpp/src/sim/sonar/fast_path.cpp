@@ -229,14 +229,14 @@ std::size_t FastPath::memory_bytes() const {
 }
 
 void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                      float scale, float* out, const CellDemand* demand) {
-  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand);
-  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr);
+                      float scale, float* out, const CellDemand* demand, bool clear_outside) {
+  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand, clear_outside);
+  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr, true);
 }
 
 template <bool kDemand>
 void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                           float scale, float* out, const CellDemand* demand) {
+                           float scale, float* out, const CellDemand* demand, bool clear_outside) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const double c = medium_.speed_of_sound_m_s;
   // The demanded intervals of column k that meet range bins [i0, i1) (all bins without a demand).
@@ -433,7 +433,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
   }
   if constexpr (kDemand) {
     // Only the demanded cells: the same magnitude per cell as magnitudes() below, straight into out.
-    std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
+    if (clear_outside) std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
     for (int k = 0; k < na; ++k) {
       const float* a = reinterpret_cast<const float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)

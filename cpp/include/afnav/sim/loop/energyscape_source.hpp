@@ -18,8 +18,8 @@ class EnergyscapeSource {
   // Writes grid().size() floats, row-major [range, azimuth], for a sensor at sensor_pose_world
   // (heading = its boresight). noise_seed makes the noise reproducible.
   virtual void render(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out) = 0;
-  // The same image at the cells of `demand` (a demand on grid()); other cells may be left out (0).
-  // The default renders every cell.
+  // The same image at the cells of `demand` (a demand on grid()); the other cells are unspecified
+  // (a source may leave them as they were). The default renders every cell.
   virtual void render_cells(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed,
                             const CellDemand& /*demand*/, float* out) {
     render(scene, sensor_pose_world, noise_seed, out);

@@ -13,10 +13,11 @@ class ErtisSource final : public EnergyscapeSource {
   void render(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out) override {
     sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_);
   }
-  // Only the demanded cells are computed (exactly their full-render values); the others are 0.
+  // Only the demanded cells are computed (exactly their full-render values); the others keep what
+  // out held (not cleared: the loop's policy reads only the demanded cells).
   void render_cells(const Scene& scene, const Pose2D& sensor_pose_world, std::uint64_t noise_seed,
                     const CellDemand& demand, float* out) override {
-    sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_, &demand);
+    sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_, &demand, /*clear_outside=*/false);
   }
 
  private:

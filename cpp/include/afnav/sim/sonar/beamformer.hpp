@@ -76,13 +76,15 @@ class Beamformer {
   }
   void clear_polyphase();
   // run() (demand null) or run(scale, out, demand) on the polyphase channels as they are.
-  void run_polyphase(float scale, float* out, const CellDemand* demand = nullptr);
+  // clear_outside = false (with a demand): the cells outside it are left as they are (a caller
+  // that reads only the demanded cells skips clearing the whole image).
+  void run_polyphase(float scale, float* out, const CellDemand* demand = nullptr, bool clear_outside = true);
   std::size_t memory_bytes() const;
 
  private:
   template <bool Complex>
   void run_impl(float scale, float* out_mag, std::complex<float>* out_cpx);
-  void run_demand(float scale, float* out, const CellDemand& demand);
+  void run_demand(float scale, float* out, const CellDemand& demand, bool clear_outside = true);
   void to_polyphase();
 
   struct Run {

@@ -63,11 +63,15 @@ class ErtisSimulator {
   // demand: if given, only its cells are computed (both modes), with exactly the values of the full
   // render, and every other cell is set to 0 (cell_demand.hpp; throws InvalidArgument if its shape
   // is not the grid's).
+  // clear_outside = false (with a demand): the cells outside it are left as they are, for a caller
+  // that reads only the demanded cells (the closed loop) and need not clear the whole image.
   void energyscape(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr,
+                   bool clear_outside = true);
   // Same, from reflectors given in the sensor frame.
   void energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr,
+                   bool clear_outside = true);
 
   // Time-domain microphone signals out[m * recording_samples() + t] (n_mics() channels).
   void mic_signals(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out);

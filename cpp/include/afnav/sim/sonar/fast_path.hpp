@@ -42,8 +42,9 @@ class FastPath {
   // grid, checked by the caller) only its cells are accumulated and written, with exactly the
   // values of the full render (the same operations per cell, the same noise draws); the other
   // cells of out are set to 0.
+  // clear_outside = false (with a demand): the cells outside it are left as they are.
   void render(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-              float scale, float* out, const CellDemand* demand = nullptr);
+              float scale, float* out, const CellDemand* demand = nullptr, bool clear_outside = true);
   std::size_t memory_bytes() const;
   // The measured PSF magnitude at the slice nearest range_m: [du index][sample offset + H].
   int n_du() const { return n_du_; }
@@ -58,7 +59,7 @@ class FastPath {
   int nearest_slice(double r_m) const;
   template <bool kDemand>
   void render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-                   float scale, float* out, const CellDemand* demand);
+                   float scale, float* out, const CellDemand* demand, bool clear_outside);
   // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
   // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
   std::size_t psf_at(int s, int q, int tap) const {
