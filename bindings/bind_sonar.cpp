@@ -151,6 +151,11 @@ void bind_sonar(py::module_& parent) {
       .def_readwrite("range_block_bins", &ProcessingParams::range_block_bins)
       .def_readwrite("steering", &ProcessingParams::steering,
                      "Steering delays of the delay-and-sum (see Steering).")
+      .def_readwrite("pulse_tail_noise_fraction", &ProcessingParams::pulse_tail_noise_fraction,
+                     "Full chain with noise: each echo's pulse is cut where its left-out samples stay below this "
+                     "fraction of the image's noise RMS in every cell (0: whole pulses).")
+      .def_readwrite("single_tap_max_abs_azimuth_rad", &ProcessingParams::single_tap_max_abs_azimuth_rad,
+                     "linear_baseband: azimuths within this angle of boresight use one tap (carrier phase) [rad].")
       .def_readwrite("max_reflectors", &ProcessingParams::max_reflectors);
   py::class_<FastPathParams>(m, "FastPathParams", "Point-spread-function table of the fast path.")
       .def(py::init<>())

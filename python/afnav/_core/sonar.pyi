@@ -260,10 +260,26 @@ class ProcessingParams:
     def pulse_table_path_step_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def pulse_tail_noise_fraction(self) -> float:
+        """
+        Full chain with noise: each echo's pulse is cut where its left-out samples stay below this fraction of the image's noise RMS in every cell (0: whole pulses).
+        """
+    @pulse_tail_noise_fraction.setter
+    def pulse_tail_noise_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def range_block_bins(self) -> int:
         ...
     @range_block_bins.setter
     def range_block_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def single_tap_max_abs_azimuth_rad(self) -> float:
+        """
+        linear_baseband: azimuths within this angle of boresight use one tap (carrier phase) [rad].
+        """
+    @single_tap_max_abs_azimuth_rad.setter
+    def single_tap_max_abs_azimuth_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def steering(self) -> Steering:

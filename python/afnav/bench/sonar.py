@@ -7,6 +7,8 @@ the median over --repeat calls after one warm-up call.
 
 from __future__ import annotations
 
+import math
+
 import resource
 import time
 
@@ -95,7 +97,7 @@ def main(args) -> int:
     print(f"budget: full chain 5 ms -> {'met' if full <= 5.0 else f'missed by {full - 5.0:.2f} ms'}; "
           f"fast path {full / fast:.1f}x faster than the full chain")
     print(f"where the full chain's time goes: {fixed:.2f} ms fixed (noise into the polyphase channels, "
-          f"delay-and-sum of {g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 2 complex taps, envelope), "
+          f"delay-and-sum of {g.n_ranges} x {g.n_azimuths} x {sim.n_mics} x 1-2 complex taps, envelope), "
           f"{(full - fixed) / max(args.reflectors, 1) * 1e3:.1f} us per reflector (32 pulses of "
           f"{2 * sim.params.processing.pulse_half_length_samples} complex samples)")
     dfull, dfast = results[f"full chain, {dname}"], results[f"fast path, {dname}"]
@@ -106,6 +108,8 @@ def main(args) -> int:
     print(f"FFT: KissFFT float ({_core.dependency_versions().split('; ')[-1]}); vectorisation: GCC vector "
           "extensions + auto-vectorised loops; delay-and-sum AVX2+FMA or SSE2 picked at load time by CPU feature, "
           "other hot loops AVX2/SSE2 multi-versioned (no -march needed)")
-    print(f"steering: {sim.params.processing.steering.name} (2 complex taps per microphone and direction; "
-          "whole_sample / carrier_phase: 1 tap)")
+    one_tap_deg = math.degrees(sim.params.processing.single_tap_max_abs_azimuth_rad)
+    print(f"steering: {sim.params.processing.steering.name} (2 complex taps per microphone and direction beyond "
+          f"{one_tap_deg:.0f} deg of boresight, 1 within; whole_sample / carrier_phase: 1 tap); echo pulses cut below "
+          f"{sim.params.processing.pulse_tail_noise_fraction:g} x the noise RMS")
     return 0
