@@ -6,6 +6,7 @@
 
 #include "afnav/control/error.hpp"
 
+
 // The hot loop is compiled twice, for AVX2 + FMA and for baseline x86-64 (SSE2), and picked once
 // at load time from the CPU's features (__builtin_cpu_supports), so a default build (no
 // -march=native) still uses AVX2 and FMA where the CPU has them. (GCC's target_clones cannot ask
@@ -24,6 +25,15 @@ typedef float V8 __attribute__((vector_size(32), aligned(4), may_alias));
 
 constexpr int kNarrowChunk = 4;  // complex bins per step of the tail loop (short demand spans)
 
+// acc + w * s as one fused multiply-add per float (one rounding), the same on every CPU: hardware
+// FMA in the AVX2 build, the correctly rounded fmaf in the baseline one.
+// acc + w * s as one fused multiply-add per float (one rounding), the same on every CPU: in the
+// AVX2 + FMA build the loop becomes one vfmadd, in the baseline build it calls the correctly
+// rounded fmaf.
+inline __attribute__((always_inline)) void fma8(V8& acc, float w, const V8& s) {
+  for (int i = 0; i < 8; ++i) acc[i] = __builtin_fmaf(w, s[i], acc[i]);
+}
+
 // For every run j < n_runs (microphones x taps) with complex weight w = wr + i wi:
 //   beam_a[0 .. 2 count) += wr * run,   beam_b[0 .. 2 count) += wi * run
 // over the complex runs starting at zp + 2 off[j]; the caller forms a + i b (the complex
@@ -39,14 +49,14 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
       const V8* src = reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
       const float wr = w[2 * m], wi = w[2 * m + 1];
       const V8 s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
-      a0 += wr * s0;
-      a1 += wr * s1;
-      a2 += wr * s2;
-      a3 += wr * s3;
-      b0 += wi * s0;
-      b1 += wi * s1;
-      b2 += wi * s2;
-      b3 += wi * s3;
+      fma8(a0, wr, s0);
+      fma8(a1, wr, s1);
+      fma8(a2, wr, s2);
+      fma8(a3, wr, s3);
+      fma8(b0, wi, s0);
+      fma8(b1, wi, s1);
+      fma8(b2, wi, s2);
+      fma8(b3, wi, s3);
     }
     V8* da = reinterpret_cast<V8*>(beam_a + 2 * c0);
     V8* db = reinterpret_cast<V8*>(beam_b + 2 * c0);
@@ -63,8 +73,8 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
     V8 a0 = {}, b0 = {};
     for (int m = 0; m < n_runs; ++m) {
       const V8 s0 = *reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
-      a0 += w[2 * m] * s0;
-      b0 += w[2 * m + 1] * s0;
+      fma8(a0, w[2 * m], s0);
+      fma8(b0, w[2 * m + 1], s0);
     }
     *reinterpret_cast<V8*>(beam_a + 2 * c0) = a0;
     *reinterpret_cast<V8*>(beam_b + 2 * c0) = b0;
@@ -93,7 +103,7 @@ const SumRuns sum_runs = sum_runs_baseline;
 
 Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std::vector<double>& ranges_m,
                        const std::vector<Eigen::Vector3d>& directions, int range_block_bins, double carrier_hz,
-                       Steering steering)
+                       Steering steering, double single_tap_max_abs_azimuth_rad)
     : n_mics_(static_cast<int>(array.mic_positions_m.rows())),
       n_dirs_(static_cast<int>(directions.size())),
       n_ranges_(static_cast<int>(ranges_m.size())),
@@ -112,6 +122,14 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   weights_.assign(static_cast<std::size_t>(n_dirs_) * n_mics_ * 2 * n_taps_, 0.0f);
   const double w0 = 2.0 * M_PI * carrier_hz / fs;
   int k_min = INT_MAX, k_max = INT_MIN;
+  // Directions within single_tap_max_abs_azimuth_rad of boresight take one tap (carrier phase),
+  // stored compactly at the start of their blocks of offsets and weights.
+  taps_.assign(static_cast<std::size_t>(n_dirs_), n_taps_);
+  if (n_taps_ == 2)
+    for (int d = 0; d < n_dirs_; ++d)
+      if (directions[d].x() > 0.0 &&
+          std::abs(std::atan2(directions[d].y(), directions[d].x())) < single_tap_max_abs_azimuth_rad)
+        taps_[d] = 1;
   for (int d = 0; d < n_dirs_; ++d)
     for (int m = 0; m < n_mics_; ++m) {
       const Eigen::Vector3d p = array.mic_positions_m.row(m).transpose() + array.emitter_position_m;
@@ -119,7 +137,13 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       const std::size_t dm = static_cast<std::size_t>(d) * n_mics_ + m;
       float* w = weights_.data() + 2 * n_taps_ * dm;
       int kk;
-      if (steering == Steering::linear_baseband) {
+      if (taps_[d] == 1 && n_taps_ == 2) {
+        kk = static_cast<int>(std::lround(tau));
+        const std::complex<double> t0 = std::polar(1.0, w0 * (tau - kk));
+        w = weights_.data() + static_cast<std::size_t>(d) * n_mics_ * 2 * n_taps_ + 2 * m;
+        w[0] = static_cast<float>(t0.real());
+        w[1] = static_cast<float>(t0.imag());
+      } else if (steering == Steering::linear_baseband) {
         kk = static_cast<int>(std::floor(tau));
         const double f = tau - kk;
         const std::complex<double> t0 = std::polar(1.0 - f, w0 * f), t1 = std::polar(f, -w0 * (1.0 - f));
@@ -136,7 +160,7 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       }
       k[dm] = kk;
       k_min = std::min(k_min, kk);
-      k_max = std::max(k_max, kk + n_taps_ - 1);
+      k_max = std::max(k_max, kk + taps_[d] - 1);
     }
   decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
   n_lo_ = n.front() + k_min;
@@ -153,12 +177,21 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   offsets_.resize(runs_.size() * n_dirs_ * n_mics_ * n_taps_);
   std::size_t o = 0;
   for (const Run& r : runs_)
-    for (int d = 0; d < n_dirs_; ++d)
+    for (int d = 0; d < n_dirs_; ++d) {
+      const std::size_t block = o;
       for (int m = 0; m < n_mics_; ++m)
         for (int tap = 0; tap < n_taps_; ++tap) {
-          const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] + tap - n_lo_;
-          offsets_[o++] = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
+          const int g = n[r.i_first] + k[static_cast<std::size_t>(d) * n_mics_ + m] + std::min(tap, taps_[d] - 1) - n_lo_;
+          const std::int32_t off = (m * decimation_ + g % decimation_) * poly_length_ + g / decimation_;
+          if (taps_[d] == n_taps_) {
+            offsets_[o++] = off;
+          } else {  // one tap: microphone m at block + m (the rest of the block repeats valid offsets)
+            offsets_[block + m] = off;
+            offsets_[block + n_mics_ + m] = off;
+            ++o;
+          }
         }
+    }
   lin_.assign(static_cast<std::size_t>(n_mics_) * length_, {0.0f, 0.0f});
   poly_.assign(static_cast<std::size_t>(n_mics_) * decimation_ * poly_length_, {0.0f, 0.0f});
   int longest = 0;
@@ -197,7 +230,7 @@ void Beamformer::run_impl(float scale, float* out_mag, std::complex<float>* out_
   float* beam_b = beam_a + beam_.size();  // second half
   for (const Run& r : runs_) {
     for (int d = 0; d < n_dirs_; ++d, off += n_taps_ * n_mics_) {
-      sum_runs(zp, off, weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2, n_taps_ * n_mics_,
+      sum_runs(zp, off, weights_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 2, taps_[d] * n_mics_,
                r.count, beam_a, beam_b);
       for (int t = 0; t < r.count; ++t) {
         const std::size_t idx = static_cast<std::size_t>(r.i_first + t) * n_dirs_ + d;
@@ -224,17 +257,17 @@ void Beamformer::run(float scale, float* out, const CellDemand& demand) {
   run_demand(scale, out, demand);
 }
 
-void Beamformer::run_polyphase(float scale, float* out, const CellDemand* demand) {
+void Beamformer::run_polyphase(float scale, float* out, const CellDemand* demand, bool clear_outside) {
   if (demand == nullptr) {
     run_impl<false>(scale, out, nullptr);
     return;
   }
   demand->require_shape("Beamformer.run_polyphase", n_ranges_, n_dirs_);
-  run_demand(scale, out, *demand);
+  run_demand(scale, out, *demand, clear_outside);
 }
 
-void Beamformer::run_demand(float scale, float* out, const CellDemand& demand) {
-  std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
+void Beamformer::run_demand(float scale, float* out, const CellDemand& demand, bool clear_outside) {
+  if (clear_outside) std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
   const float* zp = reinterpret_cast<const float*>(poly_.data());
   const std::int32_t* off = offsets_.data();
   float* beam_a = reinterpret_cast<float*>(beam_.data());
@@ -254,7 +287,7 @@ void Beamformer::run_demand(float scale, float* out, const CellDemand& demand) {
       const RangeInterval* ie = demand.intervals_end(d);
       for (const RangeInterval* sp = sb + cursor; sp < se && sp->begin < r_end; ++sp) {
         const int a = std::max(sp->begin, r.i_first), b = std::min(sp->end, r_end);
-        sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, n_taps_ * n_mics_, b - a, beam_a,
+        sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, taps_[d] * n_mics_, b - a, beam_a,
                  beam_b);
         // The demanded cells of [a, b): the intervals inside this span.
         const RangeInterval* iv = std::upper_bound(ib, ie, a, [](int i, const RangeInterval& x) { return i < x.end; });

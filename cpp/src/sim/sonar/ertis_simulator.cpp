@@ -73,13 +73,17 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
               params_.processing.fractional_delay_steps, params_.processing.pulse_half_length_samples),
       beamformer_(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz,
                   grid_ranges(params_.processing.grid), grid_directions(params_.processing.grid),
-                  params_.processing.range_block_bins, carrier_hz_, params_.processing.steering),
+                  params_.processing.range_block_bins, carrier_hz_, params_.processing.steering,
+                  params_.processing.single_tap_max_abs_azimuth_rad),
       poly_pulses_(pulses_, beamformer_.decimation()),
       extractor_(params_.reflectors, params_.processing.max_reflectors),
       mic_(params_.array, params_.call, params_.medium, call_, recording_length(params_, static_cast<int>(call_.size())),
            max_path_m(params_) / params_.medium.speed_of_sound_m_s) {
   if (params_.noise_std > 0.0)
     noise_ = std::make_unique<NoiseBank>(call_, n_mics(), beamformer_.window_length());
+  by_arrival_.reserve(params_.processing.max_reflectors);
+  sorted_.reserve(params_.processing.max_reflectors);
+  if (noise_) noise_->prepare_polyphase(beamformer_.decimation());
 
   // Calibration: the reference reflector (strength 1, 1 m, boresight) through the same synthesis
   // and beamformer, sampled at every sample around its echo; its envelope peak becomes 1.
@@ -88,7 +92,7 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   for (int n = static_cast<int>(2.0 * 0.97 * fs / c); n <= static_cast<int>(2.0 * 1.03 * fs / c); ++n)
     ranges.push_back(c * n / (2.0 * fs));
   Beamformer ref(params_.array, c, fs, ranges, {Eigen::Vector3d(1.0, 0.0, 0.0)}, 1024, carrier_hz_,
-                 params_.processing.steering);
+                 params_.processing.steering, params_.processing.single_tap_max_abs_azimuth_rad);
   PointReflector unit;
   add_echoes(params_.array, params_.medium, fs, pulses_, &unit, 1, ref);
   std::vector<std::complex<float>> beam(ranges.size());
@@ -112,28 +116,49 @@ const std::vector<PointReflector>& ErtisSimulator::reflectors(const Scene& scene
 }
 
 void ErtisSimulator::energyscape(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out, SonarMode mode,
-                                 const CellDemand* demand) {
+                                 const CellDemand* demand, bool clear_outside) {
   if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   const auto& r = extractor_.extract(scene, pose);
-  energyscape(r.data(), r.size(), seed, out, mode, demand);
+  energyscape(r.data(), r.size(), seed, out, mode, demand, clear_outside);
 }
 
 void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float* out,
-                                 SonarMode mode, const CellDemand* demand) {
+                                 SonarMode mode, const CellDemand* demand, bool clear_outside) {
   if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   n = std::min(n, params_.processing.max_reflectors);
   const float sigma = static_cast<float>(params_.noise_std);
   if (mode == SonarMode::fast_path) {
-    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand);
+    fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand, clear_outside);
     return;
   }
   // Straight into the delay-and-sum's polyphase channels: noise (every sample, so no clear), then
   // the echoes; the same values as the linear channels + run() of process().
+  // Echoes by arrival time (emitter -> reflector -> array origin): consecutive echoes then add into
+  // neighbouring samples of every channel and use neighbouring pulses of the table (both stay in
+  // cache). The order is fixed by the reflectors alone, so runs stay reproducible.
+  by_arrival_.clear();
+  for (std::size_t r = 0; r < n; ++r) {
+    const Eigen::Vector3d& x = reflectors[r].position_m;
+    by_arrival_.push_back({(x - params_.array.emitter_position_m).norm() + x.norm(), static_cast<std::uint32_t>(r)});
+  }
+  std::sort(by_arrival_.begin(), by_arrival_.end());
+  sorted_.clear();
+  for (const auto& v : by_arrival_) sorted_.push_back(reflectors[v.second]);
   if (noise_) noise_->set_polyphase(seed, sigma, beamformer_);
   else beamformer_.clear_polyphase();
-  add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, reflectors, n,
-                       beamformer_);
-  beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand);
+  add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, sorted_.data(), n,
+                       beamformer_, pulse_tail_threshold());
+  beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand, clear_outside);
+}
+
+float ErtisSimulator::pulse_tail_threshold() const {
+  const double sigma = params_.noise_std;
+  // A left-out sample of at most t in every microphone changes a beam by at most M t (the steering
+  // taps' weights have |w0| + |w1| = 1), the beam's noise RMS is sqrt(M) sigma rms(bank): so
+  // t = fraction x sigma rms(bank) / sqrt(M) keeps every cell within fraction x its noise RMS.
+  if (!noise_ || !(sigma > 0.0)) return 0.0f;
+  return static_cast<float>(params_.processing.pulse_tail_noise_fraction * sigma * noise_->rms() /
+                            std::sqrt(static_cast<double>(n_mics())));
 }
 
 void ErtisSimulator::mic_signals(const Scene& scene, const Pose2D& pose, std::uint64_t seed, float* out) {
@@ -178,7 +203,8 @@ void ErtisSimulator::process_directions(const float* recording, int channels, in
     dirs.push_back(steering_vector(az_el[i].x(), az_el[i].y()));
   }
   Beamformer bf(params_.array, params_.medium.speed_of_sound_m_s, params_.call.fs_hz, grid_ranges(grid()), dirs,
-                params_.processing.range_block_bins, carrier_hz_, params_.processing.steering);
+                params_.processing.range_block_bins, carrier_hz_, params_.processing.steering,
+                params_.processing.single_tap_max_abs_azimuth_rad);
   MatchedFilter mf(call_, samples, bf.window_start() + bf.window_length());
   mf.apply(recording, bf);
   bf.run(static_cast<float>(calibration_), out);

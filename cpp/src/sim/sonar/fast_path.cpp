@@ -30,6 +30,41 @@ AFNAV_CLONES void two_row_axpy(float* __restrict d, const float* __restrict x, c
   }
 }
 
+// For n azimuths, x = (u[k] - u_k) / du + offset: PSF row q[k] = floor(x) and weight w1[k] = x - q
+// (vectorised; the same operations as one by one).
+void column_rows_baseline(const double* __restrict u, double u_k, double du, double offset, int* __restrict q,
+                          float* __restrict w1, int n) {
+  for (int k = 0; k < n; ++k) {
+    const double x = (u[k] - u_k) / du + offset;
+    const double f = std::floor(x);
+    q[k] = static_cast<int>(f);
+    w1[k] = static_cast<float>(x - f);
+  }
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same IEEE operations four azimuths at a time (GCC does not vectorise floor by itself).
+__attribute__((target("avx2"))) void column_rows_avx2(const double* __restrict u, double u_k, double du,
+                                                      double offset, int* __restrict q, float* __restrict w1, int n) {
+  const __m256d vk = _mm256_set1_pd(u_k), vd = _mm256_set1_pd(du), vo = _mm256_set1_pd(offset);
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d x = _mm256_add_pd(_mm256_div_pd(_mm256_sub_pd(_mm256_loadu_pd(u + k), vk), vd), vo);
+    const __m256d f = _mm256_floor_pd(x);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(q + k), _mm256_cvttpd_epi32(f));
+    _mm_storeu_ps(w1 + k, _mm256_cvtpd_ps(_mm256_sub_pd(x, f)));
+  }
+  column_rows_baseline(u + k, u_k, du, offset, q + k, w1 + k, n - k);
+}
+void column_rows(const double* u, double u_k, double du, double offset, int* q, float* w1, int n) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? column_rows_avx2 : column_rows_baseline)(u, u_k, du, offset, q, w1, n);
+}
+#else
+void column_rows(const double* u, double u_k, double du, double offset, int* q, float* w1, int n) {
+  column_rows_baseline(u, u_k, du, offset, q, w1, n);
+}
+#endif
+
 // m[t] = scale |a[t]| for n interleaved complex values.
 void magnitudes_baseline(const float* a, float* m, int n, float scale) {
   for (int t = 0; t < n; ++t) m[t] = scale * std::sqrt(a[2 * t] * a[2 * t] + a[2 * t + 1] * a[2 * t + 1]);
@@ -124,11 +159,30 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
           row_hi_[r] = static_cast<std::int16_t>(std::max<int>(row_hi_[r], j));
         }
   }
+  // Per (slice, tap phase, row pair q / q + 1): the taps of that phase that are significant in
+  // either row, as sub-table indices [t_lo, t_hi] (taps ph + D t); t_lo > t_hi: neither row is.
+  pair_t_lo_.assign(static_cast<std::size_t>(n_slices_) * dec_ * n_du_, std::numeric_limits<std::int16_t>::max());
+  pair_t_hi_.assign(pair_t_lo_.size(), -1);
+  for (int s = 0; s < n_slices_; ++s)
+    for (int q = 0; q + 1 < n_du_; ++q) {
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;
+      for (int ph = 0; ph < dec_; ++ph) {
+        const std::size_t i = (static_cast<std::size_t>(s) * dec_ + ph) * n_du_ + q;
+        auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+        pair_t_lo_[i] = static_cast<std::int16_t>(-floor_div(ph - lo, dec_));  // ceil((lo - ph) / D)
+        pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
+      }
+    }
   bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
   for (int i = 0; i < grid_.n_ranges; ++i)
     bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
   u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
+  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
+  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
+  col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -175,14 +229,14 @@ std::size_t FastPath::memory_bytes() const {
 }
 
 void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                      float scale, float* out, const CellDemand* demand) {
-  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand);
-  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr);
+                      float scale, float* out, const CellDemand* demand, bool clear_outside) {
+  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand, clear_outside);
+  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr, true);
 }
 
 template <bool kDemand>
 void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                           float scale, float* out, const CellDemand* demand) {
+                           float scale, float* out, const CellDemand* demand, bool clear_outside) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const double c = medium_.speed_of_sound_m_s;
   // The demanded intervals of column k that meet range bins [i0, i1) (all bins without a demand).
@@ -195,6 +249,26 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     } else {
       e = demand->intervals_end(k);
       b = std::upper_bound(demand->intervals_begin(k), e, i0, [](int i, const RangeInterval& x) { return i < x.end; });
+      const RangeInterval* last = b;
+      while (last < e && last->begin < i1) ++last;
+      e = last;
+    }
+  };
+  // The same intervals for the echoes, which come by arrival time, so the first range bin an echo
+  // touches never decreases: a cursor per column replaces the binary search (i0 >= floor).
+  if constexpr (kDemand) std::fill(col_cursor_.begin(), col_cursor_.end(), 0u);
+  auto echo_column = [&](int k, int floor_bin, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
+    if constexpr (!kDemand) {
+      (void)k, (void)floor_bin, (void)i0, (void)i1;
+      b = &whole;
+      e = &whole + 1;
+    } else {
+      const RangeInterval* first = demand->intervals_begin(k);
+      e = demand->intervals_end(k);
+      std::uint32_t& c = col_cursor_[static_cast<std::size_t>(k)];
+      while (first + c < e && first[c].end <= floor_bin) ++c;
+      b = first + c;
+      while (b < e && b->end <= i0) ++b;
       const RangeInterval* last = b;
       while (last < e && last->begin < i1) ++last;
       e = last;
@@ -248,6 +322,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
   constexpr int kMaxBins = 512;
   int bins[kMaxBins], taps[kMaxBins];
   std::complex<float> phases[kMaxBins];
+  double frac[kMaxBins];
   n = std::min(n, order_.capacity());
   order_.clear();
   for (std::size_t r = 0; r < n; ++r) {
@@ -288,34 +363,45 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       // Exact carrier phase of this bin relative to the echo (the bin's own carrier is common to
       // every echo and drops out of the magnitude): exp(i w0 dn) = exp(i w0 eps) exp(i w0 j), the
       // second factor is in the passband PSF.
-      const double ph = 2.0 * M_PI * carrier_hz_ * (dn - j) / fs_hz_;
-      phases[nb] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
+      frac[nb] = dn - j;
       ++nb;
     }
     if (nb == 0) continue;
     // Bins one apart and taps one apart (every bin step D samples): one contiguous run per column.
     bool contiguous = true;
     for (int b = 1; b < nb && contiguous; ++b) contiguous = bins[b] == bins[0] + b && jt[b] == jt[0] + b * dec_;
+    // Carrier phases (only bin 0's is used by a contiguous run).
+    for (int b = 0; b < (contiguous ? 1 : nb); ++b) {
+      const double ph = 2.0 * M_PI * carrier_hz_ * frac[b] / fs_hz_;
+      phases[b] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
+    }
     const float cr = phases[0].real(), ci = phases[0].imag();
     const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
     const int n_half_du = (n_du_ - 1) / 2;
+    // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
+    column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
+    const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
+    const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
     for (int k = 0; k < na; ++k) {
-      // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
-      const double x = (u_[k] - u_k) / du_ + n_half_du;
-      const int q = static_cast<int>(std::floor(x));
+      const int q = col_q_[static_cast<std::size_t>(k)];
       if (q < 0 || q + 1 >= n_du_) continue;
-      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
-      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-      if (lo > hi) continue;  // both rows below the threshold
-      int b0 = 0, b1 = nb;    // bins whose taps lie in [lo, hi] (taps ascend with b)
-      while (b0 < b1 && jt[b0] < lo) ++b0;
-      while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+      int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
+      if (contiguous) {     // from the tabulated bounds of this phase, without scanning
+        b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
+        b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
+      } else {
+        const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+        const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+        if (lo > hi) continue;  // both rows below the threshold
+        while (b0 < b1 && jt[b0] < lo) ++b0;
+        while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+      }
       if (b0 >= b1) continue;
       // The demanded bins among bins[b0 .. b1).
       const RangeInterval *ib, *ie;
-      column(k, bins[b0], bins[b1 - 1] + 1, ib, ie);
+      echo_column(k, bins[0], bins[b0], bins[b1 - 1] + 1, ib, ie);
       if (ib == ie) continue;
-      const float w1 = static_cast<float>(x - q), w0 = 1.0f - w1;
+      const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       if (contiguous) {
         const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
@@ -347,7 +433,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
   }
   if constexpr (kDemand) {
     // Only the demanded cells: the same magnitude per cell as magnitudes() below, straight into out.
-    std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
+    if (clear_outside) std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
     for (int k = 0; k < na; ++k) {
       const float* a = reinterpret_cast<const float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)

@@ -56,23 +56,6 @@ PulseTable::PulseTable(const std::vector<float>& call_samples, const CallParams&
   }
 }
 
-PulseTable::Entry PulseTable::entry(double path_m, double delay_samples) const {
-  const double fl = std::floor(delay_samples);
-  int n0 = static_cast<int>(fl);
-  int f = static_cast<int>(std::lround((delay_samples - fl) * frac_steps_));
-  if (f >= frac_steps_) {
-    f = 0;
-    ++n0;
-  }
-  const int j = std::clamp(static_cast<int>(std::lround(path_m / path_step_m_)), 0, n_paths_ - 1);
-  Entry e;
-  e.index = j * frac_steps_ + f;
-  e.pulse = table_.data() + static_cast<std::ptrdiff_t>(e.index) * (2 * half_);
-  e.n_first = n0 - half_;
-  e.level = static_cast<float>(peak(path_m) / peak_[j]);
-  return e;
-}
-
 double PulseTable::peak(double path_m) const {
   const double x = std::clamp(path_m / path_step_m_, 0.0, n_paths_ - 1.0);
   const int j = std::min(static_cast<int>(x), n_paths_ - 2);

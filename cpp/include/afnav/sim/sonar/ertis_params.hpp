@@ -14,6 +14,12 @@ struct ProcessingParams {
   // Echo-domain synthesis (full chain): each echo's matched-filter pulse is kept over
   // +-pulse_half_length_samples (192 at 450 kHz keeps its range sidelobes down to about -40 dB).
   int pulse_half_length_samples = 192;
+  // Per echo (per tick, with noise), the pulse is cut to the part around its centre outside of
+  // which every left-out sample, summed coherently over the microphones, stays below
+  // pulse_tail_noise_fraction x the image's noise RMS (so it changes no cell by more than that:
+  // 0.1 = 20 dB below the noise floor). Weak echoes get short pulses; 0 keeps every pulse whole;
+  // without noise pulses are always whole.
+  double pulse_tail_noise_fraction = 0.1;
   int fractional_delay_steps = 16;       // sub-sample delay resolution of the pulse table (1/16 sample)
   double pulse_table_path_step_m = 0.2;  // two-way path spacing of the absorption table [m]
   int range_block_bins = 96;             // cache block of the beamformer [range bins]
@@ -22,6 +28,9 @@ struct ProcessingParams {
   // (also interpolates the envelope; about twice the delay-and-sum cost), or whole_sample as on
   // the eRTIS hardware (up to 4 degrees off near endfire, docs/sonar.md).
   Steering steering = Steering::linear_baseband;
+  // With linear_baseband: grid azimuths within this angle of boresight use one tap (carrier_phase)
+  // where the beam is narrow (half the delay-and-sum work there); 0 = two taps everywhere.
+  double single_tap_max_abs_azimuth_rad = 1.0471976;  // 60 deg
   std::size_t max_reflectors = 4096;     // most reflectors per energyscape; more are dropped
   void validate() const;
 };

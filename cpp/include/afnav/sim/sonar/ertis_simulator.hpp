@@ -11,6 +11,7 @@
 #include <complex>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +50,9 @@ class ErtisSimulator {
   // Power centroid of the matched-filter spectrum |C(f)|^2 [Hz]: the beamformer's carrier.
   double carrier_hz() const { return carrier_hz_; }
   std::size_t memory_bytes() const;  // tables and buffers held
+  // Per-microphone magnitude (channel units) that the left-out samples of a truncated echo pulse
+  // stay within in the full chain (ProcessingParams::pulse_tail_noise_fraction); 0 without noise.
+  float pulse_tail_threshold() const;
 
   // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
   // the sensor frame; valid until the next call that takes a Scene.
@@ -59,11 +63,15 @@ class ErtisSimulator {
   // demand: if given, only its cells are computed (both modes), with exactly the values of the full
   // render, and every other cell is set to 0 (cell_demand.hpp; throws InvalidArgument if its shape
   // is not the grid's).
+  // clear_outside = false (with a demand): the cells outside it are left as they are, for a caller
+  // that reads only the demanded cells (the closed loop) and need not clear the whole image.
   void energyscape(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr,
+                   bool clear_outside = true);
   // Same, from reflectors given in the sensor frame.
   void energyscape(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out,
-                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr);
+                   SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr,
+                   bool clear_outside = true);
 
   // Time-domain microphone signals out[m * recording_samples() + t] (n_mics() channels).
   void mic_signals(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out);
@@ -88,6 +96,8 @@ class ErtisSimulator {
   Beamformer beamformer_;
   PolyphasePulses poly_pulses_;  // pulses_ split for beamformer_'s polyphase channels (per-tick synthesis)
   std::unique_ptr<NoiseBank> noise_;
+  std::vector<std::pair<double, std::uint32_t>> by_arrival_;  // scratch of the per-tick synthesis:
+  std::vector<PointReflector> sorted_;                         // the reflectors by arrival time
   SceneReflectors extractor_;
   MicSynthesizer mic_;
   double calibration_ = 1.0;

@@ -42,8 +42,9 @@ class FastPath {
   // grid, checked by the caller) only its cells are accumulated and written, with exactly the
   // values of the full render (the same operations per cell, the same noise draws); the other
   // cells of out are set to 0.
+  // clear_outside = false (with a demand): the cells outside it are left as they are.
   void render(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-              float scale, float* out, const CellDemand* demand = nullptr);
+              float scale, float* out, const CellDemand* demand = nullptr, bool clear_outside = true);
   std::size_t memory_bytes() const;
   // The measured PSF magnitude at the slice nearest range_m: [du index][sample offset + H].
   int n_du() const { return n_du_; }
@@ -58,7 +59,7 @@ class FastPath {
   int nearest_slice(double r_m) const;
   template <bool kDemand>
   void render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-                   float scale, float* out, const CellDemand* demand);
+                   float scale, float* out, const CellDemand* demand, bool clear_outside);
   // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
   // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
   std::size_t psf_at(int s, int q, int tap) const {
@@ -75,6 +76,10 @@ class FastPath {
   std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
+  std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
+  std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
+  std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
+  std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   int block_ = 32, n_tiles_ = 0;
   std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
 };
