@@ -55,6 +55,9 @@ def main(args) -> int:
     for mode in [m.strip() for m in args.modes.split(",") if m.strip()]:
         runs = {}
         for cells, scen in variants:
+            # Warm-up: the first run in a process builds the eRTIS simulator's tables (~0.5 s, once per
+            # process and [sonar] table); the real-time factor is the loop's steady state.
+            run_scenario(scen, seed=1, fast=(mode == "fast"), layout=args.layout, timeout_s=0.2)
             t0 = time.perf_counter()
             cpu0 = time.process_time()
             r = run_scenario(scen, seed=1, fast=(mode == "fast"), layout=args.layout, timeout_s=args.seconds)
