@@ -251,7 +251,7 @@ void bind_world(py::module_& parent) {
       .def(py::init([](const std::string& label, const std::string& shape, const DoubleArray& waypoints_m,
                        double speed_m_s, double radius_m, double length_m, double width_m, double turn_rate_rad_s,
                        double start_delay_s, bool loop, double reflectivity, double yield_distance_m,
-                       double yield_side_margin_m) {
+                       double yield_side_margin_m, double yield_patience_s, double sidestep_max_m) {
              AgentSpec a;
              a.label = label;
              if (shape == "circle") a.shape = AgentShape::kCircle;
@@ -268,6 +268,8 @@ void bind_world(py::module_& parent) {
              a.reflectivity = reflectivity;
              a.yield_distance_m = yield_distance_m;
              a.yield_side_margin_m = yield_side_margin_m;
+             a.yield_patience_s = yield_patience_s;
+             a.sidestep_max_m = sidestep_max_m;
              a.validate();
              return a;
            }),
@@ -276,7 +278,9 @@ void bind_world(py::module_& parent) {
            py::arg("width_m") = AgentSpec{}.width_m, py::arg("turn_rate_rad_s") = AgentSpec{}.turn_rate_rad_s,
            py::arg("start_delay_s") = 0.0, py::arg("loop") = true, py::arg("reflectivity") = 1.0,
            py::arg("yield_distance_m") = AgentSpec{}.yield_distance_m,
-           py::arg("yield_side_margin_m") = AgentSpec{}.yield_side_margin_m)
+           py::arg("yield_side_margin_m") = AgentSpec{}.yield_side_margin_m,
+           py::arg("yield_patience_s") = AgentSpec{}.yield_patience_s,
+           py::arg("sidestep_max_m") = AgentSpec{}.sidestep_max_m)
       .def_readonly("label", &AgentSpec::label)
       .def_property_readonly("shape", [](const AgentSpec& a) { return a.shape == AgentShape::kCircle ? "circle" : "box"; })
       .def_readonly("radius_m", &AgentSpec::radius_m)
@@ -285,6 +289,8 @@ void bind_world(py::module_& parent) {
       .def_readonly("speed_m_s", &AgentSpec::speed_m_s)
       .def_readonly("yield_distance_m", &AgentSpec::yield_distance_m)
       .def_readonly("yield_side_margin_m", &AgentSpec::yield_side_margin_m)
+      .def_readonly("yield_patience_s", &AgentSpec::yield_patience_s)
+      .def_readonly("sidestep_max_m", &AgentSpec::sidestep_max_m)
       .def_property_readonly("waypoints_m", [](const AgentSpec& a) {
             py::array_t<double> w({static_cast<py::ssize_t>(a.waypoints_m.size()), py::ssize_t{2}});
             for (std::size_t i = 0; i < a.waypoints_m.size(); ++i)
@@ -294,6 +300,8 @@ void bind_world(py::module_& parent) {
 
   m.attr("AgentSpec").attr("DEFAULT_YIELD_DISTANCE_M") = AgentSpec{}.yield_distance_m;
   m.attr("AgentSpec").attr("DEFAULT_YIELD_SIDE_MARGIN_M") = AgentSpec{}.yield_side_margin_m;
+  m.attr("AgentSpec").attr("DEFAULT_YIELD_PATIENCE_S") = AgentSpec{}.yield_patience_s;
+  m.attr("AgentSpec").attr("DEFAULT_SIDESTEP_MAX_M") = AgentSpec{}.sidestep_max_m;
 
   py::class_<WorldSpec>(m, "WorldSpec", "Static walls (segments), circles and moving agents, world frame [m].")
       .def(py::init<>())

@@ -356,7 +356,8 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
         if not isinstance(t, dict):
             rd.fail(p, t, "must be a table")
         rd.no_unknown(t, {"label", "shape", "waypoints", "speed_m_s", "radius_m", "length_m", "width_m",
-                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m", "yield_side_margin_m"}, p)
+                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m", "yield_side_margin_m",
+                          "yield_patience_s", "sidestep_max_m"}, p)
         wps = rd.points(t, "waypoints", f"{p}.waypoints", minimum=2)
         for j in range(len(wps)):
             if wps[j] == wps[(j + 1) % len(wps)]:
@@ -378,7 +379,11 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
             yield_distance_m=rd.number(t, "yield_distance_m", f"{p}.yield_distance_m",
                                        _world.AgentSpec.DEFAULT_YIELD_DISTANCE_M, non_negative=True),
             yield_side_margin_m=rd.number(t, "yield_side_margin_m", f"{p}.yield_side_margin_m",
-                                          _world.AgentSpec.DEFAULT_YIELD_SIDE_MARGIN_M, non_negative=True)))
+                                          _world.AgentSpec.DEFAULT_YIELD_SIDE_MARGIN_M, non_negative=True),
+            yield_patience_s=rd.number(t, "yield_patience_s", f"{p}.yield_patience_s",
+                                       _world.AgentSpec.DEFAULT_YIELD_PATIENCE_S, non_negative=True),
+            sidestep_max_m=rd.number(t, "sidestep_max_m", f"{p}.sidestep_max_m",
+                                     _world.AgentSpec.DEFAULT_SIDESTEP_MAX_M, positive=True)))
     return spec
 
 

@@ -92,3 +92,40 @@ def test_guidance_only_runs_are_reproducible_and_picklable(tmp_path):
     assert len({len(v) for v in s.values()}) == 1
     assert set(s["layer"]) == {"input"}
     assert a.summary()["waypoints_total"] == 1
+
+
+AGENT = "[[agents]]\nwaypoints = [[1.0, 0.0], [2.0, 0.0]]\n"
+
+
+def test_agent_patience_and_sidestep_keys(tmp_path):
+    sc = S.load_scenario(write(tmp_path, GOOD.replace("[sensors]", AGENT + "[sensors]")))
+    a = sc.world_spec().agents[0]
+    assert a.yield_patience_s == afnav.world.AgentSpec.DEFAULT_YIELD_PATIENCE_S == 3.0
+    assert a.sidestep_max_m == afnav.world.AgentSpec.DEFAULT_SIDESTEP_MAX_M == 1.0
+    sc = S.load_scenario(write(tmp_path, GOOD.replace(
+        "[sensors]", AGENT + "yield_patience_s = 0\nsidestep_max_m = 0.8\n[sensors]")))
+    a = sc.world_spec().agents[0]
+    assert (a.yield_patience_s, a.sidestep_max_m) == (0.0, 0.8)
+    # The shipped blind walkers never yield, so they never step aside either.
+    for agent in S.load_scenario("people_corridor").world_spec().agents:
+        assert agent.yield_distance_m == 0.0
+
+
+@pytest.mark.parametrize("line, key, value", [
+    ("yield_patience_s = -1.0", "agents[0].yield_patience_s", "-1.0"),
+    ("yield_patience_s = \"long\"", "agents[0].yield_patience_s", "'long'"),
+    ("sidestep_max_m = 0.0", "agents[0].sidestep_max_m", "0.0"),
+    ("sidestep_max_m = -0.5", "agents[0].sidestep_max_m", "-0.5"),
+])
+def test_bad_agent_patience_and_sidestep_name_file_key_and_value(tmp_path, line, key, value):
+    p = write(tmp_path, GOOD.replace("[sensors]", AGENT + line + "\n[sensors]"), "bad.toml")
+    with pytest.raises(S.ScenarioError) as err:
+        S.load_scenario(p)
+    assert str(err.value).startswith(f"{p}: {key} = {value}"), str(err.value)
+
+
+def test_agent_spec_validates_patience_and_sidestep():
+    with pytest.raises(ValueError, match="yield_patience_s = -2"):
+        afnav.world.AgentSpec("p", "circle", np.array([[0.0, 0.0], [1.0, 0.0]]), yield_patience_s=-2.0)
+    with pytest.raises(ValueError, match="sidestep_max_m = 0"):
+        afnav.world.AgentSpec("p", "circle", np.array([[0.0, 0.0], [1.0, 0.0]]), sidestep_max_m=0.0)

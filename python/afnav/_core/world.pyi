@@ -245,9 +245,11 @@ class AgentSpec:
     """
     A person (circle) or AGV (box) walking its own waypoint loop.
     """
+    DEFAULT_SIDESTEP_MAX_M: typing.ClassVar[float] = 1.0
     DEFAULT_YIELD_DISTANCE_M: typing.ClassVar[float] = 0.5
+    DEFAULT_YIELD_PATIENCE_S: typing.ClassVar[float] = 3.0
     DEFAULT_YIELD_SIDE_MARGIN_M: typing.ClassVar[float] = 0.15
-    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, yield_side_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> None:
+    def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, yield_side_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.15, yield_patience_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, sidestep_max_m: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     @property
     def label(self) -> str:
@@ -262,6 +264,9 @@ class AgentSpec:
     def shape(self) -> str:
         ...
     @property
+    def sidestep_max_m(self) -> float:
+        ...
+    @property
     def speed_m_s(self) -> float:
         ...
     @property
@@ -272,6 +277,9 @@ class AgentSpec:
         ...
     @property
     def yield_distance_m(self) -> float:
+        ...
+    @property
+    def yield_patience_s(self) -> float:
         ...
     @property
     def yield_side_margin_m(self) -> float:

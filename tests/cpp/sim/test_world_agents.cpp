@@ -108,7 +108,8 @@ TEST(WorldAgents, InvalidSpecsNameTheField) {
 
 // A person walking at a robot standing in its path stops yield_distance_m short of it (the strip
 // ahead: its radius + yield distance + the robot's radius from centre to centre) and walks on when
-// the robot has left; one with yield_distance_m = 0 walks into it (a collision).
+// the robot has left; one with yield_distance_m = 0 walks into it (a collision). Patience 0: it
+// waits for ever (stepping round the robot: test_world_agents_sidestep.cpp).
 TEST(WorldAgents, PersonYieldsToARobotInItsPathAndWalksOnWhenItLeaves) {
   for (const double yield_m : {0.5, 0.0}) {
     WorldSpec spec;
@@ -116,6 +117,7 @@ TEST(WorldAgents, PersonYieldsToARobotInItsPathAndWalksOnWhenItLeaves) {
     person.speed_m_s = 1.0;
     person.radius_m = 0.25;
     person.yield_distance_m = yield_m;
+    person.yield_patience_s = 0.0;
     person.waypoints_m = {{5.0, 0.0}, {-5.0, 0.0}};
     person.loop = false;
     spec.agents.push_back(person);
@@ -139,13 +141,15 @@ TEST(WorldAgents, PersonYieldsToARobotInItsPathAndWalksOnWhenItLeaves) {
   }
 }
 
-// An AGV (box) does not stop for a robot beside its path, but does for one within the side margin.
+// An AGV (box) does not stop for a robot beside its path, but does for one within the side margin
+// (patience 0: it waits there for ever).
 TEST(WorldAgents, AgvIgnoresARobotBesideItsPath) {
   WorldSpec spec;
   AgentSpec agv;
   agv.shape = AgentShape::kBox;
   agv.speed_m_s = 0.5;
   agv.width_m = 0.5;
+  agv.yield_patience_s = 0.0;
   agv.waypoints_m = {{-3.0, 1.0}, {3.0, 1.0}};
   agv.loop = false;
   spec.agents.push_back(agv);

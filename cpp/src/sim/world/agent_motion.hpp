@@ -1,5 +1,7 @@
 #pragma once
-// Private to world.cpp: how an agent walks its waypoint loop, one physics step at a time.
+// Private to world.cpp: how an agent walks its waypoint loop, yields to the robot and, after
+// yield_patience_s, steps round it; one physics step at a time.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -8,9 +10,44 @@
 
 namespace afnav::sim::detail {
 
+// What a side step adds beyond touching distance + yield_side_margin_m to the lane's distance from
+// the robot [m]: so that the robot is outside the strip ahead of the agent on its passing lane.
+constexpr double kSidestepLaneMargin = 0.05;
+// How far the agent's body, swept over a planned side step, must stay from static walls and
+// circles [m] (Box2D's 1 cm edge skin comes on top).
+constexpr double kSidestepWallClearance = 0.05;
+// The speed of the sideways moves (out to the lane and back onto the path), as a share of speed_m_s.
+constexpr double kSidestepSpeedShare = 0.5;
+// Positions are Box2D floats: a side step's end points count as reached within this [m].
+constexpr double kSidestepTolerance = 1e-4;
+
+enum class AgentPhase {
+  kWalk,  // on its path (yielding when the robot is in the strip ahead)
+  kOut,   // stepping sideways off its path to its passing lane
+  kPass,  // walking along the lane, parallel to its path, past the robot
+  kBack,  // stepping sideways back onto its path
+};
+
 struct AgentMotion {
   int target = 1;        // index of the waypoint it walks to
   bool stopped = false;  // reached the last waypoint of a non-looping path
+  AgentPhase phase = AgentPhase::kWalk;
+  double held_s = 0.0;   // how long it has held still without interruption (yielding) [s]
+  // A side step (phases kOut, kPass, kBack): the path is the line origin + a u; the lane is at
+  // side * offset_m along n = (-u.y, u.x) (side +1 left, -1 right), from a = 0 to a = pass_m.
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX();
+  int side = 0;
+  double offset_m = 0.0;
+  double pass_m = 0.0;
+};
+
+// A planned side step, as the static world has to clear it: the rectangle from the path (a = 0 to
+// pass_m along u) to the lane (side * offset_m along n), swept by the agent's body.
+struct SidestepPlan {
+  Eigen::Vector2d origin, u;
+  int side;
+  double offset_m, pass_m;
 };
 
 // The velocity [m/s] that carries the agent speed_m_s * dt_s along its path in one step of dt_s
@@ -43,21 +80,173 @@ inline Eigen::Vector2d agent_velocity(const AgentSpec& spec, AgentMotion& m, con
   return (q - p_m) / dt_s;
 }
 
-// True when the robot's body (a circle at robot_m of robot_radius_m) is in the strip ahead of an
-// agent at p_m moving along unit direction u: from the agent's centre to yield_distance_m beyond
-// its front (its radius, or half its box length), and the agent's half width + the robot's radius
-// + yield_side_margin_m to each side. The agent then yields (holds still this step).
-inline bool robot_in_path(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& u,
-                          const Eigen::Vector2d& robot_m, double robot_radius_m) {
-  if (!(spec.yield_distance_m > 0.0)) return false;
-  const bool circle = spec.shape == AgentShape::kCircle;
-  const double front_m = circle ? spec.radius_m : 0.5 * spec.length_m;
-  const double half_width_m = circle ? spec.radius_m : 0.5 * spec.width_m;
+inline double agent_front_m(const AgentSpec& spec) {
+  return spec.shape == AgentShape::kCircle ? spec.radius_m : 0.5 * spec.length_m;
+}
+inline double agent_half_width_m(const AgentSpec& spec) {
+  return spec.shape == AgentShape::kCircle ? spec.radius_m : 0.5 * spec.width_m;
+}
+
+// True when a circle at robot_m of robot_radius_m reaches into the strip ahead of a body at p_m
+// moving along unit direction u: from its centre to depth_m beyond its front (front_m ahead of the
+// centre), and half_width_m + the robot's radius + margin_m to each side.
+inline bool robot_in_strip(const Eigen::Vector2d& p_m, const Eigen::Vector2d& u, double front_m, double half_width_m,
+                           double depth_m, double margin_m, const Eigen::Vector2d& robot_m, double robot_radius_m) {
   const Eigen::Vector2d d = robot_m - p_m;
   const double ahead_m = d.dot(u);
   const double across_m = std::abs(u.x() * d.y() - u.y() * d.x());
-  return ahead_m > 0.0 && ahead_m <= front_m + spec.yield_distance_m + robot_radius_m &&
-         across_m <= half_width_m + robot_radius_m + spec.yield_side_margin_m;
+  return ahead_m > 0.0 && ahead_m <= front_m + depth_m + robot_radius_m &&
+         across_m <= half_width_m + robot_radius_m + margin_m;
+}
+
+// True when the robot's body is in the strip ahead of an agent at p_m moving along unit direction
+// u: from the agent's centre to yield_distance_m beyond its front (its radius, or half its box
+// length), and the agent's half width + the robot's radius + yield_side_margin_m to each side.
+// The agent then yields (holds still this step).
+inline bool robot_in_path(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& u,
+                          const Eigen::Vector2d& robot_m, double robot_radius_m) {
+  if (!(spec.yield_distance_m > 0.0)) return false;
+  return robot_in_strip(p_m, u, agent_front_m(spec), agent_half_width_m(spec), spec.yield_distance_m,
+                        spec.yield_side_margin_m, robot_m, robot_radius_m);
+}
+
+// Moving sideways along unit d (a box crabs: it keeps its heading, so its front is its half width).
+inline bool robot_in_sideways_path(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& d,
+                                   const Eigen::Vector2d& robot_m, double robot_radius_m) {
+  const bool circle = spec.shape == AgentShape::kCircle;
+  return robot_in_strip(p_m, d, circle ? spec.radius_m : 0.5 * spec.width_m,
+                        circle ? spec.radius_m : 0.5 * spec.length_m, spec.yield_distance_m,
+                        spec.yield_side_margin_m, robot_m, robot_radius_m);
+}
+
+// True while the robot still blocks the agent's path near the point q_m of it (the path runs along
+// u): it is within touching distance + yield_side_margin_m of the path, and between the agent's
+// back (plus the same margin and kSidestepLaneMargin) and the far end of the strip ahead. Once it is not, the agent can go
+// back onto its path (it has passed the robot, or the robot has gone).
+inline bool robot_blocks_path(const AgentSpec& spec, const Eigen::Vector2d& q_m, const Eigen::Vector2d& u,
+                              const Eigen::Vector2d& robot_m, double robot_radius_m) {
+  const Eigen::Vector2d d = robot_m - q_m;
+  const double ahead_m = d.dot(u);
+  const double across_m = std::abs(u.x() * d.y() - u.y() * d.x());
+  const double front_m = agent_front_m(spec);
+  return across_m <= agent_half_width_m(spec) + robot_radius_m + spec.yield_side_margin_m &&
+         ahead_m > -(front_m + robot_radius_m + spec.yield_side_margin_m + kSidestepLaneMargin) &&
+         ahead_m <= front_m + spec.yield_distance_m + robot_radius_m;
+}
+
+// Plans a side step round the robot for an agent at p_m whose path runs along unit u to the
+// waypoint target_m: the lane is just far enough to the side that the robot is outside the strip
+// ahead of the agent, on the side away from the robot first (left when it is dead ahead), and runs
+// until the agent's back has passed the robot by yield_side_margin_m + kSidestepLaneMargin (at most to the
+// waypoint's level). Returns false (keep waiting) when neither side is within sidestep_max_m or
+// free(plan) clears neither.
+template <typename Free>
+bool plan_sidestep(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& u,
+                   const Eigen::Vector2d& target_m, const Eigen::Vector2d& robot_m, double robot_radius_m,
+                   const Free& free, SidestepPlan& out) {
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const Eigen::Vector2d d = robot_m - p_m;
+  const double across_m = d.dot(n);  // robot's signed distance from the path, left > 0
+  const double lane_m = agent_half_width_m(spec) + robot_radius_m + spec.yield_side_margin_m + kSidestepLaneMargin;
+  const double pass_m = std::min(d.dot(u) + robot_radius_m + agent_front_m(spec) + spec.yield_side_margin_m +
+                                     kSidestepLaneMargin,
+                                 std::max(0.0, (target_m - p_m).dot(u)));
+  const int first = across_m > 0.0 ? -1 : 1;
+  for (const int side : {first, -first}) {
+    const double offset_m = lane_m + side * across_m;  // the lane is lane_m from the robot's centre
+    if (!(offset_m <= spec.sidestep_max_m)) continue;
+    const SidestepPlan plan{p_m, u, side, offset_m, pass_m};
+    if (free(plan)) {
+      out = plan;
+      return true;
+    }
+  }
+  return false;
+}
+
+// The agent's velocity for one physics step of dt_s at time t_s from p_m (robot at robot_m):
+// walks its path, yields, and after yield_patience_s of yielding steps round the robot where
+// free(SidestepPlan) says the static world lets it. Updates m. Deterministic.
+template <typename Free>
+Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::Vector2d& p_m, double t_s, double dt_s,
+                           const Eigen::Vector2d& robot_m, double robot_radius_m, const Free& free) {
+  const double side_speed = kSidestepSpeedShare * spec.speed_m_s;
+  const double patience_s = spec.yield_patience_s;
+  const bool patient = patience_s > 0.0 && spec.yield_distance_m > 0.0;
+  auto hold = [&]() -> Eigen::Vector2d {
+    m.held_s += dt_s;
+    return Eigen::Vector2d::Zero();
+  };
+  auto waited_enough = [&] { return m.held_s >= patience_s - 0.5 * dt_s; };
+  const Eigen::Vector2d n(-m.u.y(), m.u.x());
+  // Where the agent is relative to its path (phases kOut .. kBack).
+  const double along_m = (p_m - m.origin).dot(m.u);
+  const Eigen::Vector2d on_path = m.origin + along_m * m.u;
+  const double lateral_m = (p_m - on_path).dot(n) * m.side;  // >= 0 towards the lane
+
+  if (m.phase == AgentPhase::kOut) {
+    if (!robot_blocks_path(spec, on_path, m.u, robot_m, robot_radius_m)) {
+      m.phase = AgentPhase::kBack;
+    } else if (lateral_m >= m.offset_m - kSidestepTolerance) {
+      m.phase = AgentPhase::kPass;
+    } else {
+      const Eigen::Vector2d dir = m.side * n;
+      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) {
+        if (waited_enough()) m.phase = AgentPhase::kBack;
+        return hold();
+      }
+      m.held_s = 0.0;
+      return std::min(side_speed, (m.offset_m - lateral_m) / dt_s) * dir;
+    }
+  }
+  if (m.phase == AgentPhase::kPass) {
+    if (along_m >= m.pass_m - kSidestepTolerance || !robot_blocks_path(spec, on_path, m.u, robot_m, robot_radius_m)) {
+      m.phase = AgentPhase::kBack;
+    } else {
+      if (robot_in_path(spec, p_m, m.u, robot_m, robot_radius_m)) {
+        if (waited_enough()) m.phase = AgentPhase::kBack;
+        return hold();
+      }
+      m.held_s = 0.0;
+      return std::min(spec.speed_m_s, (m.pass_m - along_m) / dt_s) * m.u;
+    }
+  }
+  if (m.phase == AgentPhase::kBack) {
+    if (lateral_m > kSidestepTolerance) {
+      const Eigen::Vector2d dir = -m.side * n;
+      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) return hold();
+      m.held_s = 0.0;
+      return std::min(side_speed, lateral_m / dt_s) * dir;
+    }
+    m.phase = AgentPhase::kWalk;  // back on its path: walks on (and yields again if need be)
+    m.held_s = 0.0;
+  }
+
+  AgentMotion next = m;
+  const Eigen::Vector2d v = agent_velocity(spec, next, p_m, t_s, dt_s);
+  const double speed = v.norm();
+  if (speed > 0.0 && robot_in_path(spec, p_m, v / speed, robot_m, robot_radius_m)) {
+    // Yields: holds still, its path state unchanged; after yield_patience_s, steps round the robot.
+    if (patient && waited_enough()) {
+      const Eigen::Vector2d to_target = spec.waypoints_m[m.target] - p_m;
+      const Eigen::Vector2d u = to_target.norm() > 0.0 ? Eigen::Vector2d(to_target.normalized()) : Eigen::Vector2d(v / speed);
+      SidestepPlan plan;
+      if (plan_sidestep(spec, p_m, u, spec.waypoints_m[m.target], robot_m, robot_radius_m, free, plan)) {
+        m.phase = AgentPhase::kOut;
+        m.origin = plan.origin;
+        m.u = plan.u;
+        m.side = plan.side;
+        m.offset_m = plan.offset_m;
+        m.pass_m = plan.pass_m;
+        m.held_s = 0.0;
+        return Eigen::Vector2d::Zero();  // starts stepping out on the next step
+      }
+    }
+    return hold();
+  }
+  next.held_s = 0.0;
+  m = next;
+  return v;
 }
 
 }  // namespace afnav::sim::detail

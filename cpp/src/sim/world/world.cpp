@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
 #include "afnav/control/error.hpp"
@@ -105,6 +106,7 @@ struct World::Impl {
   RobotParams robot;
   WorldParams params;
   b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* ground = nullptr;
   b2Body* robot_body = nullptr;
   std::vector<b2Body*> agent_bodies;
   std::vector<detail::AgentMotion> agent_motion;
@@ -122,7 +124,49 @@ struct World::Impl {
 
   void build(const Pose2D& start);
   void update_agent_poses();
+  bool sidestep_free(const AgentSpec& a, const detail::SidestepPlan& plan) const;
 };
+
+// True when the agent's body, swept over the whole side-step rectangle (from its path to its lane,
+// from where it stands to the end of the lane), stays kSidestepWallClearance clear of every static
+// wall and circle: Box2D's GJK distance (b2Distance) between that rounded rectangle and each static
+// fixture whose bounding box comes near it. Other agents are not checked.
+bool World::Impl::sidestep_free(const AgentSpec& a, const detail::SidestepPlan& plan) const {
+  const Eigen::Vector2d n = plan.side * Eigen::Vector2d(-plan.u.y(), plan.u.x());
+  const bool circle = a.shape == AgentShape::kCircle;
+  const double pass_m = std::max(plan.pass_m, 1e-3), lane_m = std::max(plan.offset_m, 1e-3);
+  const double back_m = circle ? 0.0 : 0.5 * a.length_m, half_w = circle ? 0.0 : 0.5 * a.width_m;
+  const Eigen::Vector2d corner[4] = {
+      plan.origin - back_m * plan.u - half_w * n, plan.origin + (pass_m + back_m) * plan.u - half_w * n,
+      plan.origin + (pass_m + back_m) * plan.u + (lane_m + half_w) * n, plan.origin - back_m * plan.u + (lane_m + half_w) * n};
+  b2Vec2 v[4];
+  b2AABB box;
+  box.lowerBound = box.upperBound = to_b2(corner[0]);
+  for (int k = 0; k < 4; ++k) {
+    v[k] = to_b2(corner[k]);
+    box.lowerBound = b2Min(box.lowerBound, v[k]);
+    box.upperBound = b2Max(box.upperBound, v[k]);
+  }
+  const float radius = circle ? static_cast<float>(a.radius_m) : 0.0f;
+  const float reach = radius + static_cast<float>(detail::kSidestepWallClearance) + 0.05f;
+  box.lowerBound -= b2Vec2(reach, reach);
+  box.upperBound += b2Vec2(reach, reach);
+  b2DistanceInput in;
+  in.proxyA.Set(v, 4, radius);
+  in.transformA.SetIdentity();
+  in.transformB.SetIdentity();
+  in.useRadii = true;
+  for (const b2Fixture* f = ground->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+    if (!b2TestOverlap(box, f->GetAABB(0))) continue;
+    in.proxyB.Set(f->GetShape(), 0);
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    if (out.distance < detail::kSidestepWallClearance) return false;
+  }
+  return true;
+}
 
 void World::Impl::build(const Pose2D& start) {
   std::map<std::pair<int, std::string>, int> groups;
@@ -135,7 +179,7 @@ void World::Impl::build(const Pose2D& start) {
   };
 
   b2BodyDef ground_def;
-  b2Body* ground = world.CreateBody(&ground_def);
+  ground = world.CreateBody(&ground_def);
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     b2EdgeShape edge;
     edge.SetTwoSided(to_b2(spec.walls[i].segment.a_m), to_b2(spec.walls[i].segment.b_m));
@@ -238,19 +282,19 @@ void World::step(const DriveState& command) {
     const AgentSpec& a = m.spec.agents[i];
     b2Body* body = m.agent_bodies[i];
     const b2Vec2 p = body->GetPosition();
-    detail::AgentMotion motion = m.agent_motion[i];
-    Eigen::Vector2d v = detail::agent_velocity(a, motion, {p.x, p.y}, m.t_s, dt);
-    const double speed = v.norm();
     const b2Vec2 rc = m.robot_body->GetPosition();
-    if (speed > 0.0 && detail::robot_in_path(a, {p.x, p.y}, v / speed, {rc.x, rc.y}, m.robot.radius_m)) {
-      v.setZero();  // yields: holds still, its path state unchanged
-    } else {
-      m.agent_motion[i] = motion;
-    }
+    detail::AgentMotion& motion = m.agent_motion[i];
+    const Eigen::Vector2d v = detail::agent_step(
+        a, motion, {p.x, p.y}, m.t_s, dt, {rc.x, rc.y}, m.robot.radius_m,
+        [&](const detail::SidestepPlan& plan) { return m.sidestep_free(a, plan); });
     body->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
     double w = 0.0;
     if (v.squaredNorm() > 0.0) {
-      const double err = wrap_angle(std::atan2(v.y(), v.x()) - body->GetAngle());
+      // Turns onto its direction of travel; stepping round the robot it keeps facing along its path
+      // (a person side-steps, an AGV crabs).
+      const double along = motion.phase == detail::AgentPhase::kWalk ? std::atan2(v.y(), v.x())
+                                                                     : std::atan2(motion.u.y(), motion.u.x());
+      const double err = wrap_angle(along - body->GetAngle());
       w = std::clamp(err / dt, -a.turn_rate_rad_s, a.turn_rate_rad_s);
     }
     body->SetAngularVelocity(static_cast<float>(w));

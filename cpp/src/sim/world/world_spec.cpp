@@ -20,6 +20,8 @@ void AgentSpec::validate() const {
   require_non_negative(where, "reflectivity", reflectivity);
   require_non_negative(where, "yield_distance_m", yield_distance_m);
   require_non_negative(where, "yield_side_margin_m", yield_side_margin_m);
+  require_non_negative(where, "yield_patience_s", yield_patience_s);
+  require_positive(where, "sidestep_max_m", sidestep_max_m);
   if (reflectivity > 1.0) fail_argument(where, "reflectivity", reflectivity, "must be <= 1");
   if (waypoints_m.size() < 2)
     fail_argument(where, "waypoints_m.size()", waypoints_m.size(), "must be >= 2");

@@ -29,7 +29,10 @@ enum class AgentShape { kCircle, kBox };
 // robot's body is in the strip ahead of it, yield_distance_m deep beyond its front and its own
 // half width + the robot's radius + yield_side_margin_m to each side of its path (so it does not
 // brush past a robot beside its path either); yield_distance_m = 0 never yields
-// (walks into the robot blind). See docs/world.md, "Agents".
+// (walks into the robot blind). After yield_patience_s of holding still it steps round the robot:
+// sideways (away from the robot, at half its speed) just far enough to pass it, on along its path
+// past it, and back onto the path, if that lane is free of walls and circles on one side; else it
+// keeps waiting. yield_patience_s = 0 waits for ever. See docs/world.md, "Agents".
 struct AgentSpec {
   std::string label = "agent";
   AgentShape shape = AgentShape::kCircle;
@@ -43,6 +46,8 @@ struct AgentSpec {
   double reflectivity = 1.0;           // in [0, 1]
   double yield_distance_m = 0.5;       // depth of the strip ahead in which the robot stops it [m], >= 0
   double yield_side_margin_m = 0.15;   // the strip's extra half width beyond touching distance [m], >= 0
+  double yield_patience_s = 3.0;       // held still this long, it steps round the robot [s]; 0 = waits for ever
+  double sidestep_max_m = 1.0;         // the farthest it steps off its path to pass [m], > 0
   std::vector<Eigen::Vector2d> waypoints_m;  // >= 2 points; the agent starts at the first
   void validate() const;  // throws afnav::InvalidArgument naming the field and value
 };
