@@ -196,6 +196,33 @@ TEST(WorldAgentsSidestep, ARobotThatLeavesSendsItBackOntoItsPath) {
   EXPECT_TRUE(world.collisions().empty());
 }
 
+TEST(WorldAgentsSidestep, ARobotInTheWayBackMakesItWalkOnAlongItsLane) {
+  // The robot (facing -x, like the person) starts after the person once it is on its lane (y =
+  // -0.55): when the person has passed the robot's old place, the robot is beside it, in the way
+  // back. The person walks on along its lane instead of standing there, and steps back onto its
+  // path ahead of the robot.
+  World world(person_towards_robot(3.0), RobotParams{}, Pose2D{0.0, 0.1, M_PI});
+  while (world.agent_poses()[0].y_m > -0.55 + 1e-3) {
+    world.step({0.0, 0.0});
+    ASSERT_LT(world.time_s(), 20.0);
+  }
+  double still_s = 0.0, longest_still_s = 0.0, x_back = 0.0, robot_x_back = 0.0;
+  double prev_x = world.agent_poses()[0].x_m, prev_y = world.agent_poses()[0].y_m;
+  bool back = false;
+  for (int i = 0; i < 1500 && !back; ++i) {
+    world.step({0.3, 0.0});
+    const Pose2D a = world.agent_poses()[0];
+    still_s = std::hypot(a.x_m - prev_x, a.y_m - prev_y) < 1e-9 ? still_s + 0.01 : 0.0;
+    longest_still_s = std::max(longest_still_s, still_s);
+    prev_x = a.x_m, prev_y = a.y_m;
+    if (std::abs(a.y_m) < 2e-4) back = true, x_back = a.x_m, robot_x_back = world.robot_pose().x_m;
+  }
+  ASSERT_TRUE(back);
+  EXPECT_LT(longest_still_s, 0.05);
+  EXPECT_LT(x_back, robot_x_back - 0.6);  // ahead of the robot (walking -x) by more than touching + margin
+  EXPECT_TRUE(world.collisions().empty());
+}
+
 TEST(WorldAgentsSidestep, SameRunTwiceIsBitIdentical) {
   auto once = [] {
     WorldSpec spec = person_towards_robot(2.0, {-0.9});

@@ -18,6 +18,9 @@ constexpr double kSidestepLaneMargin = 0.05;
 constexpr double kSidestepWallClearance = 0.05;
 // The speed of the sideways moves (out to the lane and back onto the path), as a share of speed_m_s.
 constexpr double kSidestepSpeedShare = 0.5;
+// How much farther than needed to pass the robot the lane is checked (and may be used) [m]: an agent
+// whose way back onto its path is blocked by the robot walks on along its lane, up to this far.
+constexpr double kSidestepLaneExtra = 1.0;
 // Positions are Box2D floats: a side step's end points count as reached within this [m].
 constexpr double kSidestepTolerance = 1e-4;
 
@@ -39,7 +42,8 @@ struct AgentMotion {
   Eigen::Vector2d u = Eigen::Vector2d::UnitX();
   int side = 0;
   double offset_m = 0.0;
-  double pass_m = 0.0;
+  double pass_m = 0.0;   // where it means to go back onto its path
+  double lane_m = 0.0;   // how far the lane is free of static geometry (>= pass_m)
 };
 
 // A planned side step, as the static world has to clear it: the rectangle from the path (a = 0 to
@@ -47,7 +51,7 @@ struct AgentMotion {
 struct SidestepPlan {
   Eigen::Vector2d origin, u;
   int side;
-  double offset_m, pass_m;
+  double offset_m, pass_m, lane_m;  // lane_m: the lane's length the static world has to clear
 };
 
 // The velocity [m/s] that carries the agent speed_m_s * dt_s along its path in one step of dt_s
@@ -138,8 +142,9 @@ inline bool robot_blocks_path(const AgentSpec& spec, const Eigen::Vector2d& q_m,
 // waypoint target_m: the lane is just far enough to the side that the robot is outside the strip
 // ahead of the agent, on the side away from the robot first (left when it is dead ahead), and runs
 // until the agent's back has passed the robot by yield_side_margin_m + kSidestepLaneMargin (at most to the
-// waypoint's level). Returns false (keep waiting) when neither side is within sidestep_max_m or
-// free(plan) clears neither.
+// waypoint's level). The lane is checked kSidestepLaneExtra longer if that is free (room to walk
+// on when the robot blocks the way back), else just as long as needed. Returns false (keep waiting)
+// when neither side is within sidestep_max_m or free(plan) clears neither.
 template <typename Free>
 bool plan_sidestep(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eigen::Vector2d& u,
                    const Eigen::Vector2d& target_m, const Eigen::Vector2d& robot_m, double robot_radius_m,
@@ -148,17 +153,22 @@ bool plan_sidestep(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eige
   const Eigen::Vector2d d = robot_m - p_m;
   const double across_m = d.dot(n);  // robot's signed distance from the path, left > 0
   const double lane_m = agent_half_width_m(spec) + robot_radius_m + spec.yield_side_margin_m + kSidestepLaneMargin;
+  const double to_target_m = std::max(0.0, (target_m - p_m).dot(u));
   const double pass_m = std::min(d.dot(u) + robot_radius_m + agent_front_m(spec) + spec.yield_side_margin_m +
                                      kSidestepLaneMargin,
-                                 std::max(0.0, (target_m - p_m).dot(u)));
+                                 to_target_m);
+  const double long_m = std::min(pass_m + kSidestepLaneExtra, to_target_m);
   const int first = across_m > 0.0 ? -1 : 1;
   for (const int side : {first, -first}) {
     const double offset_m = lane_m + side * across_m;  // the lane is lane_m from the robot's centre
     if (!(offset_m <= spec.sidestep_max_m)) continue;
-    const SidestepPlan plan{p_m, u, side, offset_m, pass_m};
-    if (free(plan)) {
-      out = plan;
-      return true;
+    for (const double lane_m : {long_m, pass_m}) {
+      const SidestepPlan plan{p_m, u, side, offset_m, pass_m, lane_m};
+      if (free(plan)) {
+        out = plan;
+        return true;
+      }
+      if (!(long_m > pass_m)) break;
     }
   }
   return false;
@@ -214,7 +224,15 @@ Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::V
   if (m.phase == AgentPhase::kBack) {
     if (lateral_m > kSidestepTolerance) {
       const Eigen::Vector2d dir = -m.side * n;
-      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) return hold();
+      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) {
+        // The robot is in the way back: walk on, parallel to its path (inside the rectangle the
+        // static world was checked for), if the robot is not ahead there either, else wait.
+        if (along_m < m.lane_m - kSidestepTolerance && !robot_in_path(spec, p_m, m.u, robot_m, robot_radius_m)) {
+          m.held_s = 0.0;
+          return std::min(spec.speed_m_s, (m.lane_m - along_m) / dt_s) * m.u;
+        }
+        return hold();
+      }
       m.held_s = 0.0;
       return std::min(side_speed, lateral_m / dt_s) * dir;
     }
@@ -238,6 +256,7 @@ Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::V
         m.side = plan.side;
         m.offset_m = plan.offset_m;
         m.pass_m = plan.pass_m;
+        m.lane_m = plan.lane_m;
         m.held_s = 0.0;
         return Eigen::Vector2d::Zero();  // starts stepping out on the next step
       }

@@ -128,13 +128,13 @@ struct World::Impl {
 };
 
 // True when the agent's body, swept over the whole side-step rectangle (from its path to its lane,
-// from where it stands to the end of the lane), stays kSidestepWallClearance clear of every static
+// from where it stands to plan.lane_m along it), stays kSidestepWallClearance clear of every static
 // wall and circle: Box2D's GJK distance (b2Distance) between that rounded rectangle and each static
 // fixture whose bounding box comes near it. Other agents are not checked.
 bool World::Impl::sidestep_free(const AgentSpec& a, const detail::SidestepPlan& plan) const {
   const Eigen::Vector2d n = plan.side * Eigen::Vector2d(-plan.u.y(), plan.u.x());
   const bool circle = a.shape == AgentShape::kCircle;
-  const double pass_m = std::max(plan.pass_m, 1e-3), lane_m = std::max(plan.offset_m, 1e-3);
+  const double pass_m = std::max(plan.lane_m, 1e-3), lane_m = std::max(plan.offset_m, 1e-3);
   const double back_m = circle ? 0.0 : 0.5 * a.length_m, half_w = circle ? 0.0 : 0.5 * a.width_m;
   const Eigen::Vector2d corner[4] = {
       plan.origin - back_m * plan.u - half_w * n, plan.origin + (pass_m + back_m) * plan.u - half_w * n,
