@@ -223,6 +223,26 @@ TEST(WorldAgentsSidestep, ARobotInTheWayBackMakesItWalkOnAlongItsLane) {
   EXPECT_TRUE(world.collisions().empty());
 }
 
+TEST(WorldAgentsSidestep, ARobotAtItsTurningPointMakesItTurnFromItsLane) {
+  // The person turns at (0, 0); the robot stands just beyond it. The lane ends level with the
+  // turning point, where the robot blocks the way back: after another patience the person walks
+  // from its lane straight to its next waypoint instead of waiting there for ever.
+  WorldSpec spec = person_towards_robot(3.0);
+  spec.agents[0].waypoints_m = {{5.0, 0.0}, {0.0, 0.0}, {5.0, 0.0}};
+  World world(spec, RobotParams{}, Pose2D{-0.2, 0.1, 0.0});
+  const Trace tr = run(world, 2500);  // 25 s
+  double closest = 1e9, x_min = 1e9, back_at_t = -1.0;
+  for (std::size_t k = 0; k < tr.x.size(); ++k) {
+    closest = std::min(closest, std::hypot(tr.x[k] + 0.2, tr.y[k] - 0.1));
+    x_min = std::min(x_min, tr.x[k]);
+    if (back_at_t < 0.0 && x_min < 0.5 && tr.x[k] > 4.9) back_at_t = tr.t[k];
+  }
+  EXPECT_NEAR(x_min, 0.0, 1e-3);     // it got level with its turning point (on its lane) ...
+  EXPECT_GT(back_at_t, 0.0);         // ... and walked back east
+  EXPECT_GT(closest, 0.6);
+  EXPECT_TRUE(world.collisions().empty());
+}
+
 TEST(WorldAgentsSidestep, SameRunTwiceIsBitIdentical) {
   auto once = [] {
     WorldSpec spec = person_towards_robot(2.0, {-0.9});

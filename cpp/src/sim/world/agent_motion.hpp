@@ -231,6 +231,23 @@ Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::V
           m.held_s = 0.0;
           return std::min(spec.speed_m_s, (m.lane_m - along_m) / dt_s) * m.u;
         }
+        if (waited_enough()) {
+          // Blocked for yield_patience_s: it gives up stepping back and walks on from here, straight
+          // to its waypoint, or, level with it (a turning point the robot stands at), to the next.
+          const double target_along_m = (spec.waypoints_m[m.target] - m.origin).dot(m.u);
+          if (along_m >= target_along_m - kSidestepTolerance) {
+            if (m.target + 1 < static_cast<int>(spec.waypoints_m.size())) {
+              ++m.target;
+            } else if (spec.loop) {
+              m.target = 0;
+            } else {
+              m.stopped = true;
+            }
+          }
+          m.phase = AgentPhase::kWalk;
+          m.held_s = 0.0;
+          return Eigen::Vector2d::Zero();
+        }
         return hold();
       }
       m.held_s = 0.0;
