@@ -1,7 +1,8 @@
 // LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
 // step_impl() reads a sensor's image only through its SensorMasks: scan_region() over the CA,
-// CA-rear, OA, RCF and echo-memory record runs, scan_flow_lines() over the AFF line cells and, with a row-relative
-// clutter floor, row_clutter_floors() over the whole rows 0..region_rows-1. A new read of the image
+// CA-rear, OA and RCF runs, remember_region_echoes() over the echo memory's record runs,
+// scan_flow_lines() over the AFF line cells and, with a row-relative clutter floor,
+// row_clutter_floors() over the whole rows 0..region_rows-1. A new read of the image
 // must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
 // tests, which render only these cells, would catch a miss).
 #include <algorithm>
