@@ -7,6 +7,7 @@
 #include "afnav/sim/loop/ertis_source.hpp"
 #include "afnav/sim/loop/layered_policy.hpp"
 #include "afnav/sim/loop/sensor_demands.hpp"
+#include "test_loop_common.hpp"
 
 using namespace afnav::sim;
 
@@ -18,12 +19,7 @@ afnav::SensorMount mount_deg(double alpha_deg, double beta_deg, double l_m) {
 // A corridor with a door-like gap and a pillar, Table I layout 2.
 LoopSetup corridor_setup(double timeout_s) {
   LoopSetup s;
-  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    StaticWall w;
-    w.segment.a_m = a;
-    w.segment.b_m = b;
-    s.world.walls.push_back(w);
-  };
+  auto wall = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { test::add_wall(s, a, b); };
   wall({0.0, 1.0}, {3.0, 1.0});
   wall({3.8, 1.0}, {10.0, 1.0});
   wall({10.0, -1.0}, {0.0, -1.0});

@@ -5,18 +5,14 @@
 #include "afnav/sim/loop/closed_loop.hpp"
 #include "afnav/sim/loop/ertis_source.hpp"
 #include "afnav/sim/loop/layered_policy.hpp"
+#include "test_loop_common.hpp"
 
 using namespace afnav::sim;
 
 namespace {
 LoopSetup corridor(std::vector<afnav::SensorMount> mounts) {
   LoopSetup s;
-  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    StaticWall w;
-    w.segment.a_m = a;
-    w.segment.b_m = b;
-    s.world.walls.push_back(w);
-  };
+  auto wall = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { test::add_wall(s, a, b); };
   wall({0.0, 1.0}, {12.0, 1.0});    // left wall, facing -y (into the corridor)
   wall({12.0, -1.0}, {0.0, -1.0});  // right wall, facing +y
   wall({0.0, -1.0}, {0.0, 1.0});    // closed behind the start
