@@ -116,7 +116,13 @@ void bind_control(py::module_& parent) {
       .def_readwrite("reverse_after_ticks", &CollisionAvoidanceParams::reverse_after_ticks,
                      "consecutive CA ticks before reversing")
       .def_readwrite("rear_guard", &CollisionAvoidanceParams::rear_guard,
-                     "no reversing while the rear CA region is occupied");
+                     "no reversing while the rear CA region is occupied")
+      .def_readwrite("turn_memory_ticks", &CollisionAvoidanceParams::turn_memory_ticks,
+                     "a CA episode this soon after the last keeps its turn [ticks]; 0: the paper")
+      .def_readwrite("follow_through_ticks", &CollisionAvoidanceParams::follow_through_ticks,
+                     "after CA, an on-the-spot turn against CA's turn is mirrored for at most this long [ticks]; 0: off")
+      .def_readwrite("follow_through_max_v_m_s", &CollisionAvoidanceParams::follow_through_max_v_m_s,
+                     "'on the spot': input V at most this [m/s]");
   params_class<ObstacleAvoidanceParams>(m, "ObstacleAvoidanceParams", "OA layer (paper Eq. 13).")
       .def_readwrite("threshold", &ObstacleAvoidanceParams::threshold, "T_OA: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ObstacleAvoidanceParams::lambda_rad_m2_s, "lambda_OA [rad m^2/s]")
@@ -242,6 +248,7 @@ void bind_control(py::module_& parent) {
       .def_readonly("rcf", &ControllerOutput::rcf)
       .def_readonly("ca_consecutive", &ControllerOutput::ca_consecutive)
       .def_readonly("ca_turn_sign", &ControllerOutput::ca_turn_sign)
+      .def_readonly("ca_follow_through", &ControllerOutput::ca_follow_through)
       .def_property_readonly("gamma", [](const ControllerOutput& o) {
             py::array_t<double> a(o.n_lateral);
             std::copy(o.gamma.begin(), o.gamma.begin() + o.n_lateral, a.mutable_data());

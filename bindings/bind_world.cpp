@@ -209,6 +209,7 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_progress_m", &GuidanceParams::detour_progress_m)
       .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
+      .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")

@@ -161,7 +161,7 @@ _ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel
 GUIDANCE_TURN_SHARE = 0.5
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
-                    "detour_angle_rad", "detour_max_s")
+                    "detour_angle_rad", "detour_max_s", "detour_side_window_s")
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller"}
 

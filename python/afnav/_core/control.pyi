@@ -61,6 +61,22 @@ class CollisionAvoidanceParams:
         Throws ValueError naming the field and value.
         """
     @property
+    def follow_through_max_v_m_s(self) -> float:
+        """
+        'on the spot': input V at most this [m/s]
+        """
+    @follow_through_max_v_m_s.setter
+    def follow_through_max_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def follow_through_ticks(self) -> int:
+        """
+        after CA, an on-the-spot turn against CA's turn is mirrored for at most this long [ticks]; 0: off
+        """
+    @follow_through_ticks.setter
+    def follow_through_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def omega_rad_s(self) -> float:
         """
         fixed rotation rate [rad/s]
@@ -99,6 +115,14 @@ class CollisionAvoidanceParams:
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_memory_ticks(self) -> int:
+        """
+        a CA episode this soon after the last keeps its turn [ticks]; 0: the paper
+        """
+    @turn_memory_ticks.setter
+    def turn_memory_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class ObstacleAvoidanceParams:
     """
@@ -655,6 +679,9 @@ class ControllerOutput:
         ...
     @property
     def ca_consecutive(self) -> int:
+        ...
+    @property
+    def ca_follow_through(self) -> bool:
         ...
     @property
     def ca_rear(self) -> LayerReport:

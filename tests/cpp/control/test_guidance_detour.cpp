@@ -88,3 +88,24 @@ TEST(GuidanceDetour, DisabledByZeroAndValidated) {
   bad.detour_after_s = -1.0;
   EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
 }
+
+TEST(GuidanceDetour, SideWindowTakesTheSideTheRobotWasTurnedToOnAverage) {
+  // 14 s turned left of the bearing (heading error -0.6 rad), then spun round by the reactive layers
+  // to the right of it (+0.6 rad) for the last second before the detour begins.
+  auto run = [](double window_s) {
+    GuidanceParams p;
+    p.detour_side_window_s = window_s;
+    WaypointGuidance g({{5.0, 0.0}}, p);
+    hold(g, 0.0, 0.0, 0.6, 140);
+    return hold(g, 0.0, 0.0, -0.6, 20).detour_side;
+  };
+  EXPECT_EQ(run(0.0), -1);  // the moment's side: turned right of the bearing
+  // 5 s average: after 1 s turned right, about exp(-1/5) = 0.82 of the left average remains, so the
+  // mean is 0.82 sin(-0.6) + 0.18 sin(0.6) < 0: left.
+  EXPECT_EQ(run(5.0), 1);
+  // A 0.5 s window keeps exp(-2) = 0.14 of it (< 1/2): the mean is positive, right.
+  EXPECT_EQ(run(0.5), -1);
+  GuidanceParams bad;
+  bad.detour_side_window_s = -1.0;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+}

@@ -87,6 +87,8 @@ bool LayeredController::stale(int sensor) const {
 void LayeredController::reset() {
   ca_consecutive_ = 0;
   ca_turn_sign_ = 1;
+  ticks_since_ca_ = 1 << 30;
+  follow_through_left_ = 0;
   has_d_p_ = false;
   d_p_m_ = 0.0;
   memory_.clear();
@@ -129,7 +131,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
 
   // Input: a non-finite request is treated as 0 (stop / no turn).
   out.input_sanitised = !std::isfinite(v_in) || !std::isfinite(omega_in);
-  const Command input{std::isfinite(v_in) ? v_in : 0.0, std::isfinite(omega_in) ? omega_in : 0.0};
+  Command input{std::isfinite(v_in) ? v_in : 0.0, std::isfinite(omega_in) ? omega_in : 0.0};
   out.v_in_m_s = input.v_m_s;
   out.omega_in_rad_s = input.omega_rad_s;
 
@@ -209,14 +211,29 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     out.layer = ActiveLayer::blind;
     command = p.stop_when_blind ? Command{0.0, 0.0} : input;
     ca_consecutive_ = 0;
+    follow_through_left_ = 0;
   } else if (out.ca.active) {
-    if (ca_consecutive_ == 0) ca_turn_sign_ = collision_turn_sign(out.ca.sums, ca_turn_sign_);
+    const bool remembered_turn = ticks_since_ca_ <= p.ca.turn_memory_ticks;
+    if (ca_consecutive_ == 0 && !remembered_turn) ca_turn_sign_ = collision_turn_sign(out.ca.sums, ca_turn_sign_);
     if (ca_consecutive_ < 1000000) ++ca_consecutive_;
+    ticks_since_ca_ = 0;
+    follow_through_left_ = p.ca.follow_through_ticks;
     out.layer = ActiveLayer::collision_avoidance;
     out.ca_turn_sign = ca_turn_sign_;
     command = collision_avoidance(ca_consecutive_, ca_turn_sign_, out.ca_rear.active, p.ca);
   } else {
     ca_consecutive_ = 0;
+    if (ticks_since_ca_ < (1 << 30)) ++ticks_since_ca_;
+    // CA follow-through (params.hpp): an on-the-spot turn against CA's last turn goes round CA's way.
+    if (follow_through_left_ > 0 && input.v_m_s <= p.ca.follow_through_max_v_m_s &&
+        input.omega_rad_s * ca_turn_sign_ < 0.0) {
+      --follow_through_left_;
+      out.ca_follow_through = true;
+      input.omega_rad_s = -input.omega_rad_s;
+      command = input;
+    } else {
+      follow_through_left_ = 0;
+    }
     const WallPeak& l = out.peaks.left;
     const WallPeak& r = out.peaks.right;
     if (out.oa.active) {

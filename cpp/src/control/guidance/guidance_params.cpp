@@ -18,6 +18,7 @@ void GuidanceParams::validate() const {
   if (detour_angle_rad > 1.5707963267948966)
     fail_argument("GuidanceParams", "detour_angle_rad", detour_angle_rad, "must be <= pi/2");
   require_positive("GuidanceParams", "detour_max_s", detour_max_s);
+  require_non_negative("GuidanceParams", "detour_side_window_s", detour_side_window_s);
 }
 
 }  // namespace afnav

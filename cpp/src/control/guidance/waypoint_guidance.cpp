@@ -43,13 +43,15 @@ void WaypointGuidance::reset() {
   detour_side_ = 0;
   next_side_ = 0;
   progress_index_ = -1;
+  mean_sin_error_ = 0.0;
 }
 
 // heading_error_rad = bearing of the waypoint - heading (wrapped).
-void WaypointGuidance::update_detour(double e_m, double heading_error_rad) {
+void WaypointGuidance::update_detour(double e_m, double heading_error_rad, double dt_s) {
   const GuidanceParams& p = params_;
   if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour
     progress_index_ = index_;
+    mean_sin_error_ = std::sin(heading_error_rad);
     ref_distance_m_ = e_m;
     ref_t_s_ = t_s_;
     detour_side_ = 0;
@@ -57,6 +59,8 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad) {
     return;
   }
   if (!(p.detour_after_s > 0.0)) return;
+  if (p.detour_side_window_s > 0.0)
+    mean_sin_error_ += std::min(1.0, dt_s / p.detour_side_window_s) * (std::sin(heading_error_rad) - mean_sin_error_);
   if (e_m <= ref_distance_m_ - p.detour_progress_m) {
     ref_distance_m_ = e_m;
     ref_t_s_ = t_s_;
@@ -73,7 +77,8 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad) {
       detour_start_m_ = e_m;
     }
   } else if (t_s_ - ref_t_s_ >= p.detour_after_s) {
-    detour_side_ = next_side_ != 0 ? next_side_ : (heading_error_rad <= 0.0 ? 1 : -1);
+    const double turned = p.detour_side_window_s > 0.0 ? mean_sin_error_ : heading_error_rad;
+    detour_side_ = next_side_ != 0 ? next_side_ : (turned <= 0.0 ? 1 : -1);
     detour_t0_s_ = t_s_;
     detour_start_m_ = e_m;
   }
@@ -94,7 +99,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     const double e = to_wp.norm();  // > acceptance radius > 0
     const double bearing = std::atan2(to_wp.y(), to_wp.x());
     // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
-    update_detour(e, wrap_angle(bearing - heading_rad));
+    update_detour(e, wrap_angle(bearing - heading_rad), dt);
     const double alpha = wrap_angle(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
     const double s = e + rest_length_m_[index_];
     v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);

@@ -49,6 +49,7 @@ struct ControllerOutput {
   LayerReport ca, ca_rear, oa, rcf;
   int ca_consecutive = 0;         // consecutive ticks CA has acted, this one included
   int ca_turn_sign = 0;           // direction CA turns (+1 left, -1 right), 0 when CA is idle
+  bool ca_follow_through = false; // the input's turn was mirrored to CA's last turn (params.hpp)
 
   // Fused Gamma(d) [amplitude sqrt(m)] at the controller's lateral distances (n_lateral of them,
   // LayeredController::lateral_distance_m(i)); lines no used sensor sees are 0.

@@ -44,7 +44,7 @@ class LayeredController {
   // A stale sensor is ignored until marked fresh again. Returns false for an index out of range.
   bool set_stale(int sensor, bool stale);
   bool stale(int sensor) const;
-  // Forgets the CA count, the CA direction, d_p, the echo memory and the last command; stale marks stay.
+  // Forgets the CA count, the CA direction and its commitment, d_p, the echo memory and the last command; stale marks stay.
   void reset();
 
   int sensor_count() const { return static_cast<int>(layout_.size()); }
@@ -88,6 +88,8 @@ class LayeredController {
   // State (paper: consecutive CA activations, previous wall distance d_p).
   int ca_consecutive_ = 0;
   int ca_turn_sign_ = 1;
+  int ticks_since_ca_ = 1 << 30;  // ticks since CA last acted (turn memory)
+  int follow_through_left_ = 0;   // ticks of follow-through still allowed
   bool has_d_p_ = false;
   double d_p_m_ = 0.0;
 };

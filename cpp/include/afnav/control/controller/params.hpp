@@ -29,6 +29,16 @@ struct CollisionAvoidanceParams {
   double reverse_v_m_s = -0.1;     // linear velocity once CA has acted reverse_after_ticks times [m/s] (paper)
   int reverse_after_ticks = 4;     // consecutive CA ticks before reversing (paper: four or more)
   bool rear_guard = true;          // do not reverse while the rear CA region is occupied (> threshold)
+  // Turn commitment (afnav additions, docs/controller.md "CA turn commitment"; 0: the paper's CA).
+  // A CA episode that begins at most turn_memory_ticks ticks after the previous one ended turns the
+  // same way (no left-right dithering in front of a wall, or in a corner).
+  int turn_memory_ticks = 0;       // [ticks], >= 0
+  // After CA has acted, while the input turns on the spot (V_i <= follow_through_max_v_m_s) against
+  // CA's last turn, the input's turn is mirrored: the robot goes on turning CA's way, round to the
+  // heading the input wants, instead of turning straight back into what CA turned it away from.
+  // At most follow_through_ticks ticks; it ends as soon as the input drives or turns CA's way.
+  int follow_through_ticks = 0;    // [ticks], >= 0
+  double follow_through_max_v_m_s = 0.05;  // [m/s], >= 0
   void validate() const;
 };
 

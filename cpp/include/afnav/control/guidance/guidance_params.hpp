@@ -23,6 +23,10 @@ struct GuidanceParams {
   double detour_progress_m = 0.5;  // progress that counts, and that ends a detour [m], > 0
   double detour_angle_rad = 1.2;   // steering offset from the bearing during a detour [rad], in (0, pi/2]
   double detour_max_s = 40.0;      // a detour's longest time before switching sides [s], > 0
+  // Side of a waypoint's first detour: 0 takes the side the robot is turned to at that moment; > 0
+  // takes the side it has on average been turned to, an exponential average of sin(heading error)
+  // with this time constant [s] (the reactive layers may have just spun it round).
+  double detour_side_window_s = 0.0;  // [s], >= 0
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };

@@ -72,7 +72,8 @@ class WaypointGuidance {
   double detour_start_m_ = 0.0;   // distance when the detour began
   double detour_t0_s_ = 0.0;
   int progress_index_ = -1;       // the waypoint the progress state belongs to
-  void update_detour(double e_m, double heading_error_rad);
+  double mean_sin_error_ = 0.0;   // exponential average of sin(heading error) (detour_side_window_s)
+  void update_detour(double e_m, double heading_error_rad, double dt_s);
 };
 
 }  // namespace afnav
