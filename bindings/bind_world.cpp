@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "afnav/control/error.hpp"
@@ -101,6 +102,9 @@ py::dict result_dict(const RunResult& r) {
   py::array_t<std::int32_t> detour(static_cast<py::ssize_t>(r.detour_side.size()));
   std::copy(r.detour_side.begin(), r.detour_side.end(), detour.mutable_data());
   d["detour_side"] = detour;
+  py::array_t<std::int32_t> slide(static_cast<py::ssize_t>(r.slide_side.size()));
+  std::copy(r.slide_side.begin(), r.slide_side.end(), slide.mutable_data());
+  d["slide_side"] = slide;
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
@@ -210,6 +214,9 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
       .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
+      .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
+      .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)
+      .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")
@@ -217,11 +224,13 @@ void bind_world(py::module_& parent) {
              return WaypointGuidance(points(waypoints_m, "waypoints_m"), params);
            }),
            py::arg("waypoints_m"), py::arg("params") = GuidanceParams{})
-      .def("step", [](WaypointGuidance& g, double x, double y, double h, double dt) {
-             const GuidanceOutput o = g.step(x, y, h, dt);
-             return py::make_tuple(o.v_m_s, o.omega_rad_s, o.waypoint_index, o.finished, o.detour_side);
-           }, py::arg("x_m"), py::arg("y_m"), py::arg("heading_rad"), py::arg("dt_s"),
-           "One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side: 0 none, +1 left, -1 right).")
+      .def("step", [](WaypointGuidance& g, double x, double y, double h, double dt, std::optional<DoubleArray> obstacles) {
+             const std::vector<Eigen::Vector2d> pts = obstacles ? points(*obstacles, "obstacles_m") : std::vector<Eigen::Vector2d>{};
+             const GuidanceOutput o = obstacles ? g.step(x, y, h, dt, pts.data(), pts.size()) : g.step(x, y, h, dt);
+             return py::make_tuple(o.v_m_s, o.omega_rad_s, o.waypoint_index, o.finished, o.detour_side, o.slide_side);
+           }, py::arg("x_m"), py::arg("y_m"), py::arg("heading_rad"), py::arg("dt_s"), py::arg("obstacles_m") = py::none(),
+           "One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side, slide side; sides 0 none, "
+           "+1 left, -1 right). obstacles_m: (n, 2) robot-frame obstacle points [m] to slide round (slide_look_ahead_m > 0).")
       .def("reset", &WaypointGuidance::reset)
       .def_property_readonly("finished", &WaypointGuidance::finished);
 

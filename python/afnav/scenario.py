@@ -161,7 +161,8 @@ _ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel
 GUIDANCE_TURN_SHARE = 0.5
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
-                    "detour_angle_rad", "detour_max_s", "detour_side_window_s")
+                    "detour_angle_rad", "detour_max_s", "detour_side_window_s",
+                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad")
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller"}
 
@@ -542,7 +543,8 @@ class RunResult:
     def series(self) -> dict:
         """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
         keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
-                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "clearance_m")
+                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "slide_side",
+                "clearance_m")
         out = {k: np.asarray(self.raw[k]) for k in keys}
         out["layer"] = self.layer
         return out

@@ -77,8 +77,8 @@ def test_guidance_converges_within_limits():
     x = y = h = 0.0
     vs = []
     for _ in range(400):
-        v, om, idx, done, detour = g.step(x, y, h, 0.1)
-        assert detour == 0  # a free approach makes progress: no detour
+        v, om, idx, done, detour, slide = g.step(x, y, h, 0.1)
+        assert detour == 0 and slide == 0  # a free approach makes progress: no detour, nothing to slide round
         if done:
             break
         assert 0 <= v <= 0.3 and abs(om) <= 1.0

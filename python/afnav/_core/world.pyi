@@ -133,6 +133,24 @@ class GuidanceParams:
     def omega_max_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def slide_half_width_m(self) -> float:
+        ...
+    @slide_half_width_m.setter
+    def slide_half_width_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slide_look_ahead_m(self) -> float:
+        ...
+    @slide_look_ahead_m.setter
+    def slide_look_ahead_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slide_step_rad(self) -> float:
+        ...
+    @slide_step_rad.setter
+    def slide_step_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def v_max_m_s(self) -> float:
         ...
     @v_max_m_s.setter
@@ -143,9 +161,9 @@ class WaypointGuidance:
         ...
     def reset(self) -> None:
         ...
-    def step(self, x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, heading_rad: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int, bool, int]:
+    def step(self, x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, heading_rad: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, obstacles_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None) -> tuple[float, float, int, bool, int, int]:
         """
-        One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side: 0 none, +1 left, -1 right).
+        One tick: (V_i [m/s], omega_i [rad/s], waypoint index, finished, detour side, slide side; sides 0 none, +1 left, -1 right). obstacles_m: (n, 2) robot-frame obstacle points [m] to slide round (slide_look_ahead_m > 0).
         """
     @property
     def finished(self) -> bool:

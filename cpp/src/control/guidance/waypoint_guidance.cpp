@@ -44,6 +44,7 @@ void WaypointGuidance::reset() {
   next_side_ = 0;
   progress_index_ = -1;
   mean_sin_error_ = 0.0;
+  slide_side_ = 0;
 }
 
 // heading_error_rad = bearing of the waypoint - heading (wrapped).
@@ -85,6 +86,11 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad, doubl
 }
 
 GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad, double dt_s) {
+  return step(x_m, y_m, heading_rad, dt_s, nullptr, 0);
+}
+
+GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad, double dt_s,
+                                      const Eigen::Vector2d* points_m, std::size_t n_points) {
   const GuidanceParams& p = params_;
   const int n = static_cast<int>(waypoints_.size());
   const bool pose_ok = std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(heading_rad);
@@ -100,7 +106,18 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     const double bearing = std::atan2(to_wp.y(), to_wp.x());
     // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
     update_detour(e, wrap_angle(bearing - heading_rad), dt);
-    const double alpha = wrap_angle(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
+    double alpha = wrap_angle(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
+    if (p.slide_look_ahead_m > 0.0 && points_m != nullptr) {
+      FreeHeadingParams fp;
+      fp.look_ahead_m = p.slide_look_ahead_m;
+      fp.half_width_m = p.slide_half_width_m;
+      fp.step_rad = p.slide_step_rad;
+      const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, slide_side_, fp);
+      slide_side_ = free.found ? free.side : 0;
+      alpha = free.heading_rad;
+    } else {
+      slide_side_ = 0;
+    }
     const double s = e + rest_length_m_[index_];
     v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
     const double sin_abs = std::abs(std::sin(alpha));
@@ -117,8 +134,9 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
   out.waypoint_index = index_;
   out.reached_count = index_;
   out.finished = index_ >= n;
-  if (out.finished) detour_side_ = 0;  // no waypoint left to detour round
+  if (out.finished) detour_side_ = slide_side_ = 0;  // no waypoint left to detour or slide round
   out.detour_side = detour_side_;
+  out.slide_side = slide_side_;
   return out;
 }
 

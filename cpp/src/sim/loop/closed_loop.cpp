@@ -100,11 +100,16 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   long clearance_count = 0;
   double min_clearance = world.clearance_m();
   int reached = 0;
+  std::vector<Eigen::Vector2d> obstacles;
+  obstacles.reserve(4096);
   r.outcome = Outcome::kTimeout;
   for (long tick = 0; tick < max_ticks; ++tick) {
     const double t = static_cast<double>(tick) * lp.tick_s;
     const Pose2D pose = world.robot_pose();
-    const GuidanceOutput g = guidance.step(pose.x_m, pose.y_m, pose.heading_rad, lp.tick_s);
+    // The policy's obstacle points after the last tick (the robot has moved one tick since).
+    policy.obstacle_points(obstacles);
+    const GuidanceOutput g =
+        guidance.step(pose.x_m, pose.y_m, pose.heading_rad, lp.tick_s, obstacles.data(), obstacles.size());
     for (; reached < g.reached_count; ++reached) r.waypoints_reached.push_back(WaypointReached{reached, t});
     if (g.finished) {
       r.outcome = Outcome::kReached;
@@ -134,6 +139,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     r.layer.push_back(cmd.layer);
     r.waypoint_index.push_back(g.waypoint_index);
     r.detour_side.push_back(g.detour_side);
+    r.slide_side.push_back(g.slide_side);
     for (const Pose2D& a : world.agent_poses()) {
       r.agent_x_m.push_back(a.x_m);
       r.agent_y_m.push_back(a.y_m);

@@ -27,6 +27,11 @@ struct GuidanceParams {
   // takes the side it has on average been turned to, an exponential average of sin(heading error)
   // with this time constant [s] (the reactive layers may have just spun it round).
   double detour_side_window_s = 0.0;  // [s], >= 0
+  // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
+  // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
+  double slide_look_ahead_m = 0.0;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
+  double slide_half_width_m = 0.35;  // strip half width [m], > 0
+  double slide_step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include "afnav/control/guidance/free_heading.hpp"
 #include "afnav/control/guidance/guidance_params.hpp"
 
 namespace afnav {
@@ -37,6 +38,7 @@ struct GuidanceOutput {
   int reached_count = 0;     // waypoints reached so far
   bool finished = false;     // the last waypoint has been reached
   int detour_side = 0;       // 0: steering at the waypoint; +1 / -1: detouring left / right of it
+  int slide_side = 0;        // 0: the (detour's) heading was free or not checked; +1 / -1: sliding left / right of it
 };
 
 class WaypointGuidance {
@@ -48,6 +50,11 @@ class WaypointGuidance {
   // within the acceptance radius, then applies the law. After the last one: V = omega = 0
   // (approached within the acceleration limits).
   GuidanceOutput step(double x_m, double y_m, double heading_rad, double dt_s);
+  // The same, sliding round the obstacles at points_m (n of them, robot frame [m]) when
+  // params.slide_look_ahead_m > 0 (free_heading.hpp): steers to the free heading nearest to the
+  // waypoint's (or the detour's) heading.
+  GuidanceOutput step(double x_m, double y_m, double heading_rad, double dt_s, const Eigen::Vector2d* points_m,
+                      std::size_t n_points);
 
   void reset();  // back to the first waypoint, outputs at rest
   const std::vector<Eigen::Vector2d>& waypoints_m() const { return waypoints_; }
@@ -73,6 +80,7 @@ class WaypointGuidance {
   double detour_t0_s_ = 0.0;
   int progress_index_ = -1;       // the waypoint the progress state belongs to
   double mean_sin_error_ = 0.0;   // exponential average of sin(heading error) (detour_side_window_s)
+  int slide_side_ = 0;            // side of the free heading steered to (0: none)
   void update_detour(double e_m, double heading_error_rad, double dt_s);
 };
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace afnav::sim {
 
 struct PolicyCommand {
@@ -23,6 +25,9 @@ class CommandPolicy {
   // sorted, unique) in `cells`, and true; false (the default) if it may read any cell. The loop
   // renders only these cells (LoopParams::render_only_read_cells).
   virtual bool cells_read(int /*sensor*/, std::vector<std::uint32_t>& /*cells*/) const { return false; }
+  // The obstacle points the policy knows after its last step (robot frame [m]) into `points`, for
+  // the guidance to slide round (GuidanceParams::slide_look_ahead_m); the default knows none.
+  virtual void obstacle_points(std::vector<Eigen::Vector2d>& points) const { points.clear(); }
 };
 
 // The guidance law alone: the input passes through (layer 0), the sonars are ignored.

@@ -20,6 +20,11 @@ class LayeredPolicy final : public CommandPolicy {
     cells = ctrl_.cells_read(sensor);
     return true;
   }
+  // The echo memory's points: the nearest echoes round the robot seen this tick, and the remembered ones.
+  void obstacle_points(std::vector<Eigen::Vector2d>& points) const override {
+    points.clear();
+    for (const RememberedEcho& e : ctrl_.memory().echoes()) points.push_back(e.position_m);
+  }
 
  private:
   LayeredController& ctrl_;

@@ -1,0 +1,63 @@
+#include "afnav/control/guidance/free_heading.hpp"
+
+#include <cmath>
+
+#include "afnav/control/error.hpp"
+
+namespace afnav {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+}  // namespace
+
+void FreeHeadingParams::validate() const {
+  require_positive("FreeHeadingParams", "look_ahead_m", look_ahead_m);
+  require_positive("FreeHeadingParams", "half_width_m", half_width_m);
+  require_positive("FreeHeadingParams", "step_rad", step_rad);
+  if (step_rad > kPi / 2) fail_argument("FreeHeadingParams", "step_rad", step_rad, "must be <= pi/2");
+}
+
+bool heading_free(const Eigen::Vector2d* points_m, std::size_t n, double heading_rad, const FreeHeadingParams& p) {
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double along = c * points_m[i].x() + s * points_m[i].y();
+    if (along < 0.0 || along > p.look_ahead_m) continue;
+    const double lateral = -s * points_m[i].x() + c * points_m[i].y();
+    if (std::abs(lateral) <= p.half_width_m) return false;
+  }
+  return true;
+}
+
+FreeHeading nearest_free_heading(const Eigen::Vector2d* points_m, std::size_t n, double desired_rad,
+                                 int preferred_side, const FreeHeadingParams& p) {
+  FreeHeading out;
+  out.heading_rad = wrap(desired_rad);
+  if (heading_free(points_m, n, out.heading_rad, p)) return out;
+  const int steps = static_cast<int>(std::floor(kPi / p.step_rad + 1e-9));
+  auto try_side = [&](int side, int k) {
+    const double h = desired_rad + side * k * p.step_rad;
+    if (!heading_free(points_m, n, h, p)) return false;
+    out.heading_rad = wrap(h);
+    out.side = side;
+    return true;
+  };
+  if (preferred_side != 0) {
+    const int first = preferred_side > 0 ? 1 : -1;
+    for (int k = 1; k <= steps; ++k)
+      if (try_side(first, k)) return out;
+    for (int k = 1; k <= steps; ++k)
+      if (try_side(-first, k)) return out;
+  } else {
+    for (int k = 1; k <= steps; ++k)
+      if (try_side(1, k) || try_side(-1, k)) return out;
+  }
+  out.found = false;
+  return out;
+}
+
+}  // namespace afnav
