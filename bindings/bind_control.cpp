@@ -281,6 +281,8 @@ void bind_control(py::module_& parent) {
            },
            py::arg("energyscapes"), py::arg("v_in_m_s"), py::arg("omega_in_rad_s"))
       .def("set_stale", &LayeredController::set_stale, py::arg("sensor"), py::arg("stale"))
+      .def("set_odometry", &LayeredController::set_odometry, py::arg("v_m_s"), py::arg("omega_rad_s"),
+           "Measured motion since the last step; the next step moves the echo memory by it (once).")
       .def("stale", &LayeredController::stale, py::arg("sensor"))
       .def("reset", &LayeredController::reset)
       .def_property_readonly("sensor_count", &LayeredController::sensor_count)

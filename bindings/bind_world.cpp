@@ -214,6 +214,7 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
       .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
+      .def_readwrite("turn_in_place_rad", &GuidanceParams::turn_in_place_rad)
       .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)
       .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
@@ -255,6 +256,8 @@ void bind_world(py::module_& parent) {
       .def_readwrite("record_range_pool", &LoopParams::record_range_pool)
       .def_readwrite("render_only_read_cells", &LoopParams::render_only_read_cells,
                      "Render only the cells the controller reads (recorded ticks in full); same run either way.")
+      .def_readwrite("odometry", &LoopParams::odometry,
+                     "Hand the policy the robot's measured motion each tick (the echo memory follows it).")
       .def("validate", &LoopParams::validate);
 
   py::class_<AgentSpec>(m, "AgentSpec", "A person (circle) or AGV (box) walking its own waypoint loop.")

@@ -213,6 +213,11 @@ class LayeredController:
         """Whether sensor ``sensor`` is marked stale."""
         return self._c.stale(sensor=int(sensor))
 
+    def set_odometry(self, v_m_s: float, omega_rad_s: float) -> None:
+        """The robot's measured motion since the last step (wheel odometry): the next step moves the
+        echo memory by it instead of by the last command. Used once; non-finite values are ignored."""
+        self._c.set_odometry(v_m_s=float(v_m_s), omega_rad_s=float(omega_rad_s))
+
     def reset(self) -> None:
         """Forget the CA count and direction and the previous wall distance d_p (stale marks stay)."""
         self._c.reset()

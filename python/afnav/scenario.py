@@ -162,7 +162,8 @@ GUIDANCE_TURN_SHARE = 0.5
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
                     "detour_angle_rad", "detour_max_s", "detour_side_window_s",
-                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad")
+                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad", "turn_in_place_rad")
+_RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller"}
 
@@ -221,6 +222,7 @@ class Scenario:
         p.physics_substeps = rd.integer(run, "physics_substeps", "run.physics_substeps", p.physics_substeps, 1)
         p.timeout_s = rd.number(run, "timeout_s", "run.timeout_s", p.timeout_s, positive=True)
         p.stop_on_collision = rd.boolean(run, "stop_on_collision", "run.stop_on_collision", p.stop_on_collision)
+        p.odometry = rd.boolean(run, "odometry", "run.odometry", p.odometry)
         return p
 
     @property
@@ -437,6 +439,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     for k in ("sonar", "controller"):
         rd.table(data, k, k)
     rd.no_unknown(data.get("sonar", {}), set(_SONAR_KEYS), "sonar")
+    rd.no_unknown(data.get("run", {}), _RUN_KEYS, "run")
     from . import control as _control
 
     try:

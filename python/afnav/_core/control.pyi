@@ -791,6 +791,10 @@ class LayeredController:
         """
     def reset(self) -> None:
         ...
+    def set_odometry(self, v_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_rad_s: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Measured motion since the last step; the next step moves the echo memory by it (once).
+        """
     def set_stale(self, sensor: typing.SupportsInt | typing.SupportsIndex, stale: bool) -> bool:
         ...
     def stale(self, sensor: typing.SupportsInt | typing.SupportsIndex) -> bool:

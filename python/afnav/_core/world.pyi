@@ -151,6 +151,12 @@ class GuidanceParams:
     def slide_step_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def turn_in_place_rad(self) -> float:
+        ...
+    @turn_in_place_rad.setter
+    def turn_in_place_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def v_max_m_s(self) -> float:
         ...
     @v_max_m_s.setter
@@ -226,6 +232,14 @@ class LoopParams:
     def __init__(self) -> None:
         ...
     def validate(self) -> None:
+        ...
+    @property
+    def odometry(self) -> bool:
+        """
+        Hand the policy the robot's measured motion each tick (the echo memory follows it).
+        """
+    @odometry.setter
+    def odometry(self, arg0: bool) -> None:
         ...
     @property
     def physics_substeps(self) -> int:

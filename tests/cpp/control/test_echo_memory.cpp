@@ -174,4 +174,48 @@ TEST(EchoMemory, KeepsTheRobotOffAnObstacleItCanNoLongerSee) {
   EXPECT_GT(with, 0.3) << "with the memory it keeps off it";
 }
 
+TEST(EchoMemory, OdometryMovesTheMemoryInsteadOfTheLastCommand) {
+  // Tick 1 sees a post (its echoes remembered at age 0); on tick 2 the sensor is stale, so nothing
+  // is observable and the memory only moves: by the measured (v, omega) when odometry was given (a
+  // robot held in place, turning 0.04 rad), else by tick 1's command (which drove on).
+  auto run = [](bool odometry, std::vector<RememberedEcho>& seen, Command& command) {
+    ControllerParams params;
+    params.memory = on();
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    const auto s = render_scene(c.layout(), c.grid(), {{0.8, 0.3, 1.0}}, 1e-3);
+    const ControllerOutput first = c.step(s.data(), 0.25, 0.0);
+    command = {first.v_m_s, first.omega_rad_s};
+    seen = c.memory().echoes();
+    if (odometry) c.set_odometry(0.0, 0.4);
+    c.set_stale(0, true);
+    c.step(s.data(), 0.25, 0.0);
+    return c.memory().echoes();
+  };
+  std::vector<RememberedEcho> seen;
+  Command command;
+  const std::vector<RememberedEcho> by_odometry = run(true, seen, command);
+  ASSERT_FALSE(seen.empty());
+  ASSERT_EQ(by_odometry.size(), seen.size());
+  // A fixed point p seen from a robot that moved along the arc (v, omega) for dt: R(-theta) (p - t),
+  // t = the arc's displacement (integrate() above, 10^4 midpoint steps).
+  auto moved = [](const Eigen::Vector2d& p, double v, double omega, double dt) {
+    const Pose end = integrate(Pose{0.0, 0.0, 0.0}, v, omega, dt);
+    return world_to_robot(end, p);
+  };
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    EXPECT_NEAR((by_odometry[i].position_m - moved(seen[i].position_m, 0.0, 0.4, 0.1)).norm(), 0.0, 1e-6);
+  ASSERT_GT(command.v_m_s, 0.1) << "tick 1's command drove on";
+  const std::vector<RememberedEcho> by_command = run(false, seen, command);
+  ASSERT_EQ(by_command.size(), seen.size());
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    EXPECT_NEAR((by_command[i].position_m - moved(seen[i].position_m, command.v_m_s, command.omega_rad_s, 0.1)).norm(),
+                0.0, 1e-6);
+  // Non-finite odometry is ignored (the command is used).
+  ControllerParams params;
+  params.memory = on();
+  LayeredController c(table1_layout(1), PolarGrid{}, params);
+  c.set_odometry(std::nan(""), 0.0);
+  EXPECT_NO_THROW(c.step(nullptr, 0.1, 0.0));
+}
+
 }  // namespace afnav

@@ -109,3 +109,23 @@ TEST(GuidanceDetour, SideWindowTakesTheSideTheRobotWasTurnedToOnAverage) {
   bad.detour_side_window_s = -1.0;
   EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
 }
+
+TEST(GuidanceTurnInPlace, ScalesTheSpeedDownToZeroAboveTheThreshold) {
+  // Waypoint far ahead on +x (long path: the Aicardi law alone would drive at full speed); the robot
+  // held at headings alpha off the bearing, long enough for the rate limits to settle.
+  auto speed = [](double a0, double alpha) {
+    GuidanceParams p;
+    p.detour_after_s = 0.0;
+    p.turn_in_place_rad = a0;
+    WaypointGuidance g({{100.0, 0.0}}, p);
+    return hold(g, 0.0, 0.0, -alpha, 30).v_m_s;
+  };
+  EXPECT_NEAR(speed(0.0, 1.2), 0.3, 1e-12);    // off: 0.5 x 100 x cos(1.2) > 0.3
+  EXPECT_NEAR(speed(1.2, 1.2), 0.0, 1e-12);    // at a0: turn on the spot
+  EXPECT_NEAR(speed(1.2, 1.3), 0.0, 1e-12);
+  EXPECT_NEAR(speed(1.2, 0.9), 0.3 * 0.5, 1e-9);  // (1.2 - 0.9) / 0.6
+  EXPECT_NEAR(speed(1.2, 0.5), 0.3, 1e-12);    // below a0 / 2: full speed
+  GuidanceParams bad;
+  bad.turn_in_place_rad = 4.0;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+}

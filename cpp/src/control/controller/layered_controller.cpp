@@ -80,6 +80,12 @@ bool LayeredController::set_stale(int sensor, bool stale) {
   return true;
 }
 
+void LayeredController::set_odometry(double v_m_s, double omega_rad_s) {
+  if (!std::isfinite(v_m_s) || !std::isfinite(omega_rad_s)) return;
+  odometry_ = Command{v_m_s, omega_rad_s};
+  has_odometry_ = true;
+}
+
 bool LayeredController::stale(int sensor) const {
   return sensor >= 0 && sensor < sensor_count() && stale_[static_cast<std::size_t>(sensor)];
 }
@@ -93,6 +99,7 @@ void LayeredController::reset() {
   d_p_m_ = 0.0;
   memory_.clear();
   last_command_ = Command{};
+  has_odometry_ = false;
 }
 
 MaskStatistics LayeredController::mask_statistics(int sensor) const {
@@ -146,7 +153,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // used sensor can observe now; this tick's activating echoes are added below.
   const bool remember = p.memory.horizon_s > 0.0;
   if (remember) {
-    memory_.predict(last_command_.v_m_s, last_command_.omega_rad_s, p.memory.tick_period_s);
+    const Command& moved = has_odometry_ ? odometry_ : last_command_;
+    memory_.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
     memory_.forget_observable(layout_, use.data(), grid_);
   }
   for (int j = 0; j < n_sensors; ++j) {
@@ -273,6 +281,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;
   last_command_ = limited.command;
+  has_odometry_ = false;
   out.v_limited = limited.v_limited;
   out.omega_limited = limited.omega_limited;
   const auto t3 = Clock::now();

@@ -19,6 +19,9 @@ void GuidanceParams::validate() const {
     fail_argument("GuidanceParams", "detour_angle_rad", detour_angle_rad, "must be <= pi/2");
   require_positive("GuidanceParams", "detour_max_s", detour_max_s);
   require_non_negative("GuidanceParams", "detour_side_window_s", detour_side_window_s);
+  require_non_negative("GuidanceParams", "turn_in_place_rad", turn_in_place_rad);
+  if (turn_in_place_rad > 3.14159265358979323846)
+    fail_argument("GuidanceParams", "turn_in_place_rad", turn_in_place_rad, "must be <= pi");
   require_non_negative("GuidanceParams", "slide_look_ahead_m", slide_look_ahead_m);
   require_positive("GuidanceParams", "slide_half_width_m", slide_half_width_m);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);

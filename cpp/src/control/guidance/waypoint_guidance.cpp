@@ -120,6 +120,8 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     }
     const double s = e + rest_length_m_[index_];
     v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
+    if (p.turn_in_place_rad > 0.0)
+      v_target *= std::clamp((p.turn_in_place_rad - std::abs(alpha)) / (0.5 * p.turn_in_place_rad), 0.0, 1.0);
     const double sin_abs = std::abs(std::sin(alpha));
     if (sin_abs > 0.0) v_target = std::min(v_target, 0.5 * p.omega_max_rad_s * e / sin_abs);
     omega_target = std::clamp(p.k_1_s * alpha + v_target * std::sin(alpha) / e, -p.omega_max_rad_s,

@@ -7,6 +7,7 @@
 
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
+#include "afnav/sim/loop/odometry.hpp"
 #include "afnav/sim/loop/seeding.hpp"
 #include "afnav/sim/loop/sensor_demands.hpp"
 #include "afnav/sim/world/clearance.hpp"
@@ -102,6 +103,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   int reached = 0;
   std::vector<Eigen::Vector2d> obstacles;
   obstacles.reserve(4096);
+  Pose2D previous_pose = world.robot_pose();
   r.outcome = Outcome::kTimeout;
   for (long tick = 0; tick < max_ticks; ++tick) {
     const double t = static_cast<double>(tick) * lp.tick_s;
@@ -123,6 +125,11 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
                        derive_seed(seed, tick, j), images[j].data());
       if (record) record_frame(r, static_cast<int>(tick), images, grid, lp.record_range_pool);
     }
+    if (tick > 0 && lp.odometry) {
+      const Odometry odo = arc_odometry(previous_pose, pose, lp.tick_s);
+      policy.set_odometry(odo.v_m_s, odo.omega_rad_s);
+    }
+    previous_pose = pose;
     const PolicyCommand cmd = policy.step(image_ptrs.data(), n_sensors, g.v_m_s, g.omega_rad_s);
 
     const DriveState drive = world.robot_drive();

@@ -44,6 +44,11 @@ class LayeredController {
   // A stale sensor is ignored until marked fresh again. Returns false for an index out of range.
   bool set_stale(int sensor, bool stale);
   bool stale(int sensor) const;
+  // Measured motion (wheel odometry) over the time since the last step: the next step moves the
+  // echo memory by this instead of by the last command (which a robot held by an obstacle, or
+  // slipping, does not follow). Used once; without it the memory moves by the last command.
+  // Non-finite values are ignored.
+  void set_odometry(double v_m_s, double omega_rad_s);
   // Forgets the CA count, the CA direction and its commitment, d_p, the echo memory and the last command; stale marks stay.
   void reset();
 
@@ -82,6 +87,8 @@ class LayeredController {
   std::vector<float> first_amplitude_;
   EchoMemory memory_;
   Command last_command_;          // the previous tick's output (what the robot did since)
+  bool has_odometry_ = false;     // set_odometry() since the last step
+  Command odometry_;              // its measured (v, omega)
   int n_lateral_ = 0;
   std::array<double, kMaxLateralDistances> lateral_m_{};
   std::array<bool, kMaxSensors> stale_{};

@@ -14,6 +14,12 @@ struct GuidanceParams {
   double acceptance_radius_m = 0.4;       // a waypoint counts as reached within this distance [m], > 0
   double gamma_1_s = 0.5;                 // Aicardi et al. gamma: V = gamma e cos(alpha) [1/s], > 0
   double k_1_s = 1.5;                     // Aicardi et al. k: the bearing error decays as exp(-k t) [1/s], > 0
+  // Turn before driving (an afnav addition; 0: the Aicardi law, V ~ cos(alpha), full speed up to
+  // nearly 90 deg off when the path ahead is long): V is scaled by clamp((a0 - |alpha|) / (a0 / 2), 0, 1)
+  // with a0 = turn_in_place_rad, so the robot turns on the spot while the bearing error is above
+  // a0 and reaches full speed below a0 / 2. A robot driving while it turns sweeps its front across
+  // what lies beside it, where OA answers by turning it back.
+  double turn_in_place_rad = 0.0;  // a0 [rad], in [0, pi]; 0: off
   // Detour (a Bug-style escape from the local minima of sparse waypoints, see docs/world.md): when
   // the distance to the current waypoint has not fallen by detour_progress_m for detour_after_s, the
   // guidance steers detour_angle_rad off the waypoint's bearing (first to the side the robot is

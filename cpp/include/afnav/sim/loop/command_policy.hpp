@@ -28,6 +28,8 @@ class CommandPolicy {
   // The obstacle points the policy knows after its last step (robot frame [m]) into `points`, for
   // the guidance to slide round (GuidanceParams::slide_look_ahead_m); the default knows none.
   virtual void obstacle_points(std::vector<Eigen::Vector2d>& points) const { points.clear(); }
+  // The robot's measured motion over the last tick (odometry), before step(); ignored by default.
+  virtual void set_odometry(double /*v_m_s*/, double /*omega_rad_s*/) {}
 };
 
 // The guidance law alone: the input passes through (layer 0), the sonars are ignored.

@@ -20,6 +20,7 @@ class LayeredPolicy final : public CommandPolicy {
     cells = ctrl_.cells_read(sensor);
     return true;
   }
+  void set_odometry(double v_m_s, double omega_rad_s) override { ctrl_.set_odometry(v_m_s, omega_rad_s); }
   // The echo memory's points: the nearest echoes round the robot seen this tick, and the remembered ones.
   void obstacle_points(std::vector<Eigen::Vector2d>& points) const override {
     points.clear();

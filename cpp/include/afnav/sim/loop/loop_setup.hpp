@@ -31,6 +31,9 @@ struct LoopParams {
   // Render only the cells the policy reads (CommandPolicy::cells_read; recorded ticks in full). The
   // run is the same either way: the policy sees the same values at the cells it reads.
   bool render_only_read_cells = true;
+  // Hand the policy the robot's measured motion over each tick (odometry.hpp), as a robot's wheel
+  // odometry would; false: the policy knows only its own commands (the echo memory moves by them).
+  bool odometry = true;
   void validate() const;
 };
 
