@@ -117,6 +117,10 @@ void bind_control(py::module_& parent) {
                      "consecutive CA ticks before reversing")
       .def_readwrite("rear_guard", &CollisionAvoidanceParams::rear_guard,
                      "no reversing while the rear CA region is occupied")
+      .def_readwrite("turn_toward_input", &CollisionAvoidanceParams::turn_toward_input,
+                     "CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s)")
+      .def_readwrite("turn_toward_input_min_rad_s", &CollisionAvoidanceParams::turn_toward_input_min_rad_s,
+                     "smallest input turn CA follows [rad/s]")
       .def_readwrite("turn_memory_ticks", &CollisionAvoidanceParams::turn_memory_ticks,
                      "a CA episode this soon after the last keeps its turn [ticks]; 0: the paper")
       .def_readwrite("follow_through_ticks", &CollisionAvoidanceParams::follow_through_ticks,

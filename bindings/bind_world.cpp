@@ -218,6 +218,7 @@ void bind_world(py::module_& parent) {
       .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)
       .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
+      .def_readwrite("slide_side_hold_s", &GuidanceParams::slide_side_hold_s)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")

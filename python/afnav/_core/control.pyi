@@ -124,6 +124,22 @@ class CollisionAvoidanceParams:
     @turn_memory_ticks.setter
     def turn_memory_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+    @property
+    def turn_toward_input(self) -> bool:
+        """
+        CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s)
+        """
+    @turn_toward_input.setter
+    def turn_toward_input(self, arg0: bool) -> None:
+        ...
+    @property
+    def turn_toward_input_min_rad_s(self) -> float:
+        """
+        smallest input turn CA follows [rad/s]
+        """
+    @turn_toward_input_min_rad_s.setter
+    def turn_toward_input_min_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ObstacleAvoidanceParams:
     """
     OA layer (paper Eq. 13).

@@ -101,3 +101,20 @@ TEST(CaFollowThrough, OffByDefaultAndValidated) {
 }
 
 }  // namespace afnav
+
+namespace afnav {
+TEST(CaTurnTowardInput, TurnsTheWayTheInputTurnsWhenItTurnsEnough) {
+  ControllerParams p = params(0, 0);
+  p.ca.turn_toward_input = true;
+  LayeredController c(test::table1_layout(4), PolarGrid{}, p);
+  const Scenes s(c);  // obstacle on the right: the paper's rule turns left
+  EXPECT_EQ(c.step(s.right.data(), 0.2, -0.3).ca_turn_sign, -1) << "the input turns right";
+  c.reset();
+  EXPECT_EQ(c.step(s.right.data(), 0.2, 0.01).ca_turn_sign, 1) << "too small a turn: the nearer side";
+  c.reset();
+  EXPECT_EQ(c.step(s.left.data(), 0.2, 0.3).ca_turn_sign, 1);
+  ControllerParams bad;
+  bad.ca.turn_toward_input_min_rad_s = -1.0;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+}  // namespace afnav

@@ -222,7 +222,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     follow_through_left_ = 0;
   } else if (out.ca.active) {
     const bool remembered_turn = ticks_since_ca_ <= p.ca.turn_memory_ticks;
-    if (ca_consecutive_ == 0 && !remembered_turn) ca_turn_sign_ = collision_turn_sign(out.ca.sums, ca_turn_sign_);
+    if (ca_consecutive_ == 0 && !remembered_turn) {
+      ca_turn_sign_ = p.ca.turn_toward_input && std::abs(input.omega_rad_s) >= p.ca.turn_toward_input_min_rad_s
+                          ? (input.omega_rad_s > 0.0 ? 1 : -1)
+                          : collision_turn_sign(out.ca.sums, ca_turn_sign_);
+    }
     if (ca_consecutive_ < 1000000) ++ca_consecutive_;
     ticks_since_ca_ = 0;
     follow_through_left_ = p.ca.follow_through_ticks;

@@ -21,6 +21,7 @@ void CollisionAvoidanceParams::validate() const {
   require_finite(where, "reverse_v_m_s", reverse_v_m_s);
   if (reverse_v_m_s > 0.0) fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be <= 0");
   if (reverse_after_ticks < 1) fail_argument(where, "reverse_after_ticks", reverse_after_ticks, "must be >= 1");
+  require_non_negative(where, "turn_toward_input_min_rad_s", turn_toward_input_min_rad_s);
   if (turn_memory_ticks < 0) fail_argument(where, "turn_memory_ticks", turn_memory_ticks, "must be >= 0");
   if (follow_through_ticks < 0) fail_argument(where, "follow_through_ticks", follow_through_ticks, "must be >= 0");
   require_non_negative(where, "follow_through_max_v_m_s", follow_through_max_v_m_s);

@@ -24,6 +24,7 @@ void GuidanceParams::validate() const {
     fail_argument("GuidanceParams", "turn_in_place_rad", turn_in_place_rad, "must be <= pi");
   require_non_negative("GuidanceParams", "slide_look_ahead_m", slide_look_ahead_m);
   require_positive("GuidanceParams", "slide_half_width_m", slide_half_width_m);
+  require_non_negative("GuidanceParams", "slide_side_hold_s", slide_side_hold_s);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);
   if (slide_step_rad > 1.5707963267948966)
     fail_argument("GuidanceParams", "slide_step_rad", slide_step_rad, "must be <= pi/2");

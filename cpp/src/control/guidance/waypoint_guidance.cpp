@@ -45,13 +45,17 @@ void WaypointGuidance::reset() {
   progress_index_ = -1;
   mean_sin_error_ = 0.0;
   slide_side_ = 0;
+  held_side_ = 0;
+  held_until_s_ = -1.0;
 }
 
 // heading_error_rad = bearing of the waypoint - heading (wrapped).
 void WaypointGuidance::update_detour(double e_m, double heading_error_rad, double dt_s) {
   const GuidanceParams& p = params_;
-  if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour
+  if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour, no held slide side
     progress_index_ = index_;
+    held_side_ = 0;
+    held_until_s_ = -1.0;
     mean_sin_error_ = std::sin(heading_error_rad);
     ref_distance_m_ = e_m;
     ref_t_s_ = t_s_;
@@ -112,8 +116,13 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
       fp.look_ahead_m = p.slide_look_ahead_m;
       fp.half_width_m = p.slide_half_width_m;
       fp.step_rad = p.slide_step_rad;
-      const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, slide_side_, fp);
+      const int prefer = slide_side_ != 0 ? slide_side_ : (t_s_ <= held_until_s_ ? held_side_ : 0);
+      const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, prefer, fp);
       slide_side_ = free.found ? free.side : 0;
+      if (slide_side_ != 0) {
+        held_side_ = slide_side_;
+        held_until_s_ = t_s_ + p.slide_side_hold_s;
+      }
       alpha = free.heading_rad;
     } else {
       slide_side_ = 0;

@@ -38,6 +38,9 @@ struct GuidanceParams {
   double slide_look_ahead_m = 0.0;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
   double slide_half_width_m = 0.35;  // strip half width [m], > 0
   double slide_step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
+  // The side chosen is kept this long after the heading was last blocked [s], >= 0 (an obstacle
+  // the sonars see only now and then, e.g. a wall at grazing incidence, does not flip the side).
+  double slide_side_hold_s = 0.0;
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };

@@ -81,6 +81,8 @@ class WaypointGuidance {
   int progress_index_ = -1;       // the waypoint the progress state belongs to
   double mean_sin_error_ = 0.0;   // exponential average of sin(heading error) (detour_side_window_s)
   int slide_side_ = 0;            // side of the free heading steered to (0: none)
+  int held_side_ = 0;             // the side last chosen, kept for slide_side_hold_s
+  double held_until_s_ = -1.0;
   void update_detour(double e_m, double heading_error_rad, double dt_s);
 };
 
