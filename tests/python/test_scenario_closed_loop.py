@@ -68,3 +68,24 @@ def test_same_seed_gives_bit_identical_closed_loop_results():
     assert a.start != c.start
     assert len(a.series()["t_s"]) == 40
     assert set(a.layer) - {"input"}  # the reactive layers run
+
+
+@pytest.mark.slow
+def test_the_guidance_slides_round_a_wall_across_its_way_with_the_controllers_points():
+    # A 2.4 m wall straight across the line to the waypoint, in the 6 m hall of single_wall.
+    world = {"corridors": [{"start": [-1.0, 0.0], "end": [8.0, 0.0], "width_m": 6.0, "closed_start": True,
+                            "closed_end": True, "label": "hall wall"}],
+             "thick_walls": [{"a": [2.5, -1.2], "b": [2.5, 1.2], "thickness_m": 0.1, "label": "cross wall"}]}
+    sc = shortened("single_wall", world=world, waypoints=[[5.0, 0.3]],
+                   start={"x_m": [0.2, 0.4], "y_m": [-0.1, 0.1], "heading_deg": [-5, 5]})
+    on = ["guidance.slide_look_ahead_m=0.9", "guidance.turn_in_place_rad=1.2"]
+    r = afnav.run_scenario(S.load_scenario(sc, overrides=on), seed=1, fast=True, layout="2", timeout_s=90.0)
+    assert r.outcome == "reached" and r.collisions == [], (r.outcome, r.collisions, r.end)
+    slid = r.raw["slide_side"]
+    assert np.any(slid != 0), "the wall blocked the waypoint's heading at some tick"
+    # Where it slid, the robot was in front of the wall (x < 2.5) and on the side it slid to.
+    side = np.sign(r.y_m[np.argmax(r.x_m > 2.5)])
+    assert np.all(slid[(slid != 0) & (r.x_m < 2.3)] == side)
+    # The guidance law alone (no controller, so no points) never slides.
+    g = afnav.run_scenario(S.load_scenario(sc, overrides=on), seed=1, reactive=False, timeout_s=30.0)
+    assert np.all(g.raw["slide_side"] == 0)
