@@ -88,6 +88,7 @@ TEST(GuidanceSliding, SteersAlongAWallBetweenTheRobotAndItsWaypointAndKeepsItsSi
   const auto wall = wall_y(-0.55, -3.0, 3.0);
   GuidanceParams p;
   p.detour_after_s = 0.0;
+  p.slide_look_ahead_m = 0.0;  // off
   WaypointGuidance plain({{0.0, -5.0}}, p);
   p.slide_look_ahead_m = 0.9;
   WaypointGuidance slide({{0.0, -5.0}}, p);

@@ -56,23 +56,31 @@ TEST(GuidanceConvergence, ReachesAWaypointFromEveryDirectionWithinLimits) {
 }
 
 TEST(GuidanceConvergence, WalksTheListInOrderWithoutSlowingAtIntermediateWaypoints) {
-  WaypointGuidance g({{3.0, 0.0}, {3.0, 3.0}, {0.0, 3.0}});
-  Unicycle r;
-  int last_count = 0;
-  double min_v_between = 1.0;
-  for (int k = 0; k < 1000; ++k) {
-    const GuidanceOutput o = g.step(r.x, r.y, r.h, 0.1);
-    EXPECT_GE(o.reached_count, last_count);
-    EXPECT_LE(o.reached_count, last_count + 1);
-    last_count = o.reached_count;
-    if (o.finished) break;
-    if (k > 20 && o.reached_count < 2) min_v_between = std::min(min_v_between, o.v_m_s);
-    r.move(o.v_m_s, o.omega_rad_s, 0.1);
+  // The Aicardi law itself (turn_in_place_rad = 0) slows for the corners' turns but never stops; the
+  // default turns on the spot at a 90 deg corner (the bearing error passes a0 = 1.2 rad) and still
+  // walks the list.
+  for (const double a0 : {0.0, GuidanceParams{}.turn_in_place_rad}) {
+    GuidanceParams p;
+    p.turn_in_place_rad = a0;
+    WaypointGuidance g({{3.0, 0.0}, {3.0, 3.0}, {0.0, 3.0}}, p);
+    Unicycle r;
+    int last_count = 0;
+    double min_v_between = 1.0;
+    for (int k = 0; k < 1000; ++k) {
+      const GuidanceOutput o = g.step(r.x, r.y, r.h, 0.1);
+      EXPECT_GE(o.reached_count, last_count);
+      EXPECT_LE(o.reached_count, last_count + 1);
+      last_count = o.reached_count;
+      if (o.finished) break;
+      if (k > 20 && o.reached_count < 2) min_v_between = std::min(min_v_between, o.v_m_s);
+      r.move(o.v_m_s, o.omega_rad_s, 0.1);
+    }
+    EXPECT_TRUE(g.finished()) << a0;
+    EXPECT_EQ(last_count, 3);
+    if (a0 == 0.0) EXPECT_GT(min_v_between, 0.1);
+    else EXPECT_LT(min_v_between, 0.05) << "turns (nearly) on the spot at the corner";
+    EXPECT_LT(std::hypot(r.x - 0.0, r.y - 3.0), p.acceptance_radius_m + 0.05);
   }
-  EXPECT_TRUE(g.finished());
-  EXPECT_EQ(last_count, 3);
-  EXPECT_GT(min_v_between, 0.1);  // slows for the corners' turns, never stops
-  EXPECT_LT(std::hypot(r.x - 0.0, r.y - 3.0), GuidanceParams{}.acceptance_radius_m + 0.05);
 }
 
 TEST(GuidanceConvergence, BearingErrorDecaysAtRateK) {

@@ -19,7 +19,7 @@ struct GuidanceParams {
   // with a0 = turn_in_place_rad, so the robot turns on the spot while the bearing error is above
   // a0 and reaches full speed below a0 / 2. A robot driving while it turns sweeps its front across
   // what lies beside it, where OA answers by turning it back.
-  double turn_in_place_rad = 0.0;  // a0 [rad], in [0, pi]; 0: off
+  double turn_in_place_rad = 1.2;  // a0 [rad], in [0, pi]; 0: off (69 deg: full speed within 34 deg)
   // Detour (a Bug-style escape from the local minima of sparse waypoints, see docs/world.md): when
   // the distance to the current waypoint has not fallen by detour_progress_m for detour_after_s, the
   // guidance steers detour_angle_rad off the waypoint's bearing (first to the side the robot is
@@ -35,7 +35,7 @@ struct GuidanceParams {
   double detour_side_window_s = 0.0;  // [s], >= 0
   // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
   // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
-  double slide_look_ahead_m = 0.0;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
+  double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
   double slide_half_width_m = 0.35;  // strip half width [m], > 0
   double slide_step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
   // The side chosen is kept this long after the heading was last blocked [s], >= 0 (an obstacle
