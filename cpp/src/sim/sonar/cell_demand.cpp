@@ -58,6 +58,25 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
   }
   interval_at_[static_cast<std::size_t>(n_azimuths_)] = static_cast<std::uint32_t>(intervals_.size());
   span_at_[static_cast<std::size_t>(n_azimuths_)] = static_cast<std::uint32_t>(spans_.size());
+  // Per block of kColumnBlockBins range bins, a bit per column with a demanded cell there.
+  mask_words_ = (n_azimuths_ + 63) / 64;
+  const int n_blocks = (n_ranges_ + kColumnBlockBins - 1) / kColumnBlockBins;
+  column_masks_.assign(static_cast<std::size_t>(n_blocks) * mask_words_, 0u);
+  for (int k = 0; k < n_azimuths_; ++k)
+    for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
+      for (int b = iv->begin / kColumnBlockBins; b <= (iv->end - 1) / kColumnBlockBins; ++b)
+        column_masks_[static_cast<std::size_t>(b) * mask_words_ + k / 64] |= std::uint64_t{1} << (k % 64);
+}
+
+void CellDemand::columns_meeting(int i0, int i1, std::uint64_t* mask) const {
+  std::fill(mask, mask + mask_words_, 0u);
+  i0 = std::max(i0, 0);
+  i1 = std::min(i1, n_ranges_);
+  if (i0 >= i1) return;
+  for (int b = i0 / kColumnBlockBins; b <= (i1 - 1) / kColumnBlockBins; ++b) {
+    const std::uint64_t* m = column_masks_.data() + static_cast<std::size_t>(b) * mask_words_;
+    for (int w = 0; w < mask_words_; ++w) mask[w] |= m[w];
+  }
 }
 
 double CellDemand::fraction() const {

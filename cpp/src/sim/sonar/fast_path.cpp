@@ -183,6 +183,7 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
   col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
   col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
+  col_mask_.assign(static_cast<std::size_t>((grid_.n_azimuths + 63) / 64), 0);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -382,9 +383,11 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
     const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
     const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
-    for (int k = 0; k < na; ++k) {
+    // One column's share of the echo (every column without a demand; with one, only the columns
+    // with demanded cells in the echo's range bins: the others would add nothing).
+    auto add_column = [&](int k) {
       const int q = col_q_[static_cast<std::size_t>(k)];
-      if (q < 0 || q + 1 >= n_du_) continue;
+      if (q < 0 || q + 1 >= n_du_) return;
       int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
       if (contiguous) {     // from the tabulated bounds of this phase, without scanning
         b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
@@ -392,15 +395,15 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       } else {
         const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
         const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-        if (lo > hi) continue;  // both rows below the threshold
+        if (lo > hi) return;  // both rows below the threshold
         while (b0 < b1 && jt[b0] < lo) ++b0;
         while (b1 > b0 && jt[b1 - 1] > hi) --b1;
       }
-      if (b0 >= b1) continue;
+      if (b0 >= b1) return;
       // The demanded bins among bins[b0 .. b1).
       const RangeInterval *ib, *ie;
       echo_column(k, bins[0], bins[b0], bins[b1 - 1] + 1, ib, ie);
-      if (ib == ie) continue;
+      if (ib == ie) return;
       const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       if (contiguous) {
@@ -409,14 +412,14 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
         if constexpr (!kDemand) {
           two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
                        b1 - b0);
-          continue;
+          return;
         }
         for (; ib < ie; ++ib) {
           const int e0 = std::max(ib->begin, bins[b0]) - bins[0], e1 = std::min(ib->end, bins[b1 - 1] + 1) - bins[0];
           two_row_axpy(d + 2 * bins[e0], r0 + 2 * taps[e0], r1 + 2 * taps[e0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
                        e1 - e0);
         }
-        continue;
+        return;
       }
       const float* ph = reinterpret_cast<const float*>(phases);
       for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
@@ -429,6 +432,14 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
         d[2 * bins[b]] += pr * wr - pi * wi;
         d[2 * bins[b] + 1] += pr * wi + pi * wr;
       }
+    };
+    if constexpr (kDemand) {
+      demand->columns_meeting(bins[0], bins[nb - 1] + 1, col_mask_.data());
+      for (std::size_t w = 0; w < col_mask_.size(); ++w)
+        for (std::uint64_t m = col_mask_[w]; m != 0; m &= m - 1)
+          add_column(static_cast<int>(64 * w) + __builtin_ctzll(m));
+    } else {
+      for (int k = 0; k < na; ++k) add_column(k);
     }
   }
   if constexpr (kDemand) {

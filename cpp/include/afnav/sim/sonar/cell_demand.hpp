@@ -50,6 +50,14 @@ class CellDemand {
   std::size_t interval_count() const { return intervals_.size(); }
   std::size_t span_count() const { return spans_.size(); }
 
+  // Columns that may hold demanded cells among range bins [i0, i1): mask (mask_words() words,
+  // bit k % 64 of word k / 64 for column k) gets every column with a demanded cell in the blocks of
+  // kColumnBlockBins range bins that [i0, i1) meets (a superset; no column with a demanded cell
+  // in [i0, i1) is left out). For renderers that visit the columns an echo reaches.
+  static constexpr int kColumnBlockBins = 8;
+  int mask_words() const { return mask_words_; }
+  void columns_meeting(int i0, int i1, std::uint64_t* mask) const;
+
   bool contains(int range_index, int azimuth_index) const;
   std::vector<std::uint32_t> cells() const;  // flat indices, sorted
 
@@ -58,6 +66,8 @@ class CellDemand {
   std::size_t cell_count_ = 0;
   std::vector<RangeInterval> intervals_, spans_;       // column after column
   std::vector<std::uint32_t> interval_at_{0}, span_at_{0};  // per column + 1: first entry
+  int mask_words_ = 0;
+  std::vector<std::uint64_t> column_masks_;  // [range block][word]: columns with a demanded cell in the block
 };
 
 }  // namespace afnav::sim

@@ -79,6 +79,7 @@ class FastPath {
   std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
+  std::vector<std::uint64_t> col_mask_;        // columns an echo visits with a demand (scratch, CellDemand::columns_meeting)
   std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   int block_ = 32, n_tiles_ = 0;
   std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
