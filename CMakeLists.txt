@@ -21,9 +21,10 @@ option(AFNAV_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 
 add_library(afnav_warnings INTERFACE)
 target_compile_options(afnav_warnings INTERFACE -Wall -Wextra -Wpedantic)
-# Bit-identical reruns: no fused multiply-add contraction.
+# Bit-identical reruns: no fused multiply-add contraction. -fno-math-errno only drops errno
+# (sqrt, lround and the like compile to single instructions with the same IEEE results).
 add_library(afnav_fp INTERFACE)
-target_compile_options(afnav_fp INTERFACE -ffp-contract=off)
+target_compile_options(afnav_fp INTERFACE -ffp-contract=off -fno-math-errno)
 if(AFNAV_NATIVE)
   target_compile_options(afnav_fp INTERFACE -march=native)
 endif()
