@@ -77,7 +77,7 @@ const AxpyPhases axpy_phases = pick_axpy_phases();
 const AxpyPhases axpy_phases = axpy_phases_baseline;
 #endif
 
-// Calls place(m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
+// Calls place(r, m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
 // amplitude; first is the window index of the pulse's sample 0 (relative to window start n_lo). The
 // emitter half of each path is computed once per reflector. Shared by both channel layouts.
 // Reflectors all of whose echoes lie outside the window [0, len) (beyond the grid's last range)
@@ -99,7 +99,7 @@ inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, 
       const EchoPath e = echo_path(array, m, reflectors[r], src);
       if (e.amplitude == 0.0) continue;
       const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
-      place(m, p, static_cast<float>(e.amplitude) * p.level, p.n_first - n_lo);
+      place(r, m, p, static_cast<float>(e.amplitude) * p.level, p.n_first - n_lo);
     }
   }
 }
@@ -109,7 +109,7 @@ void add_echoes(const ArrayParams& array, const MediumParams& medium, double fs_
                 const PointReflector* reflectors, std::size_t n, Beamformer& bf) {
   const int n_lo = bf.window_start(), len = bf.window_length(), plen = pulses.length();
   for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), n_lo, len,
-                [&](int m, const PulseTable::Entry& p, float a, int first) {
+                [&](std::size_t, int m, const PulseTable::Entry& p, float a, int first) {
                   const int l0 = std::max(0, -first), l1 = std::min(plen, len - first);
                   if (l0 >= l1) return;
                   float* dst = reinterpret_cast<float*>(bf.channel(m) + first + l0);
@@ -141,6 +141,10 @@ PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
           if (t < begin_[v] || t >= begin_[v] + 4 * v) worst = std::max(worst, std::abs(sub(e, j)[t]));
       tail_[static_cast<std::size_t>(e) * (nv + 1) + v] = worst;
     }
+  tails_descend_ = true;
+  for (int e = 0; e < pulses.count(); ++e)
+    for (int v = 2; v <= nv; ++v)
+      if (tail(e, v) > tail(e, v - 1)) tails_descend_ = false;
 }
 
 namespace {
@@ -185,10 +189,48 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
                           const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf,
                           float tail_threshold) {
   check_decimation("add_echoes_polyphase", poly, bf);
-  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, bf.n_mics(), bf.window_start(), bf.window_length(),
-                [&](int m, const PulseTable::Entry& p, float a, int first) {
-                  place_polyphase(pulses, poly, bf, m, p, a, first, tail_threshold);
+  // Echoes of kGroup consecutive reflectors are placed microphone by microphone: a microphone's
+  // rows then stay in L1 over the group's echoes (reflector after reflector, each row was evicted
+  // by the other 31 microphones' rows and pulses before it came round again). Each sample still
+  // gets its echoes in reflector order (only one microphone's echoes reach it), so the sums are
+  // the same.
+  constexpr int kGroup = 8, kSlots = 512;
+  struct Slot {
+    PulseTable::Entry p;
+    float a;
+    int first;
+    bool used;
+  };
+  const int n_mics = bf.n_mics();
+  if (n_mics > kSlots / kGroup) {
+    for_each_echo(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
+                  [&](std::size_t, int m, const PulseTable::Entry& p, float a, int first) {
+                    place_polyphase(pulses, poly, bf, m, p, a, first, tail_threshold);
+                  });
+    return;
+  }
+  Slot slots[kSlots];
+  for (Slot& sl : slots) sl.used = false;
+  std::size_t group_first = 0;
+  bool any = false;
+  auto flush = [&] {
+    for (int m = 0; m < n_mics; ++m)
+      for (int g = 0; g < kGroup; ++g) {
+        Slot& sl = slots[g * n_mics + m];
+        if (!sl.used) continue;
+        place_polyphase(pulses, poly, bf, m, sl.p, sl.a, sl.first, tail_threshold);
+        sl.used = false;
+      }
+    any = false;
+  };
+  for_each_echo(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
+                [&](std::size_t r, int m, const PulseTable::Entry& p, float a, int first) {
+                  if (any && r >= group_first + kGroup) flush();
+                  if (!any) group_first = r;
+                  any = true;
+                  slots[(r - group_first) * n_mics + m] = {p, a, first, true};
                 });
+  if (any) flush();
 }
 
 NoiseBank::NoiseBank(const std::vector<float>& call_samples, int n_channels, int min_length)

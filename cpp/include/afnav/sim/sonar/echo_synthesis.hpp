@@ -42,10 +42,19 @@ class PolyphasePulses {
   // out that way (0 for v = vectors()). kept_vectors() is the smallest v whose left-out samples,
   // scaled by `amplitude`, stay at or below `threshold` (vectors() when threshold is 0).
   int vectors() const { return stride_ / 4; }
+  bool tails_descend() const { return tails_descend_; }  // tail(index, v) never increases with v
   int kept_begin(int v) const { return begin_[static_cast<std::size_t>(v)]; }
   float tail(int index, int v) const { return tail_[static_cast<std::size_t>(index) * (vectors() + 1) + v]; }
   int kept_vectors(int index, float amplitude, float threshold) const {
     const float* t = tail_.data() + static_cast<std::size_t>(index) * (vectors() + 1);
+    if (tails_descend_) {
+      // amplitude * t[v] > threshold holds for v = 1 .. (answer - 1) and for no larger v (t does
+      // not increase with v, nor does its product with a positive amplitude): count them, without
+      // the unpredictable exit of the search below.
+      int v = 1;
+      for (int u = 1; u < vectors(); ++u) v += amplitude * t[u] > threshold;
+      return v;
+    }
     int v = 1;
     while (v < vectors() && amplitude * t[v] > threshold) ++v;
     return v;
@@ -56,6 +65,7 @@ class PolyphasePulses {
   std::vector<std::complex<float>> table_;  // [pulse][phase j][t < stride_]
   std::vector<int> begin_;                  // [v]: first kept element of a sub-pulse
   std::vector<float> tail_;                 // [pulse][v]: largest |left-out sample|
+  bool tails_descend_ = false;              // tail(index, v) never increases with v (every pulse)
 };
 
 // add_echoes() into the polyphase channels of bf (decimation must be poly.decimation()): the same
