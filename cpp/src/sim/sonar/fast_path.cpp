@@ -295,7 +295,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       const float a2r = static_cast<float>(norm * g2.real()), a2i = static_cast<float>(norm * g2.imag());
       const float* s1 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t1) * na * block_);
       const float* s2 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t2) * na * block_);
-      for (int k = 0; k < na; ++k) {
+      auto noise_column = [&](int k) __attribute__((always_inline)) {
         float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
         const float* x = s1 + 2 * static_cast<std::size_t>(k) * block_;
         const float* y = s2 + 2 * static_cast<std::size_t>(k) * block_;
@@ -308,6 +308,14 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
             d[2 * ii + 1] = a1r * x[2 * ii + 1] + a1i * x[2 * ii] + a2r * y[2 * ii + 1] + a2i * y[2 * ii];
           }
         }
+      };
+      if constexpr (kDemand) {  // only the columns with demanded cells in this block
+        demand->columns_meeting(i0, i0 + len, col_mask_.data());
+        for (std::size_t w = 0; w < col_mask_.size(); ++w)
+          for (std::uint64_t m = col_mask_[w]; m != 0; m &= m - 1)
+            noise_column(static_cast<int>(64 * w) + __builtin_ctzll(m));
+      } else {
+        for (int k = 0; k < na; ++k) noise_column(k);
       }
     }
   } else if (!kDemand) {
@@ -385,7 +393,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
     // One column's share of the echo (every column without a demand; with one, only the columns
     // with demanded cells in the echo's range bins: the others would add nothing).
-    auto add_column = [&](int k) {
+    auto add_column = [&](int k) __attribute__((always_inline)) {
       const int q = col_q_[static_cast<std::size_t>(k)];
       if (q < 0 || q + 1 >= n_du_) return;
       int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
