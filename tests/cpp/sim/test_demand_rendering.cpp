@@ -125,6 +125,32 @@ TEST(CellDemand, IntervalsSpansAndCells) {
   EXPECT_EQ(d.cells(), expected);
 }
 
+TEST(CellDemand, ColumnsMeetingHoldsEveryColumnWithADemandedCellInTheRange) {
+  const PolarGrid g;
+  const LayeredController ctrl(layout2(), g);
+  const CellDemand d(g, ctrl.cells_read(0));
+  std::vector<std::uint64_t> mask(static_cast<std::size_t>(d.mask_words()));
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> first(-5, g.n_ranges), width(0, 20);
+  std::size_t set = 0, needed = 0;
+  for (int q = 0; q < 300; ++q) {
+    const int i0 = first(rng), i1 = i0 + width(rng);
+    d.columns_meeting(i0, i1, mask.data());
+    for (int k = 0; k < g.n_azimuths; ++k) {
+      const bool bit = (mask[static_cast<std::size_t>(k / 64)] >> (k % 64)) & 1u;
+      bool has = false;  // truth: a demanded cell of column k in [i0, i1)
+      for (int i = std::max(i0, 0); i < std::min(i1, g.n_ranges) && !has; ++i) has = d.contains(i, k);
+      if (has) ASSERT_TRUE(bit) << "column " << k << " bins [" << i0 << ", " << i1 << ")";
+      set += bit;
+      needed += has;
+    }
+    for (int k = g.n_azimuths; k < 64 * d.mask_words(); ++k)
+      ASSERT_FALSE((mask[static_cast<std::size_t>(k / 64)] >> (k % 64)) & 1u) << "bit beyond the grid " << k;
+  }
+  std::cout << "[measured] columns_meeting: " << set << " columns visited for " << needed << " with demanded cells\n";
+  EXPECT_LT(set, 300u * g.n_azimuths);  // a filter, not every column
+}
+
 TEST(CellDemand, CellOutsideTheGridAndWrongShapeThrowNamingThem) {
   PolarGrid g;
   const std::vector<std::uint32_t> cells = {0, 5, static_cast<std::uint32_t>(g.size())};
