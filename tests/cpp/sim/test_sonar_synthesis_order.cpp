@@ -4,8 +4,10 @@
 // order, and the kept part must be the one its definition (PolyphasePulses::kept_vectors) gives.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
+#include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 #include "test_sonar_common.hpp"
 
@@ -82,6 +84,56 @@ TEST(SonarSynthesisOrder, GroupedPlacementEqualsReflectorByReflector) {
     for (std::size_t q = 0; q < grouped.size(); ++q) differ += grouped[q] != single[q];
     EXPECT_EQ(differ, 0u) << "noise " << sigma;
   }
+}
+
+// The vectorised placement (one unrolled kernel per kept-vector count) against plain scalar code:
+// every echo's kept sub-pulse elements added with std::fma, element by element.
+TEST(SonarSynthesisOrder, PolyphasePlacementEqualsScalarFusedMultiplyAdds) {
+  const Fixture s;
+  const double c = s.p.medium.speed_of_sound_m_s, fs = s.p.call.fs_hz;
+  Beamformer bf(s.p.array, c, fs, s.ranges, s.dirs, s.p.processing.range_block_bins, 41000.0, s.p.processing.steering,
+                s.p.processing.single_tap_max_abs_azimuth_rad);
+  const PulseTable pulses(s.call, s.p.call, s.p.medium, 11.0, s.p.processing.pulse_table_path_step_m,
+                          s.p.processing.fractional_delay_steps, s.p.processing.pulse_half_length_samples);
+  const PolyphasePulses poly(pulses, bf.decimation());
+  std::vector<PointReflector> refl;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> ua(-1.5, 1.5), ur(1.0, 4.0), ls(-9.0, 0.5);
+  for (int q = 0; q < 300; ++q) refl.push_back(testing::at_polar(ur(rng), ua(rng), std::pow(10.0, ls(rng))));
+  const float tail = 2e-5f;
+  const int dec = bf.decimation(), len = bf.window_length();
+  const double samples_per_m = fs / c;
+  bf.clear_polyphase();
+  std::vector<int> kept_count(static_cast<std::size_t>(poly.vectors()) + 1, 0);
+  for (const PointReflector& r : refl) {
+    const EchoSource src = echo_source(s.p.array, r);
+    for (int m = 0; m < bf.n_mics(); ++m) {
+      const EchoPath e = echo_path(s.p.array, m, r, src);
+      if (e.amplitude == 0.0) continue;
+      const PulseTable::Entry pe = pulses.entry(e.path_m, e.path_m * samples_per_m);
+      const float a = static_cast<float>(e.amplitude) * pe.level;
+      const int first = pe.n_first - bf.window_start();
+      ASSERT_TRUE(first >= 0 && first + dec * poly.sub_stride() <= len);  // not clipped at the window's ends
+      const int v = poly.kept_vectors(pe.index, std::abs(a), tail), b = poly.kept_begin(v);
+      ++kept_count[static_cast<std::size_t>(v)];
+      for (int j = 0; j < dec; ++j) {
+        const int g = first + j;
+        std::complex<float>* y = bf.poly_row(m, g % dec) + g / dec;
+        const std::complex<float>* x = poly.sub(pe.index, j);
+        for (int t = b; t < b + 4 * v; ++t)
+          y[t] = {std::fma(a, x[t].real(), y[t].real()), std::fma(a, x[t].imag(), y[t].imag())};
+      }
+    }
+  }
+  std::vector<float> want(s.ranges.size() * s.dirs.size()), got(want.size());
+  bf.run_polyphase(1.0f, want.data());
+  bf.clear_polyphase();
+  add_echoes_polyphase(s.p.array, s.p.medium, fs, pulses, poly, refl.data(), refl.size(), bf, tail);
+  bf.run_polyphase(1.0f, got.data());
+  std::size_t differ = 0;
+  for (std::size_t q = 0; q < want.size(); ++q) differ += want[q] != got[q];
+  EXPECT_EQ(differ, 0u);
+  for (int v = 1; v <= poly.vectors(); ++v) EXPECT_GT(kept_count[static_cast<std::size_t>(v)], 0) << "no echo kept " << v;
 }
 
 }  // namespace

@@ -63,10 +63,35 @@ void axpy_phases_baseline(float a, const float* sub, int stride, float* rows, st
   axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
 }
 #if defined(__GNUC__) && defined(__x86_64__)
+// axpy_phases_body() with the vector count a constant: each row's loop is unrolled, so the only
+// data-dependent branch of an echo is the switch below (a loop of n_vec steps per row let its
+// exit be mispredicted row after row). The same fused multiply-adds.
+template <int V>
+inline __attribute__((always_inline)) void axpy_phases_fixed(float a, const float* sub, int stride, float* rows,
+                                                             std::ptrdiff_t row_step, int first, int dec, int begin) {
+  axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, V);
+}
 __attribute__((target("avx2,fma"))) void axpy_phases_avx2(float a, const float* sub, int stride, float* rows,
                                                           std::ptrdiff_t row_step, int first, int dec, int begin,
                                                           int n_vec) {
-  axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
+  switch (n_vec) {
+#define AFNAV_PHASES_CASE(V) \
+  case V:                    \
+    return axpy_phases_fixed<V>(a, sub, stride, rows, row_step, first, dec, begin);
+    AFNAV_PHASES_CASE(1)
+    AFNAV_PHASES_CASE(2)
+    AFNAV_PHASES_CASE(3)
+    AFNAV_PHASES_CASE(4)
+    AFNAV_PHASES_CASE(5)
+    AFNAV_PHASES_CASE(6)
+    AFNAV_PHASES_CASE(7)
+    AFNAV_PHASES_CASE(8)
+    AFNAV_PHASES_CASE(9)
+    AFNAV_PHASES_CASE(10)
+#undef AFNAV_PHASES_CASE
+    default:
+      axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
+  }
 }
 AxpyPhases pick_axpy_phases() {
   __builtin_cpu_init();
