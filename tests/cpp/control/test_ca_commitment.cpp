@@ -19,6 +19,7 @@ constexpr double kNoise = 1e-3;
 ControllerParams params(int memory_ticks, int follow_ticks) {
   ControllerParams p;
   p.memory.horizon_s = 0.0;
+  p.ca.turn_toward_input = false;  // the paper's rule picks the turn; the commitment keeps it
   p.ca.turn_memory_ticks = memory_ticks;
   p.ca.follow_through_ticks = follow_ticks;
   return p;

@@ -21,11 +21,19 @@ using test::wall;
 constexpr double kVin = 0.25, kOmegaIn = 0.05;
 constexpr double kNoise = 1e-3;  // the noise floor of the energy scale
 
+// The paper's laws: CA turns away from the nearer side (afnav's default turns the way the input
+// turns, tested in test_ca_commitment.cpp).
+ControllerParams paper_ca() {
+  ControllerParams p;
+  p.ca.turn_toward_input = false;
+  return p;
+}
+
 // One controller per layout for the whole suite (masks are built once), reset before each use.
 LayeredController& controller_for(int layout) {
   static std::vector<std::unique_ptr<LayeredController>> cache(11);
   auto& c = cache.at(static_cast<std::size_t>(layout));
-  if (!c) c = std::make_unique<LayeredController>(table1_layout(layout));
+  if (!c) c = std::make_unique<LayeredController>(table1_layout(layout), PolarGrid{}, paper_ca());
   c->reset();
   return *c;
 }
@@ -66,7 +74,7 @@ TEST_P(EveryLayout, ObstacleAheadLeftTurnsRightAndSlowsDown) {
 TEST_P(EveryLayout, ObstacleInsideTheCaDiscStopsRotatesAwayAndReversesAfterFourTicks) {
   // The paper's CA alone: with the echo memory on, the image's near flank of this obstacle (at the
   // edge of the 0.5 m blind range) would rightly be held after the image clears.
-  ControllerParams paper;
+  ControllerParams paper = paper_ca();
   paper.memory.horizon_s = 0.0;
   LayeredController c(table1_layout(GetParam()), PolarGrid{}, paper);
   const Scene s = render_scene(c.layout(), c.grid(), {{0.7, 0.1, 1.0}}, kNoise);
@@ -86,7 +94,7 @@ TEST_P(EveryLayout, ObstacleInsideTheCaDiscStopsRotatesAwayAndReversesAfterFourT
 }
 
 TEST(CollisionAvoidance, TurnsLeftForAnObstacleOnTheRightAndHonoursTheConfiguredCount) {
-  ControllerParams p;
+  ControllerParams p = paper_ca();
   p.ca.reverse_after_ticks = 2;
   p.ca.omega_rad_s = 0.7;
   LayeredController c(table1_layout(4), PolarGrid{}, p);

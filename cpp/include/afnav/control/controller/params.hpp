@@ -32,8 +32,9 @@ struct CollisionAvoidanceParams {
   // CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s) instead of away
   // from the nearer side: a guidance that steers to free headings (GuidanceParams::slide_look_ahead_m)
   // knows which way round is open; the robot is round, so either turn on the spot is safe. Smaller
-  // input turns keep the paper's rule. false: the paper's rule always.
-  bool turn_toward_input = false;
+  // input turns keep the paper's rule. false: the paper's rule always. Default true (measured:
+  // docs/controller.md "CA's turn direction").
+  bool turn_toward_input = true;
   double turn_toward_input_min_rad_s = 0.05;  // [rad/s], >= 0
   // Turn commitment (afnav additions, docs/controller.md "CA turn commitment"; 0: the paper's CA).
   // A CA episode that begins at most turn_memory_ticks ticks after the previous one ended turns the
