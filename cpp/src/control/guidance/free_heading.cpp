@@ -2,24 +2,16 @@
 
 #include <cmath>
 
+#include "afnav/control/angle.hpp"
 #include "afnav/control/error.hpp"
 
 namespace afnav {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-}  // namespace
 
 void FreeHeadingParams::validate() const {
   require_positive("FreeHeadingParams", "look_ahead_m", look_ahead_m);
   require_positive("FreeHeadingParams", "half_width_m", half_width_m);
   require_positive("FreeHeadingParams", "step_rad", step_rad);
-  if (step_rad > kPi / 2) fail_argument("FreeHeadingParams", "step_rad", step_rad, "must be <= pi/2");
+  if (step_rad > kPiRad / 2) fail_argument("FreeHeadingParams", "step_rad", step_rad, "must be <= pi/2");
 }
 
 bool heading_free(const Eigen::Vector2d* points_m, std::size_t n, double heading_rad, const FreeHeadingParams& p) {
@@ -36,13 +28,13 @@ bool heading_free(const Eigen::Vector2d* points_m, std::size_t n, double heading
 FreeHeading nearest_free_heading(const Eigen::Vector2d* points_m, std::size_t n, double desired_rad,
                                  int preferred_side, const FreeHeadingParams& p) {
   FreeHeading out;
-  out.heading_rad = wrap(desired_rad);
+  out.heading_rad = wrap_angle_rad(desired_rad);
   if (heading_free(points_m, n, out.heading_rad, p)) return out;
-  const int steps = static_cast<int>(std::floor(kPi / p.step_rad + 1e-9));
+  const int steps = static_cast<int>(std::floor(kPiRad / p.step_rad + 1e-9));
   auto try_side = [&](int side, int k) {
     const double h = desired_rad + side * k * p.step_rad;
     if (!heading_free(points_m, n, h, p)) return false;
-    out.heading_rad = wrap(h);
+    out.heading_rad = wrap_angle_rad(h);
     out.side = side;
     return true;
   };

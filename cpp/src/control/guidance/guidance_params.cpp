@@ -1,8 +1,14 @@
 #include "afnav/control/guidance/guidance_params.hpp"
 
+#include "afnav/control/angle.hpp"
 #include "afnav/control/error.hpp"
 
 namespace afnav {
+namespace {
+void require_at_most(const char* name, double value, double max, const char* text) {
+  if (value > max) fail_argument("GuidanceParams", name, value, text);
+}
+}  // namespace
 
 void GuidanceParams::validate() const {
   require_positive("GuidanceParams", "v_max_m_s", v_max_m_s);
@@ -15,19 +21,16 @@ void GuidanceParams::validate() const {
   require_non_negative("GuidanceParams", "detour_after_s", detour_after_s);
   require_positive("GuidanceParams", "detour_progress_m", detour_progress_m);
   require_positive("GuidanceParams", "detour_angle_rad", detour_angle_rad);
-  if (detour_angle_rad > 1.5707963267948966)
-    fail_argument("GuidanceParams", "detour_angle_rad", detour_angle_rad, "must be <= pi/2");
+  require_at_most("detour_angle_rad", detour_angle_rad, kPiRad / 2, "must be <= pi/2");
   require_positive("GuidanceParams", "detour_max_s", detour_max_s);
   require_non_negative("GuidanceParams", "detour_side_window_s", detour_side_window_s);
   require_non_negative("GuidanceParams", "turn_in_place_rad", turn_in_place_rad);
-  if (turn_in_place_rad > 3.14159265358979323846)
-    fail_argument("GuidanceParams", "turn_in_place_rad", turn_in_place_rad, "must be <= pi");
+  require_at_most("turn_in_place_rad", turn_in_place_rad, kPiRad, "must be <= pi");
   require_non_negative("GuidanceParams", "slide_look_ahead_m", slide_look_ahead_m);
   require_positive("GuidanceParams", "slide_half_width_m", slide_half_width_m);
   require_non_negative("GuidanceParams", "slide_side_hold_s", slide_side_hold_s);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);
-  if (slide_step_rad > 1.5707963267948966)
-    fail_argument("GuidanceParams", "slide_step_rad", slide_step_rad, "must be <= pi/2");
+  require_at_most("slide_step_rad", slide_step_rad, kPiRad / 2, "must be <= pi/2");
 }
 
 }  // namespace afnav

@@ -5,18 +5,11 @@
 #include <string>
 #include <utility>
 
+#include "afnav/control/angle.hpp"
 #include "afnav/control/error.hpp"
 
 namespace afnav {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_angle(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
 double approach(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
@@ -109,8 +102,8 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     const double e = to_wp.norm();  // > acceptance radius > 0
     const double bearing = std::atan2(to_wp.y(), to_wp.x());
     // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
-    update_detour(e, wrap_angle(bearing - heading_rad), dt);
-    double alpha = wrap_angle(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
+    update_detour(e, wrap_angle_rad(bearing - heading_rad), dt);
+    double alpha = wrap_angle_rad(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
     if (p.slide_look_ahead_m > 0.0 && points_m != nullptr) {
       FreeHeadingParams fp;
       fp.look_ahead_m = p.slide_look_ahead_m;

@@ -32,7 +32,7 @@ struct FreeHeadingParams {
 bool heading_free(const Eigen::Vector2d* points_m, std::size_t n, double heading_rad, const FreeHeadingParams& p);
 
 struct FreeHeading {
-  double heading_rad = 0.0;  // the heading to steer to (relative, wrapped to (-pi, pi])
+  double heading_rad = 0.0;  // the heading to steer to (relative, wrapped to [-pi, pi))
   int side = 0;              // 0: the desired heading is free; +1 / -1: the free heading found left / right of it
   bool found = true;         // false: every heading searched is blocked (heading_rad is the desired one)
 };
