@@ -21,6 +21,11 @@
 // layers keep the robot off it) until the distance is detour_progress_m below where the detour
 // began; a detour that lasts detour_max_s switches to the other side.
 //
+// afnav additions before the law (docs/world.md): given the controller's obstacle points, alpha is
+// replaced by the nearest free heading when the waypoint's (or the detour's) heading is blocked
+// (sliding, free_heading.hpp); and V is scaled down to 0 as |alpha| rises from turn_in_place_rad / 2
+// to turn_in_place_rad (turn on the spot before driving).
+//
 // afnav::control: Eigen and the standard library only; step() allocates nothing and never throws.
 #include <vector>
 
