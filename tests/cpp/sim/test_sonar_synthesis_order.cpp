@@ -26,6 +26,17 @@ struct Fixture {
   }
 };
 
+// The per-tick chain's parts: the beamformer, the pulse table and its split by sample phase.
+struct Chain {
+  const Fixture s;
+  const double c = s.p.medium.speed_of_sound_m_s, fs = s.p.call.fs_hz;
+  Beamformer bf{s.p.array, c, fs, s.ranges, s.dirs, s.p.processing.range_block_bins, 41000.0,
+                s.p.processing.steering, s.p.processing.single_tap_max_abs_azimuth_rad};
+  const PulseTable pulses{s.call, s.p.call, s.p.medium, 11.0, s.p.processing.pulse_table_path_step_m,
+                          s.p.processing.fractional_delay_steps, s.p.processing.pulse_half_length_samples};
+  const PolyphasePulses poly{pulses, bf.decimation()};
+};
+
 TEST(SonarSynthesisOrder, KeptVectorsIsTheSmallestPartWhoseTailStaysBelowTheThreshold) {
   const Fixture s;
   const PulseTable pulses(s.call, s.p.call, s.p.medium, 11.0, s.p.processing.pulse_table_path_step_m,
@@ -51,13 +62,12 @@ TEST(SonarSynthesisOrder, KeptVectorsIsTheSmallestPartWhoseTailStaysBelowTheThre
 }
 
 TEST(SonarSynthesisOrder, GroupedPlacementEqualsReflectorByReflector) {
-  const Fixture s;
-  const double c = s.p.medium.speed_of_sound_m_s, fs = s.p.call.fs_hz;
-  Beamformer bf(s.p.array, c, fs, s.ranges, s.dirs, s.p.processing.range_block_bins, 41000.0, s.p.processing.steering,
-                s.p.processing.single_tap_max_abs_azimuth_rad);
-  const PulseTable pulses(s.call, s.p.call, s.p.medium, 11.0, s.p.processing.pulse_table_path_step_m,
-                          s.p.processing.fractional_delay_steps, s.p.processing.pulse_half_length_samples);
-  const PolyphasePulses poly(pulses, bf.decimation());
+  Chain ch;
+  const Fixture& s = ch.s;
+  const double c = ch.c, fs = ch.fs;
+  Beamformer& bf = ch.bf;
+  const PulseTable& pulses = ch.pulses;
+  const PolyphasePulses& poly = ch.poly;
   const NoiseBank noise(s.call, bf.n_mics(), bf.window_length());
   // Dense: many reflectors within a few centimetres of range, so echoes of one group overlap in
   // every microphone; plus reflectors clipped at the window's ends; strengths over 4 decades so
@@ -89,13 +99,12 @@ TEST(SonarSynthesisOrder, GroupedPlacementEqualsReflectorByReflector) {
 // The vectorised placement (one unrolled kernel per kept-vector count) against plain scalar code:
 // every echo's kept sub-pulse elements added with std::fma, element by element.
 TEST(SonarSynthesisOrder, PolyphasePlacementEqualsScalarFusedMultiplyAdds) {
-  const Fixture s;
-  const double c = s.p.medium.speed_of_sound_m_s, fs = s.p.call.fs_hz;
-  Beamformer bf(s.p.array, c, fs, s.ranges, s.dirs, s.p.processing.range_block_bins, 41000.0, s.p.processing.steering,
-                s.p.processing.single_tap_max_abs_azimuth_rad);
-  const PulseTable pulses(s.call, s.p.call, s.p.medium, 11.0, s.p.processing.pulse_table_path_step_m,
-                          s.p.processing.fractional_delay_steps, s.p.processing.pulse_half_length_samples);
-  const PolyphasePulses poly(pulses, bf.decimation());
+  Chain ch;
+  const Fixture& s = ch.s;
+  const double c = ch.c, fs = ch.fs;
+  Beamformer& bf = ch.bf;
+  const PulseTable& pulses = ch.pulses;
+  const PolyphasePulses& poly = ch.poly;
   std::vector<PointReflector> refl;
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> ua(-1.5, 1.5), ur(1.0, 4.0), ls(-9.0, 0.5);
