@@ -27,7 +27,8 @@ struct Fixture {
 };
 
 // The per-tick chain's parts: the beamformer, the pulse table and its split by sample phase.
-struct Chain {
+class SonarSynthesisChain : public ::testing::Test {
+ protected:
   const Fixture s;
   const double c = s.p.medium.speed_of_sound_m_s, fs = s.p.call.fs_hz;
   Beamformer bf{s.p.array, c, fs, s.ranges, s.dirs, s.p.processing.range_block_bins, 41000.0,
@@ -61,13 +62,7 @@ TEST(SonarSynthesisOrder, KeptVectorsIsTheSmallestPartWhoseTailStaysBelowTheThre
   EXPECT_GT(checked, 1000);
 }
 
-TEST(SonarSynthesisOrder, GroupedPlacementEqualsReflectorByReflector) {
-  Chain ch;
-  const Fixture& s = ch.s;
-  const double c = ch.c, fs = ch.fs;
-  Beamformer& bf = ch.bf;
-  const PulseTable& pulses = ch.pulses;
-  const PolyphasePulses& poly = ch.poly;
+TEST_F(SonarSynthesisChain, GroupedPlacementEqualsReflectorByReflector) {
   const NoiseBank noise(s.call, bf.n_mics(), bf.window_length());
   // Dense: many reflectors within a few centimetres of range, so echoes of one group overlap in
   // every microphone; plus reflectors clipped at the window's ends; strengths over 4 decades so
@@ -98,13 +93,7 @@ TEST(SonarSynthesisOrder, GroupedPlacementEqualsReflectorByReflector) {
 
 // The vectorised placement (one unrolled kernel per kept-vector count) against plain scalar code:
 // every echo's kept sub-pulse elements added with std::fma, element by element.
-TEST(SonarSynthesisOrder, PolyphasePlacementEqualsScalarFusedMultiplyAdds) {
-  Chain ch;
-  const Fixture& s = ch.s;
-  const double c = ch.c, fs = ch.fs;
-  Beamformer& bf = ch.bf;
-  const PulseTable& pulses = ch.pulses;
-  const PolyphasePulses& poly = ch.poly;
+TEST_F(SonarSynthesisChain, PolyphasePlacementEqualsScalarFusedMultiplyAdds) {
   std::vector<PointReflector> refl;
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> ua(-1.5, 1.5), ur(1.0, 4.0), ls(-9.0, 0.5);
