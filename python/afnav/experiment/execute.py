@@ -15,8 +15,9 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from .plan import GUIDANCE_ONLY, RunSpec
+from .failures import contact_details, deadlock_details, missed_leg
 from .metrics import DeadlockRule, run_metrics
+from .plan import GUIDANCE_ONLY, RunSpec
 
 
 def _atomic_write(path: Path, write) -> None:
@@ -32,12 +33,23 @@ def _atomic_write(path: Path, write) -> None:
 
 
 def simulate(spec: RunSpec, scenario):
-    """One closed-loop run of ``scenario`` for ``spec``: returns (series dict, record dict)."""
+    """One closed-loop run of ``scenario`` for ``spec``: returns (series dict, summary dict, agents
+    dict of agent_x_m / agent_y_m / agent_heading_rad as (ticks, agents) arrays)."""
     from ..scenario import run_scenario
 
     result = run_scenario(scenario, seed=spec.seed, layout=None if spec.variant == GUIDANCE_ONLY else spec.layout,
                           fast=spec.fast, reactive=spec.variant != GUIDANCE_ONLY)
-    return result.series(), result.summary()
+    agents = {k: result.raw[k] for k in ("agent_x_m", "agent_y_m", "agent_heading_rad")}
+    return result.series(), result.summary(), agents
+
+
+def _agent_columns(agents: dict) -> dict:
+    """The agents' poses as parquet columns agent_<i>_x_m, agent_<i>_y_m, agent_<i>_heading_rad."""
+    cols = {}
+    for name, a in agents.items():
+        for i in range(a.shape[1]):
+            cols[name.replace("agent_", f"agent_{i}_", 1)] = a[:, i]
+    return cols
 
 
 def run_one(spec: RunSpec, scenario, out_dir: str, rule: DeadlockRule = DeadlockRule()) -> dict:
@@ -45,16 +57,20 @@ def run_one(spec: RunSpec, scenario, out_dir: str, rule: DeadlockRule = Deadlock
     series_path, record_path = spec.paths(Path(out_dir))
     if record_path.exists():
         return json.loads(record_path.read_text())
-    series, summary = simulate(spec, scenario)
+    series, summary, agents = simulate(spec, scenario)
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.table({k: v for k, v in series.items()})
+    table = pa.table({**series, **_agent_columns(agents)})
     _atomic_write(series_path, lambda p: pq.write_table(table, p))
-    metrics = run_metrics(series, [w["t_s"] for w in summary["reached_waypoints"]], summary["waypoints_total"],
-                          len(summary["collisions"]), summary["outcome"], rule)
+    reached_t_s = [w["t_s"] for w in summary["reached_waypoints"]]
+    metrics = run_metrics(series, reached_t_s, summary["waypoints_total"], len(summary["collisions"]),
+                          summary["outcome"], rule)
     record = {"spec": spec.as_dict(), "key": spec.key, **metrics, "collision_events": summary["collisions"],
-              "reached_waypoints": summary["reached_waypoints"], "series": str(series_path.relative_to(out_dir))}
+              "reached_waypoints": summary["reached_waypoints"], "series": str(series_path.relative_to(out_dir)),
+              "contact_details": contact_details(series, agents, summary["collisions"]),
+              "deadlock_details": deadlock_details(series, agents, metrics["deadlock_episodes"]),
+              "missed_leg": missed_leg(series, reached_t_s)}
     _atomic_write(record_path, lambda p: Path(p).write_text(json.dumps(record, indent=1)))
     return record
 

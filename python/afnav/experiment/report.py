@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .failures import explain, failures_markdown
 from .plan import PAPER
 
 RUN_COLUMNS = ["variant", "layout", "seed", "outcome", "collisions", "min_clearance_m", "mean_clearance_m",
@@ -54,7 +55,7 @@ def summarise(records: list[dict], meta: dict) -> dict:
         baselines[variant] = group_figures([r for r in records if r["spec"]["variant"] == variant])
     failing = [{"key": r["key"], "outcome": r["outcome"], "collisions": r["collisions"], "deadlock": r["deadlock"],
                 "waypoints_reached": r["waypoints_reached"], "waypoints_total": r["waypoints_total"],
-                "collision_events": r["collision_events"][:5]}
+                "collision_events": r["collision_events"][:5], "why": explain(r)}
                for r in paper if r["collisions"] or r["deadlock"] or r["waypoints_reached"] < r["waypoints_total"]]
     return {**meta, **group_figures(paper), "per_layout": per_layout, "baselines": baselines, "failing_runs": failing}
 
@@ -91,4 +92,5 @@ def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path
                markdown_table([{"layout": k, **v} for k, v in summary["baselines"].items()], LAYOUT_COLUMNS)]
     md += ["\n# All paper-variant runs\n", markdown_table([r for r in rows if r["variant"] == PAPER], RUN_COLUMNS)]
     (out_dir / "per_layout.md").write_text("".join(md))
-    return [out_dir / "runs.csv", out_dir / "summary.json", out_dir / "per_layout.md"]
+    (out_dir / "failures.md").write_text(failures_markdown([r for r in records if r["spec"]["variant"] == PAPER]))
+    return [out_dir / "runs.csv", out_dir / "summary.json", out_dir / "per_layout.md", out_dir / "failures.md"]
