@@ -162,9 +162,6 @@ void bind_sonar(py::module_& parent) {
       .def_readwrite("du", &FastPathParams::du)
       .def_readwrite("half_length_samples", &FastPathParams::half_length_samples)
       .def_readwrite("psf_threshold", &FastPathParams::psf_threshold)
-      .def_readwrite("psf_cut_noise_fraction", &FastPathParams::psf_cut_noise_fraction,
-                     "With noise: per echo, PSF taps and azimuth columns whose contribution stays below this "
-                     "fraction of the image's noise RMS per cell are skipped (0: only psf_threshold).")
       .def_readwrite("noise_images", &FastPathParams::noise_images)
       .def_readwrite("noise_block_bins", &FastPathParams::noise_block_bins)
       .def_property(

@@ -41,8 +41,6 @@ void FastPathParams::validate() const {
   if (du > 0.05) fail_argument(where, "du", du, "must be <= 0.05");
   if (half_length_samples < 8) fail_argument(where, "half_length_samples", half_length_samples, "must be >= 8");
   if (!(psf_threshold >= 0.0 && psf_threshold < 1.0)) fail_argument(where, "psf_threshold", psf_threshold, "must be in [0, 1)");
-  if (!(psf_cut_noise_fraction >= 0.0 && psf_cut_noise_fraction <= 1.0))
-    fail_argument(where, "psf_cut_noise_fraction", psf_cut_noise_fraction, "must be in [0, 1]");
   if (noise_images < 1 || noise_images > 16) fail_argument(where, "noise_images", noise_images, "must be in 1..16");
   if (noise_block_bins < 4) fail_argument(where, "noise_block_bins", noise_block_bins, "must be >= 4");
   for (int i = 0; i < 6; ++i) {

@@ -143,57 +143,38 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
             std::complex<float>(static_cast<float>(v.real()), static_cast<float>(v.imag()));
       }
   }
-  // Cut levels: level 0 = psf_threshold x the slice's peak (the render without the per-echo cut);
-  // with a cut, level v >= 1 = cut_base x 2^v x the peak, as long as that is below the peak.
-  cut_fraction_ = params.fast_path.psf_cut_noise_fraction;
-  const double cut_base = params.fast_path.psf_threshold > 0.0 ? params.fast_path.psf_threshold : 1e-4;
-  n_levels_ = 1;
-  if (cut_fraction_ > 0.0)
-    while (n_levels_ < kMaxLevels && cut_base * std::ldexp(1.0, n_levels_) < 1.0) ++n_levels_;
-  // Significant tap window of every (slice, level, du) row: taps with |PSF| >= the level's threshold.
-  row_lo_.assign(static_cast<std::size_t>(n_slices_) * n_levels_ * n_du_, std::numeric_limits<std::int16_t>::max());
+  // Significant tap window of every (slice, du) row: taps above psf_threshold x the slice's peak.
+  row_lo_.assign(static_cast<std::size_t>(n_slices_) * n_du_, std::numeric_limits<std::int16_t>::max());
   row_hi_.assign(row_lo_.size(), -1);
   for (int s = 0; s < n_slices_; ++s) {
     const std::complex<float>* slice = psf_.data() + static_cast<std::size_t>(s) * n_du_ * row_len_;
     float peak = 0.0f;
     for (int t = 0; t < n_du_ * row_len_; ++t) peak = std::max(peak, std::abs(slice[t]));  // slice s is contiguous
-    slice_peak_[s] = peak;
-    for (int v = 0; v < n_levels_; ++v) {
-      const float thr = v == 0 ? static_cast<float>(params.fast_path.psf_threshold) * peak
-                               : static_cast<float>(cut_base * std::ldexp(1.0, v)) * peak;
-      level_thr_[s][v] = thr;  // the float the taps are compared with: every left-out tap is below it
-      for (int q = 0; q < n_du_; ++q)
-        for (int j = 0; j < width; ++j)
-          if (std::abs(psf_[psf_at(s, q, j)]) >= thr) {
-            const std::size_t r = level_index(s, v) * n_du_ + q;
-            row_lo_[r] = static_cast<std::int16_t>(std::min<int>(row_lo_[r], j));
-            row_hi_[r] = static_cast<std::int16_t>(std::max<int>(row_hi_[r], j));
-          }
-    }
-  }
-  // Per (slice, level, tap phase, row pair q / q + 1): the taps of that phase that are significant
-  // in either row, as sub-table indices [t_lo, t_hi] (taps ph + D t); t_lo > t_hi: neither row is.
-  // Per (slice, level): the first and last row pair with a significant tap.
-  pair_t_lo_.assign(static_cast<std::size_t>(n_slices_) * n_levels_ * dec_ * n_du_,
-                    std::numeric_limits<std::int16_t>::max());
-  pair_t_hi_.assign(pair_t_lo_.size(), -1);
-  pair_q_lo_.assign(static_cast<std::size_t>(n_slices_) * n_levels_, std::numeric_limits<std::int16_t>::max());
-  pair_q_hi_.assign(pair_q_lo_.size(), -1);
-  for (int s = 0; s < n_slices_; ++s)
-    for (int v = 0; v < n_levels_; ++v)
-      for (int q = 0; q + 1 < n_du_; ++q) {
-        const std::size_t rw = level_index(s, v) * n_du_ + q;
-        const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-        if (lo > hi) continue;
-        pair_q_lo_[level_index(s, v)] = static_cast<std::int16_t>(std::min<int>(pair_q_lo_[level_index(s, v)], q));
-        pair_q_hi_[level_index(s, v)] = static_cast<std::int16_t>(std::max<int>(pair_q_hi_[level_index(s, v)], q));
-        for (int ph = 0; ph < dec_; ++ph) {
-          const std::size_t i = (level_index(s, v) * dec_ + ph) * n_du_ + q;
-          auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-          pair_t_lo_[i] = static_cast<std::int16_t>(-floor_div(ph - lo, dec_));  // ceil((lo - ph) / D)
-          pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
+    const float thr = static_cast<float>(params.fast_path.psf_threshold) * peak;
+    for (int q = 0; q < n_du_; ++q)
+      for (int j = 0; j < width; ++j)
+        if (std::abs(psf_[psf_at(s, q, j)]) >= thr) {
+          const std::size_t r = static_cast<std::size_t>(s) * n_du_ + q;
+          row_lo_[r] = static_cast<std::int16_t>(std::min<int>(row_lo_[r], j));
+          row_hi_[r] = static_cast<std::int16_t>(std::max<int>(row_hi_[r], j));
         }
+  }
+  // Per (slice, tap phase, row pair q / q + 1): the taps of that phase that are significant in
+  // either row, as sub-table indices [t_lo, t_hi] (taps ph + D t); t_lo > t_hi: neither row is.
+  pair_t_lo_.assign(static_cast<std::size_t>(n_slices_) * dec_ * n_du_, std::numeric_limits<std::int16_t>::max());
+  pair_t_hi_.assign(pair_t_lo_.size(), -1);
+  for (int s = 0; s < n_slices_; ++s)
+    for (int q = 0; q + 1 < n_du_; ++q) {
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;
+      for (int ph = 0; ph < dec_; ++ph) {
+        const std::size_t i = (static_cast<std::size_t>(s) * dec_ + ph) * n_du_ + q;
+        auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+        pair_t_lo_[i] = static_cast<std::int16_t>(-floor_div(ph - lo, dec_));  // ceil((lo - ph) / D)
+        pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
       }
+    }
   bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
   for (int i = 0; i < grid_.n_ranges; ++i)
     bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
@@ -231,18 +212,6 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
             tile[static_cast<std::size_t>(k) * block_ + ii] = img[grid_.index(j * block_ + ii, k)];
       }
     }
-    // Noise RMS per cell for noise_std = 1: a frame's block is a1 x + a2 y with |a1|^2 + |a2|^2 = 1
-    // over two tiles, so its power is the tiles' (per column; the smallest column's is kept, so the
-    // cut's bound holds in every column).
-    double least = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < na; ++k) {
-      double p2 = 0.0;
-      for (int t = 0; t < n_tiles_; ++t)
-        for (int ii = 0; ii < block_; ++ii)
-          p2 += std::norm(std::complex<double>(tiles_[(static_cast<std::size_t>(t) * na + k) * block_ + ii]));
-      least = std::min(least, p2 / (static_cast<double>(n_tiles_) * block_));
-    }
-    noise_rms_cell_ = std::sqrt(least);
   }
 }
 
@@ -256,9 +225,7 @@ int FastPath::nearest_slice(double r_m) const {
 
 std::size_t FastPath::memory_bytes() const {
   return (psf_.size() + acc_.size() + tiles_.size()) * sizeof(std::complex<float>) +
-         (row_lo_.size() + row_hi_.size() + pair_t_lo_.size() + pair_t_hi_.size() + pair_q_lo_.size() +
-          pair_q_hi_.size()) * sizeof(std::int16_t) +
-         mag_.size() * sizeof(float) +
+         (row_lo_.size() + row_hi_.size()) * sizeof(std::int16_t) + mag_.size() * sizeof(float) +
          (bin_samples_.size() + u_.size()) * sizeof(double);
 }
 
@@ -359,11 +326,6 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
         std::fill(acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->begin,
                   acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->end, std::complex<float>(0.0f, 0.0f));
   }
-  // The per-echo cut (FastPathParams::psf_cut_noise_fraction), absolute in accumulator units: the
-  // noise RMS per cell is noise_std x noise_rms_cell_ there.
-  const double cut_abs = noise_std > 0.0f && n_tiles_ > 0 && n_levels_ > 1
-                             ? cut_fraction_ * static_cast<double>(noise_std) * noise_rms_cell_
-                             : 0.0;
   const double n_first = bin_samples_.front();
   const double step = nr > 1 ? (bin_samples_.back() - n_first) / (nr - 1) : 1.0;
   constexpr int kMaxBins = 512;
@@ -395,17 +357,6 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     if (level == 0.0) continue;
     const double u_k = x.y() / r0;
     const int s = nearest_slice(r0);
-    // The highest cut level whose tap threshold x |level| stays <= cut_abs: every tap it leaves out
-    // adds less than cut_abs to a cell; an echo whose largest tap does is skipped whole.
-    int v = 0;
-    if (cut_abs > 0.0) {
-      const double t = cut_abs / std::abs(level);
-      if (t >= slice_peak_[s]) continue;
-      while (v + 1 < n_levels_ && level_thr_[s][v + 1] <= t) ++v;
-    }
-    const std::size_t lv = level_index(s, v);
-    const int q_first = pair_q_lo_[lv], q_last = pair_q_hi_[lv];
-    if (q_first > q_last) continue;
     // Range bins within +-H samples of the echo, their PSF taps and carrier phases.
     const double centre = (s_k - n_first) / step;
     const int i_lo = std::max(0, static_cast<int>(std::floor(centre - half_ / step)) - 1);
@@ -436,18 +387,9 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     const float cr = phases[0].real(), ci = phases[0].imag();
     const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
     const int n_half_du = (n_du_ - 1) / 2;
-    // The columns whose row pair can hold a significant tap at this level: u in
-    // [u_k + (q_first - n_half_du) du, u_k + (q_last + 1 - n_half_du) du), one column more each
-    // side (the exact test is per column below, on the same row index as without the range).
-    const double* ub = u_.data();
-    const int k0 = std::max<int>(
-        0, static_cast<int>(std::lower_bound(ub, ub + na, u_k + (q_first - n_half_du) * du_) - ub) - 1);
-    const int k1 = std::min<int>(
-        na, static_cast<int>(std::upper_bound(ub, ub + na, u_k + (q_last + 1 - n_half_du) * du_) - ub) + 1);
-    if (k0 >= k1) continue;
     // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
-    column_rows(ub + k0, u_k, du_, n_half_du, col_q_.data() + k0, col_w1_.data() + k0, k1 - k0);
-    const std::size_t pair_base = (lv * dec_ + jt[0] % dec_) * n_du_;
+    column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
+    const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
     const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
     // One column's share of the echo (every column without a demand; with one, only the columns
     // with demanded cells in the echo's range bins: the others would add nothing).
@@ -459,7 +401,7 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
         b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
         b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
       } else {
-        const std::size_t rw = lv * n_du_ + q;
+        const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
         const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
         if (lo > hi) return;  // both rows below the threshold
         while (b0 < b1 && jt[b0] < lo) ++b0;
@@ -501,15 +443,11 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     };
     if constexpr (kDemand) {
       demand->columns_meeting(bins[0], bins[nb - 1] + 1, col_mask_.data());
-      const int wa = k0 / 64, wb = (k1 - 1) / 64;
-      for (int w = wa; w <= wb; ++w) {
-        std::uint64_t m = col_mask_[static_cast<std::size_t>(w)];
-        if (w == wa) m &= ~std::uint64_t{0} << (k0 % 64);
-        if (w == wb && k1 % 64 != 0) m &= ~(~std::uint64_t{0} << (k1 % 64));
-        for (; m != 0; m &= m - 1) add_column(64 * w + __builtin_ctzll(m));
-      }
+      for (std::size_t w = 0; w < col_mask_.size(); ++w)
+        for (std::uint64_t m = col_mask_[w]; m != 0; m &= m - 1)
+          add_column(static_cast<int>(64 * w) + __builtin_ctzll(m));
     } else {
-      for (int k = k0; k < k1; ++k) add_column(k);
+      for (int k = 0; k < na; ++k) add_column(k);
     }
   }
   if constexpr (kDemand) {

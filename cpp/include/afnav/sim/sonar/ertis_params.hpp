@@ -44,13 +44,6 @@ struct FastPathParams {
   // The PSF is truncated to where it matters: taps and steering offsets whose magnitude is below
   // psf_threshold x the PSF's peak are skipped (1e-3 = -60 dB).
   double psf_threshold = 1e-3;
-  // Per echo (with noise): the PSF taps and azimuth columns whose contribution to a cell, |PSF| x
-  // the echo's amplitude, is below psf_cut_noise_fraction x the image's noise RMS per cell are
-  // skipped as well (so leaving them out changes no cell by more than that for one echo: 0.1 =
-  // 20 dB below the noise floor); an echo wholly below it is skipped. Weak and far echoes then touch
-  // only their main lobe. 0 = only psf_threshold (the render without the cut); without noise
-  // nothing more is cut. The tested bound is in docs/sonar.md ("Fast path: per-echo cut").
-  double psf_cut_noise_fraction = 0.1;
   // Noise: each block of noise_block_bins range bins (all azimuths) mixes two tiles drawn from a
   // bank cut from noise_images full-chain noise images, with random complex weights of unit total
   // power, so every frame gets a fresh field with the full chain's noise statistics.

@@ -48,10 +48,6 @@ class FastPath {
   std::size_t memory_bytes() const;
   // The measured PSF magnitude at the slice nearest range_m: [du index][sample offset + H].
   int n_du() const { return n_du_; }
-  // The cut levels in use (1 = only psf_threshold) and the tiles' noise RMS per cell for noise_std = 1
-  // (the smallest column's, in accumulator units: x scale for the image).
-  int n_cut_levels() const { return n_levels_; }
-  double noise_rms_per_cell() const { return noise_rms_cell_; }
   int half_length() const { return half_; }
 
  private:
@@ -79,20 +75,8 @@ class FastPath {
   std::vector<std::complex<float>> acc_;     // [azimuth][range]
   std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
-  // Cut levels (FastPathParams::psf_cut_noise_fraction): level 0 keeps the taps above psf_threshold
-  // x the slice's peak, level v > 0 those above cut_base x 2^v x the peak (one level per factor 2,
-  // up to the peak). An echo of amplitude a with the absolute cut c (fraction x noise RMS per cell)
-  // uses the highest level whose threshold is <= c / a, so every left-out tap adds < c to a cell.
-  static constexpr int kMaxLevels = 24;
-  int n_levels_ = 1;
-  double level_thr_[6][kMaxLevels];  // [slice][level]: |PSF| threshold (absolute, normalised PSF)
-  double slice_peak_[6];             // [slice]: max |PSF|; an echo with c / a >= it is skipped whole
-  double cut_fraction_ = 0.0;        // FastPathParams::psf_cut_noise_fraction
-  double noise_rms_cell_ = 0.0;      // noise RMS per cell of the tiles (the smallest column's), noise_std = 1
-  std::size_t level_index(int s, int v) const { return static_cast<std::size_t>(s) * n_levels_ + v; }
-  std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][level][du]: significant tap window (j + H), lo > hi: skip
-  std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][level][tap phase][du]: the same for rows du, du + 1, as sub-table taps
-  std::vector<std::int16_t> pair_q_lo_, pair_q_hi_;  // [slice][level]: row pairs (q, q + 1) with a significant tap; lo > hi: none
+  std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
+  std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
   std::vector<std::uint64_t> col_mask_;        // columns an echo visits with a demand (scratch, CellDemand::columns_meeting)
