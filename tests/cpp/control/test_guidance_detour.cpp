@@ -24,7 +24,8 @@ GuidanceOutput hold(WaypointGuidance& g, double x, double y, double h, int n) {
 }  // namespace
 
 TEST(GuidanceDetour, StalledRobotDetoursToTheSideItIsTurnedTo) {
-  GuidanceParams p;  // detour after 15 s, 1.2 rad off the bearing
+  GuidanceParams p;
+  p.detour_after_s = 15.0;  // the tick counts below are for 15 s (the default is shorter), 1.2 rad off
   // Waypoint straight ahead (+x), robot heading slightly left of it (0.1 rad).
   WaypointGuidance g({{5.0, 0.0}}, p);
   // The clock starts at the first tick: 148 more ticks are 14.8 s, not yet; 152 are (float sums aside) past 15 s.
@@ -45,6 +46,7 @@ TEST(GuidanceDetour, StalledRobotDetoursToTheSideItIsTurnedTo) {
 
 TEST(GuidanceDetour, ProgressEndsTheDetourAndAProgressingRobotNeverDetours) {
   GuidanceParams p;
+  p.detour_after_s = 15.0;
   WaypointGuidance g({{5.0, 0.0}}, p);
   ASSERT_EQ(hold(g, 0.0, 0.0, 0.0, 160).detour_side, 1);  // heading error 0 counts as "left"
   // 0.4 m of progress is not enough (detour_progress_m = 0.5), 0.6 m is.
@@ -57,6 +59,7 @@ TEST(GuidanceDetour, ProgressEndsTheDetourAndAProgressingRobotNeverDetours) {
 
 TEST(GuidanceDetour, SwitchesSidesAfterMaxTimeAndResetsPerWaypoint) {
   GuidanceParams p;
+  p.detour_after_s = 15.0;
   p.detour_max_s = 10.0;
   WaypointGuidance g({{5.0, 0.0}, {5.0, 5.0}}, p);
   ASSERT_EQ(hold(g, 0.0, 0.0, 0.0, 152).detour_side, 1);  // began at tick 151 or 152
@@ -94,6 +97,7 @@ TEST(GuidanceDetour, SideWindowTakesTheSideTheRobotWasTurnedToOnAverage) {
   // to the right of it (+0.6 rad) for the last second before the detour begins.
   auto run = [](double window_s) {
     GuidanceParams p;
+    p.detour_after_s = 15.0;
     p.detour_side_window_s = window_s;
     WaypointGuidance g({{5.0, 0.0}}, p);
     hold(g, 0.0, 0.0, 0.6, 140);

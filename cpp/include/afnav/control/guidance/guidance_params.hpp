@@ -24,11 +24,12 @@ struct GuidanceParams {
   // the distance to the current waypoint has not fallen by detour_progress_m for detour_after_s, the
   // guidance steers detour_angle_rad off the waypoint's bearing (first to the side the robot is
   // turned to) until the distance is detour_progress_m below where the detour began; after
-  // detour_max_s without that, it detours to the other side.
-  double detour_after_s = 15.0;    // no-progress time before a detour [s], > 0; 0 disables detours
+  // detour_max_s without that, it detours to the other side. 10 s / 15 s: a robot held in a local
+  // minimum tries both sides within 25 s (measured against 15 s / 40 s in docs/experiment.md).
+  double detour_after_s = 10.0;    // no-progress time before a detour [s], > 0; 0 disables detours
   double detour_progress_m = 0.5;  // progress that counts, and that ends a detour [m], > 0
   double detour_angle_rad = 1.2;   // steering offset from the bearing during a detour [rad], in (0, pi/2]
-  double detour_max_s = 40.0;      // a detour's longest time before switching sides [s], > 0
+  double detour_max_s = 15.0;      // a detour's longest time before switching sides [s], > 0
   // Side of a waypoint's first detour: 0 takes the side the robot is turned to at that moment; > 0
   // takes the side it has on average been turned to, an exponential average of sin(heading error)
   // with this time constant [s] (the reactive layers may have just spun it round).
