@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from afnav.experiment.failures import contact_details, deadlock_details, explain, failures_markdown, missed_leg
+from afnav.experiment.failures import (contact_details, deadlock_details, explain, failures_markdown, missed_leg,
+                                       mover)
 
 DT = 0.1
 
@@ -57,7 +58,13 @@ def test_wall_contact_on_the_right_of_a_robot_heading_north():
     (c,) = contact_details(s, None, [event])
     assert c["bearing_deg"] == pytest.approx(-90.0, abs=1e-9)
     assert c["robot_closing_m_s"] == pytest.approx(0.0, abs=1e-9)  # sliding along it, not into it
-    assert c["mover"] == "both" and c["since_reactive_s"] == 0.0
+    assert c["mover"] == "neither" and c["since_reactive_s"] == 0.0
+    assert "neither closed in" in explain({"contact_details": [c]})[0]
+
+
+def test_mover_needs_a_closing_speed_above_the_tolerance():
+    assert mover(0.30, 0.0) == "robot" and mover(0.0, 0.5) == "agent"
+    assert mover(0.30, 0.29) == "both" and mover(0.01, -0.04) == "neither"
 
 
 def test_deadlock_details_give_place_leg_layers_and_nearest_agent():

@@ -30,6 +30,19 @@ def _velocity(t_s: np.ndarray, x: np.ndarray, y: np.ndarray, i: int, lookback_s:
     return np.zeros(2) if dt <= 0 else np.array([x[i] - x[j], y[i] - y[j]]) / dt
 
 
+def mover(robot_closing_m_s: float, agent_closing_m_s: float) -> str:
+    """Who closed in at a contact: "robot", "agent", "both", or "neither" (both closing slower than
+    the tolerance: a touch while side by side, or a contact that goes on)."""
+    tol = MOVER_TOLERANCE_M_S
+    if robot_closing_m_s < tol and agent_closing_m_s < tol:
+        return "neither"
+    if robot_closing_m_s > agent_closing_m_s + tol:
+        return "robot"
+    if agent_closing_m_s > robot_closing_m_s + tol:
+        return "agent"
+    return "both"
+
+
 def contact_details(series: dict, agents: dict | None, events: list[dict], lookback_s: float = 0.5) -> list[dict]:
     """One dict per collision event (keys below). ``series``: t_s, x_m, y_m, heading_rad, layer;
     ``agents``: agent_x_m, agent_y_m as (ticks, agents) arrays, or None."""
@@ -50,17 +63,11 @@ def contact_details(series: dict, agents: dict | None, events: list[dict], lookb
             agent_closing = float(-(_velocity(t, ax, ay, i, lookback_s) @ u))
         bearing = math.degrees(math.atan2(u[1], u[0]) - h[i])
         bearing = (bearing + 180.0) % 360.0 - 180.0
-        if robot_closing > agent_closing + MOVER_TOLERANCE_M_S:
-            mover = "robot"
-        elif agent_closing > robot_closing + MOVER_TOLERANCE_M_S:
-            mover = "agent"
-        else:
-            mover = "both"
         reactive = np.flatnonzero(np.isin(layer[: i + 1], REACTIVE))
         out.append({
             "t_s": float(e["t_s"]), "what": e.get("what", e.get("kind", "?")), "kind": e.get("kind", "?"),
             "bearing_deg": bearing, "robot_closing_m_s": robot_closing, "agent_closing_m_s": agent_closing,
-            "mover": mover, "layer": str(layer[i]),
+            "mover": mover(robot_closing, agent_closing), "layer": str(layer[i]),
             "since_reactive_s": float(t[i] - t[reactive[-1]]) if reactive.size else None,  # None: never
         })
     return out
@@ -104,8 +111,9 @@ def explain(record: dict) -> list[str]:
     """Sentences on why the run failed, from a run record with the fields above ([] when it did not)."""
     lines = []
     for c in record.get("contact_details", []):
-        who = {"robot": "the robot drove into it", "agent": "it moved into the robot",
-               "both": "both closed in"}[c["mover"]]
+        who = {"robot": "the robot drove into it", "agent": "it moved into the robot", "both": "both closed in",
+               "neither": "neither closed in (touching side by side)"}[mover(c["robot_closing_m_s"],
+                                                                          c["agent_closing_m_s"])]
         since = c["since_reactive_s"]
         react = "no reactive layer before" if since is None else f"last CA/OA/RCF {since:.1f} s before"
         lines.append(f"contact with {c['what']} at {c['t_s']:.1f} s, {c['bearing_deg']:+.0f} deg off the heading: "
