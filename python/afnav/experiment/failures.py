@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 REACTIVE = ("CA", "OA", "RCF")
-# Closing speeds closer than this count as both moving in [m/s].
+# Closing speeds within this of each other count as "both", both below it as "neither" [m/s].
 MOVER_TOLERANCE_M_S = 0.02
 
 
