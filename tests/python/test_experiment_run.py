@@ -70,3 +70,10 @@ def test_experiment_command_writes_every_output(tmp_path):
     for name in ("heatmap.png", "trajectories_layout-1.png", "trajectories_single-sensor.png", "metrics.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
     assert np.isfinite(summary["min_clearance_m"])
+    # A report-only invocation keeps the timing of the one that ran the runs.
+    assert summary["runs_run_by_it"] == 6 and summary["wall_clock_s_last_running_invocation"] > 0
+    assert main(["experiment", "paper", "--out", str(out), "--scenario", "straight_corridor", "--layouts", "1",
+                 "--runs", "2", "--fast", "--report-only", "--no-figures"]) == 0
+    again = json.loads((out / "summary.json").read_text())
+    assert again["runs_run_by_it"] == 6
+    assert again["wall_clock_s_last_running_invocation"] == summary["wall_clock_s_last_running_invocation"]

@@ -32,8 +32,20 @@ def add_arguments(p) -> None:
                    help="run nothing: report the runs of the plan already in --out (e.g. of an interrupted experiment)")
 
 
+def _last_running_invocation(summary_path, n_run: int, wall_s: float) -> dict:
+    """The wall clock of the last invocation that ran runs, and how many it ran: this one's when it
+    ran any, else carried over from the summary already in --out (a report-only invocation, or one
+    that found every run done, keeps the timing of the one that ran them)."""
+    if n_run == 0 and summary_path.exists():
+        old = json.loads(summary_path.read_text())
+        if "wall_clock_s_last_running_invocation" in old:
+            return {k: old[k] for k in ("wall_clock_s_last_running_invocation", "runs_run_by_it")}
+    return {"wall_clock_s_last_running_invocation": wall_s, "runs_run_by_it": n_run}
+
+
 def main(args) -> int:
     from ..experiment import make_plan, run_plan
+    from ..experiment.execute import pending
     from ..experiment.figures import write_figures
     from ..experiment.report import summarise, write_tables
     from ..scenario import load_scenario
@@ -50,10 +62,12 @@ def main(args) -> int:
             raise ValueError(f"--report-only: no run of the plan is in {args.out}")
         print(f"reporting {len(done)} of the plan's {len(plan)} runs found in {args.out}")
         plan = done
+    n_pending = len(pending(plan, args.out))
     records = run_plan(plan, scenario, args.out, workers=args.workers, scheduler=args.scheduler)
     wall_s = time.perf_counter() - t0
     meta = {"scenario": str(args.scenario), "overrides": list(args.overrides), "sonar": "fast path" if args.fast else "full chain",
-            "wall_clock_s_this_invocation": wall_s, "runs_in_plan": len(plan)}
+            "wall_clock_s_this_invocation": wall_s, "runs_in_plan": len(plan),
+            **_last_running_invocation(args.out / "summary.json", n_pending, wall_s)}
     summary = summarise(records, meta)
     written = write_tables(records, summary, args.out)
     if not args.no_figures:

@@ -93,8 +93,9 @@ def metrics_comparison(summary: dict, path: Path) -> Path:
     groups += [(name, g) for name, g in summary["baselines"].items()]
     names = [g[0] for g in groups]
     xs = np.arange(len(groups))
-    fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), layout="constrained")
-    panels = [("runs_with_collision", "runs with a collision"), ("waypoints_reached_fraction", "waypoints reached"),
+    fig, axes = plt.subplots(2, 4, figsize=(19, 7.5), layout="constrained")
+    panels = [("runs_with_collision", "runs with a collision"), ("deadlocks", "runs with a deadlock"),
+              ("timeouts", "runs that timed out"), ("waypoints_reached_fraction", "waypoints reached"),
               ("min_clearance_m", "minimum clearance [m]"), ("mean_clearance_m", "mean clearance [m]"),
               ("mean_time_s", "mean run time [s]")]
     for ax, (key, label) in zip(axes.flat, panels):
@@ -104,7 +105,7 @@ def metrics_comparison(summary: dict, path: Path) -> Path:
         ax.set_xticks(xs, names, rotation=45, fontsize=8)
         ax.set_title(label, fontsize=10)
         ax.grid(axis="y", alpha=0.3)
-    ax = axes.flat[5]
+    ax = axes.flat[7]
     bottom = np.zeros(len(groups))
     for key, colour in (("CA", "tab:red"), ("OA", "tab:orange"), ("RCF", "tab:green"), ("AFF", "tab:blue"),
                         ("input", "0.6"), ("blind", "k")):
@@ -113,7 +114,7 @@ def metrics_comparison(summary: dict, path: Path) -> Path:
         bottom += vals
     ax.set_xticks(xs, names, rotation=45, fontsize=8)
     ax.set_title("share of time each layer acted", fontsize=10)
-    ax.legend(fontsize=7, ncol=3, loc="lower right")
+    ax.legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     sonar = f", {summary['sonar']}" if summary.get("sonar") else ""
     fig.suptitle(f"{summary.get('scenario', '')}: layouts (blue) and baselines (grey){sonar}", fontsize=11)
     fig.savefig(path, dpi=110)
