@@ -140,7 +140,9 @@ void bind_control(py::module_& parent) {
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
       .def_readwrite("visible_margin_m", &EchoMemoryParams::visible_margin_m, "observable from the first range + this [m]")
       .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
-      .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held");
+      .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
+      .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
+                     "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
       .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");

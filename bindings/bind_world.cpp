@@ -115,6 +115,18 @@ py::dict result_dict(const RunResult& r) {
   d["agent_x_m"] = agents(r.agent_x_m);
   d["agent_y_m"] = agents(r.agent_y_m);
   d["agent_heading_rad"] = agents(r.agent_heading_rad);
+  // Obstacle points the guidance got at tick k: rows offsets[k]..offsets[k + 1] of (n, 2), robot frame
+  // of tick k - 1 [m]; empty when not recorded.
+  py::array_t<std::int64_t> offsets(static_cast<py::ssize_t>(r.obstacle_point_offsets.size()));
+  std::copy(r.obstacle_point_offsets.begin(), r.obstacle_point_offsets.end(), offsets.mutable_data());
+  d["obstacle_point_offsets"] = offsets;
+  const py::ssize_t n_points = static_cast<py::ssize_t>(r.obstacle_points_x_m.size());
+  py::array_t<double> points({n_points, static_cast<py::ssize_t>(2)});
+  for (py::ssize_t i = 0; i < n_points; ++i) {
+    points.mutable_at(i, 0) = r.obstacle_points_x_m[static_cast<std::size_t>(i)];
+    points.mutable_at(i, 1) = r.obstacle_points_y_m[static_cast<std::size_t>(i)];
+  }
+  d["obstacle_points_m"] = points;
   d["collisions"] = events(r.collisions);
   py::list reached;
   for (const auto& w : r.waypoints_reached) {
@@ -259,6 +271,8 @@ void bind_world(py::module_& parent) {
                      "Render only the cells the controller reads (recorded ticks in full); same run either way.")
       .def_readwrite("odometry", &LoopParams::odometry,
                      "Hand the policy the robot's measured motion each tick (the echo memory follows it).")
+      .def_readwrite("record_obstacle_points", &LoopParams::record_obstacle_points,
+                     "Keep every tick's obstacle points the guidance slides on (the echo memory).")
       .def("validate", &LoopParams::validate);
 
   py::class_<AgentSpec>(m, "AgentSpec", "A person (circle) or AGV (box) walking its own waypoint loop.")

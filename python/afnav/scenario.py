@@ -552,6 +552,25 @@ class RunResult:
         out["layer"] = self.layer
         return out
 
+    def obstacle_points(self, tick: int, frame: str = "world") -> np.ndarray:
+        """(n, 2) obstacle points the guidance got at ``tick`` (run with record_obstacle_points):
+        ``frame="robot"`` as recorded (the robot frame of tick - 1, x forward, y left [m]), or
+        ``"world"`` [m] (placed with tick - 1's pose)."""
+        offsets = np.asarray(self.raw["obstacle_point_offsets"])
+        if offsets.size == 0:
+            raise ValueError("obstacle_points: the run was made without record_obstacle_points=True")
+        if not 0 <= tick < offsets.size - 1:
+            raise ValueError(f"obstacle_points: tick = {tick} outside [0, {offsets.size - 1})")
+        q = np.asarray(self.raw["obstacle_points_m"])[offsets[tick]:offsets[tick + 1]]
+        if frame == "robot" or len(q) == 0:
+            return q.copy()
+        if frame != "world":
+            raise ValueError(f"obstacle_points: frame = {frame!r}: must be 'robot' or 'world'")
+        k = max(tick - 1, 0)  # the pose the points were placed from (tick 0 has none: no step before it)
+        x, y, h = (float(self.raw[c][k]) for c in ("x_m", "y_m", "heading_rad"))
+        c, s = np.cos(h), np.sin(h)
+        return np.column_stack([x + c * q[:, 0] - s * q[:, 1], y + s * q[:, 0] + c * q[:, 1]])
+
     def summary(self) -> dict:
         """JSON-ready: outcome, collisions, reached waypoints, clearance, time, path length."""
         r = self.raw
@@ -606,7 +625,8 @@ def _reactive_parts(sc: Scenario, sensors: list):
 
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,
                  timeout_s: float | None = None, stop_on_collision: bool | None = None,
-                 record_every_ticks: int = 0, record_range_pool: int = 8) -> RunResult:
+                 record_every_ticks: int = 0, record_range_pool: int = 8,
+                 record_obstacle_points: bool = False) -> RunResult:
     """One closed-loop run of ``scenario`` (path, shipped name, dict or Scenario) from ``seed``.
 
     fast: the sonar's fast path instead of the full chain (default: the scenario's run.sonar).
@@ -615,6 +635,8 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
     timeout_s, stop_on_collision: override the scenario's [run] table.
     record_every_ticks: keep every n-th tick's energyscapes (max-pooled over record_range_pool range
     bins) in ``result.frames`` for videos.
+    record_obstacle_points: keep every tick's obstacle points the guidance slides on (the echo
+    memory): :meth:`RunResult.obstacle_points` gives those of one tick.
     """
     sc = load_scenario(scenario)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
@@ -627,6 +649,7 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
         loop.stop_on_collision = bool(stop_on_collision)
     loop.record_every_ticks = int(record_every_ticks)
     loop.record_range_pool = int(record_range_pool)
+    loop.record_obstacle_points = bool(record_obstacle_points)
     mode = ("fast" if fast else "full") if fast is not None else sc.sonar_mode
     run_sensors = sensors if (reactive and sensors) else []
     sonar, controller = _reactive_parts(sc, run_sensors) if run_sensors else (None, None)

@@ -89,3 +89,24 @@ def test_the_guidance_slides_round_a_wall_across_its_way_with_the_controllers_po
     # The guidance law alone (no controller, so no points) never slides.
     g = afnav.run_scenario(S.load_scenario(sc, overrides=on), seed=1, reactive=False, timeout_s=30.0)
     assert np.all(g.raw["slide_side"] == 0)
+
+
+def test_recorded_obstacle_points_in_robot_and_world_frames():
+    """record_obstacle_points: every tick's points, the world frame placed with the tick before's
+    pose (checked by hand here), tick 0 empty, and the run unchanged by recording."""
+    plain = afnav.run_scenario("straight_corridor", seed=2, fast=True, layout="4", timeout_s=6)
+    r = afnav.run_scenario("straight_corridor", seed=2, fast=True, layout="4", timeout_s=6,
+                           record_obstacle_points=True)
+    assert np.array_equal(r.raw["x_m"], plain.raw["x_m"])
+    offsets = r.raw["obstacle_point_offsets"]
+    assert len(offsets) == len(r.raw["t_s"]) + 1 and offsets[1] == 0
+    k = int(np.argmax(np.diff(offsets)))  # the tick with the most points
+    q, w = r.obstacle_points(k, "robot"), r.obstacle_points(k)
+    assert len(q) > 0 and q.shape == w.shape == (len(q), 2)
+    x, y, h = (r.raw[c][k - 1] for c in ("x_m", "y_m", "heading_rad"))
+    expect = np.column_stack([x + np.cos(h) * q[:, 0] - np.sin(h) * q[:, 1], y + np.sin(h) * q[:, 0] + np.cos(h) * q[:, 1]])
+    assert np.allclose(w, expect)
+    with pytest.raises(ValueError, match="record_obstacle_points"):
+        plain.obstacle_points(3)
+    with pytest.raises(ValueError, match="tick"):
+        r.obstacle_points(len(offsets))

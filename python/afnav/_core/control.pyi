@@ -225,6 +225,14 @@ class EchoMemoryParams:
     def record_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def record_row_fraction(self) -> float:
+        """
+        > 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)
+        """
+    @record_row_fraction.setter
+    def record_row_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def tick_period_s(self) -> float:
         """
         time between ticks [s]

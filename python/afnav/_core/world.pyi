@@ -260,6 +260,14 @@ class LoopParams:
     def record_every_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def record_obstacle_points(self) -> bool:
+        """
+        Keep every tick's obstacle points the guidance slides on (the echo memory).
+        """
+    @record_obstacle_points.setter
+    def record_obstacle_points(self, arg0: bool) -> None:
+        ...
+    @property
     def record_range_pool(self) -> int:
         ...
     @record_range_pool.setter

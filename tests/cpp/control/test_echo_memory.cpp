@@ -4,7 +4,9 @@
 // saw and can no longer see. The closed-loop case also runs without the memory, which must collide.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "afnav/control/controller/echo_memory.hpp"
 #include "afnav/control/controller/layer_regions.hpp"
@@ -218,4 +220,57 @@ TEST(EchoMemory, OdometryMovesTheMemoryInsteadOfTheLastCommand) {
   EXPECT_NO_THROW(c.step(nullptr, 0.1, 0.0));
 }
 
+}  // namespace afnav
+
+namespace afnav {
+namespace {
+// remember_region_echoes with the row filter (EchoMemoryParams::record_row_fraction), on a hand-built
+// image: a strong echo (1.0) in one column, a sidelobe of it (0.1) in another column of the same
+// range row, and a weak echo (0.12) alone in a farther row. Off: all three columns are recorded. At
+// 0.5: the sidelobe is not (0.1 < 0.5 x 1.0), the strong echo and the lone weak echo are.
+TEST(EchoMemory, RowFilterDropsASidelobeButNotALoneWeakEcho) {
+  const PolarGrid grid;  // 1181 x 181
+  const int n_az = grid.n_azimuths;
+  std::vector<float> image(static_cast<std::size_t>(grid.n_ranges) * n_az, 0.f);
+  const int row = 40, far_row = 200, strong = 90, side = 150, weak = 30;
+  image[static_cast<std::size_t>(row) * n_az + strong] = 1.0f;
+  image[static_cast<std::size_t>(row) * n_az + side] = 0.1f;
+  image[static_cast<std::size_t>(far_row) * n_az + weak] = 0.12f;
+  RunMask mask;  // every cell of rows 0 .. far_row + 10
+  for (int r = 0; r <= far_row + 10; ++r) {
+    MaskRun run;
+    run.start = static_cast<std::uint32_t>(r * n_az);
+    run.row = static_cast<std::uint32_t>(r);
+    run.length = static_cast<std::uint16_t>(n_az);
+    mask.runs.push_back(run);
+    mask.cells += n_az;
+  }
+  const std::vector<float> floor(static_cast<std::size_t>(grid.n_ranges), 0.0f);
+  const SensorMount mount(0.0, 0.0, 0.0);
+  std::vector<int> first_row(static_cast<std::size_t>(n_az));
+  std::vector<float> first_amplitude(static_cast<std::size_t>(n_az)), row_peak(static_cast<std::size_t>(grid.n_ranges));
+  auto recorded_columns = [&](float fraction) {
+    EchoMemoryParams p;
+    EchoMemory memory(p);
+    remember_region_echoes(mask, image.data(), 1000.f, floor.data(), 0.05f, mount, grid, first_row.data(),
+                           first_amplitude.data(), memory, fraction, row_peak.data());
+    std::vector<int> columns;
+    for (const RememberedEcho& e : memory.echoes()) {
+      const double az = std::atan2(e.position_m.y(), e.position_m.x());
+      columns.push_back(static_cast<int>(std::lround((az - grid.az_min_rad) / grid.azimuth_step_rad())));
+    }
+    std::sort(columns.begin(), columns.end());
+    return columns;
+  };
+  EXPECT_EQ(recorded_columns(0.f), (std::vector<int>{weak, strong, side}));
+  EXPECT_EQ(recorded_columns(0.5f), (std::vector<int>{weak, strong}));
+  // The filter looks two rows either way: a sidelobe two rows off the strong echo's row is dropped too.
+  image[static_cast<std::size_t>(row) * n_az + side] = 0.f;
+  image[static_cast<std::size_t>(row + 2) * n_az + side] = 0.1f;
+  EXPECT_EQ(recorded_columns(0.5f), (std::vector<int>{weak, strong}));
+  EchoMemoryParams bad;
+  bad.record_row_fraction = 1.0;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+}  // namespace
 }  // namespace afnav

@@ -2,6 +2,9 @@
 // a Table I layout drives down a corridor without touching it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "afnav/sim/loop/closed_loop.hpp"
 #include "afnav/sim/loop/ertis_source.hpp"
 #include "afnav/sim/loop/layered_policy.hpp"
@@ -44,4 +47,68 @@ TEST(WorldClosedLoop, ForwardAndSideSonarsDriveDownACorridorWithoutCollision) {
     for (int l : r.layer) some_layer |= l != 0;
     EXPECT_TRUE(some_layer);  // the layers act (the corridor is seen)
   }
+}
+
+// The recorded obstacle points (the echo memory the guidance slides on), placed in the world with
+// the pose of the tick before, against the corridor's walls: recording them does not change the run;
+// without the row filter almost half lie more than 0.1 m off every wall (the array's far azimuth
+// sidelobes: a ring of phantom echoes at the nearest strong echo's range; 0.48 on this run); with
+// record_row_fraction = 0.5 under a quarter do (0.20), less than half as many.
+namespace {
+// Share of the recorded points more than 0.1 m from every wall line of corridor().
+double off_wall_share(const RunResult& r) {
+  std::size_t n = 0, off = 0;
+  for (std::size_t k = 1; k < r.t_s.size(); ++k) {
+    const double x = r.x_m[k - 1], y = r.y_m[k - 1], c = std::cos(r.heading_rad[k - 1]),
+                 s = std::sin(r.heading_rad[k - 1]);
+    for (auto i = r.obstacle_point_offsets[k]; i < r.obstacle_point_offsets[k + 1]; ++i) {
+      const double qx = r.obstacle_points_x_m[static_cast<std::size_t>(i)];
+      const double qy = r.obstacle_points_y_m[static_cast<std::size_t>(i)];
+      const double wx = x + c * qx - s * qy, wy = y + s * qx + c * qy;
+      const double to_wall_m = std::min({std::abs(wy - 1.0), std::abs(wy + 1.0), std::abs(wx), std::abs(wx - 12.0)});
+      ++n;
+      off += to_wall_m > 0.1 ? 1 : 0;
+    }
+  }
+  return n ? static_cast<double>(off) / static_cast<double>(n) : 0.0;
+}
+}  // namespace
+
+TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
+  ErtisParams p;
+  p.array.mic_positions_m = load_microphone_csv(AFNAV_SHARED_DATA_DIR "/ertis_v3d1_microphones_m.csv");
+  ErtisSimulator sim(p);
+  const std::vector<afnav::SensorMount> layout4 = {afnav::SensorMount(0.0, 0.0, 0.12),
+                                                   afnav::SensorMount(M_PI / 2, 0.0, 0.12),
+                                                   afnav::SensorMount(-M_PI / 2, 0.0, 0.12)};
+  ErtisSource source(sim, SonarMode::fast_path);
+  LoopSetup setup = corridor(layout4);
+  setup.loop.timeout_s = 15.0;
+  afnav::LayeredController plain_controller(layout4, sim.grid());
+  LayeredPolicy plain_policy(plain_controller);
+  const RunResult plain = run_closed_loop(setup, 2, &source, plain_policy);
+  EXPECT_TRUE(plain.obstacle_point_offsets.empty());
+
+  setup.loop.record_obstacle_points = true;
+  afnav::LayeredController controller(layout4, sim.grid());
+  LayeredPolicy policy(controller);
+  const RunResult r = run_closed_loop(setup, 2, &source, policy);
+  EXPECT_EQ(r.x_m, plain.x_m);
+  EXPECT_EQ(r.heading_rad, plain.heading_rad);
+  ASSERT_EQ(r.obstacle_point_offsets.size(), r.t_s.size() + 1);
+  EXPECT_EQ(r.obstacle_point_offsets.front(), 0);
+  EXPECT_EQ(r.obstacle_point_offsets[1], 0);  // tick 0: nothing remembered yet
+  ASSERT_EQ(static_cast<std::size_t>(r.obstacle_point_offsets.back()), r.obstacle_points_x_m.size());
+  ASSERT_GT(r.obstacle_points_x_m.size(), 100u);
+  const double unfiltered = off_wall_share(r);
+  EXPECT_GT(unfiltered, 0.3);
+
+  afnav::ControllerParams filtered;
+  filtered.memory.record_row_fraction = 0.5;
+  afnav::LayeredController filtered_controller(layout4, sim.grid(), filtered);
+  LayeredPolicy filtered_policy(filtered_controller);
+  const RunResult f = run_closed_loop(setup, 2, &source, filtered_policy);
+  ASSERT_GT(f.obstacle_points_x_m.size(), 100u);
+  EXPECT_LT(off_wall_share(f), 0.25);
+  EXPECT_LT(off_wall_share(f), 0.5 * unfiltered);
 }

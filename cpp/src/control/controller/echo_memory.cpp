@@ -91,13 +91,32 @@ void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
 
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
-                            float* first_amplitude, EchoMemory& memory) {
+                            float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak) {
   const int n_az = grid.n_azimuths;
   std::fill(first_row, first_row + n_az, -1);
+  const bool ghosts_out = row_fraction > 0.f && row_peak != nullptr;
+  if (ghosts_out) {  // the largest amplitude of the mask's cells per row, then over rows +-2
+    const int n_r = grid.n_ranges;
+    std::fill(row_peak, row_peak + n_r, 0.f);
+    for (const MaskRun& run : mask.runs) {
+      const float* e = energyscape + run.start;
+      float peak = row_peak[run.row];
+      for (int c = 0; c < run.length; ++c) peak = std::max(peak, sanitise_amplitude(e[c], cap));
+      row_peak[run.row] = peak;
+    }
+    float window[5] = {0.f, 0.f, 0.f, 0.f, 0.f};  // rows i-2 .. i+2 (in place: keep the originals)
+    for (int i = 0; i < std::min(2, n_r); ++i) window[3 + i] = row_peak[i];
+    for (int i = 0; i < n_r; ++i) {
+      for (int k = 0; k < 4; ++k) window[k] = window[k + 1];
+      window[4] = i + 2 < n_r ? row_peak[i + 2] : 0.f;
+      row_peak[i] = *std::max_element(window, window + 5);
+    }
+  }
   for (const MaskRun& run : mask.runs) {  // ascending rows: the first hit of a column is its nearest
     // A cell counts when its raw value exceeds floor + threshold (NaN and negatives never do; the
     // cap applies to the amplitude kept). Most cells do not: skip four at a time.
-    const float level = row_floor[run.row] + threshold;
+    const float level =
+        std::max(row_floor[run.row] + threshold, ghosts_out ? row_fraction * row_peak[run.row] : 0.f);
     const float* e = energyscape + run.start;
     const int az0 = static_cast<int>(run.start - run.row * static_cast<std::uint32_t>(n_az));
     int c = 0;

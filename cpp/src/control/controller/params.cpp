@@ -81,6 +81,8 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "visible_margin_m", visible_margin_m);
   require_non_negative(where, "visible_margin_rad", visible_margin_rad);
   if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
+  if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
+    fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
   if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
 }
 

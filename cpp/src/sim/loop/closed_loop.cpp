@@ -147,6 +147,14 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     r.waypoint_index.push_back(g.waypoint_index);
     r.detour_side.push_back(g.detour_side);
     r.slide_side.push_back(g.slide_side);
+    if (lp.record_obstacle_points) {
+      if (r.obstacle_point_offsets.empty()) r.obstacle_point_offsets.push_back(0);
+      for (const Eigen::Vector2d& q : obstacles) {
+        r.obstacle_points_x_m.push_back(q.x());
+        r.obstacle_points_y_m.push_back(q.y());
+      }
+      r.obstacle_point_offsets.push_back(static_cast<std::int64_t>(r.obstacle_points_x_m.size()));
+    }
     for (const Pose2D& a : world.agent_poses()) {
       r.agent_x_m.push_back(a.x_m);
       r.agent_y_m.push_back(a.y_m);

@@ -57,9 +57,12 @@ class EchoMemory {
 
 // The nearest cell of every azimuth column of a run mask (the sensor's record region) whose amplitude is above its row's
 // floor by more than `threshold`, as robot-frame points with that above-floor amplitude, into
-// memory. first_row is scratch of grid.n_azimuths ints.
+// memory. first_row is scratch of grid.n_azimuths ints. With row_fraction > 0 a cell also has to
+// reach row_fraction x the largest amplitude of the mask's cells in its range rows +-2
+// (EchoMemoryParams::record_row_fraction); row_peak is then scratch of grid.n_ranges floats.
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
-                            float* first_amplitude, EchoMemory& memory);
+                            float* first_amplitude, EchoMemory& memory, float row_fraction = 0.f,
+                            float* row_peak = nullptr);
 
 }  // namespace afnav

@@ -85,6 +85,7 @@ class LayeredController {
   std::vector<float> row_floor_;  // clutter floor per range row of the sensor being read (row_floor.hpp)
   std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
   std::vector<float> first_amplitude_;
+  std::vector<float> row_peak_;   // scratch of remember_region_echoes, one per range row
   EchoMemory memory_;
   Command last_command_;          // the previous tick's output (what the robot did since)
   bool has_odometry_ = false;     // set_odometry() since the last step

@@ -93,6 +93,11 @@ struct EchoMemoryParams {
   double visible_margin_m = 0.02;   // observable needs range >= the grid's first range + this [m]
   double visible_margin_rad = 0.035;  // and azimuth this far inside the grid's edges [rad] (2 deg)
   int capacity = 4096;              // most echoes held (the oldest is replaced)
+  // > 0: a column's echo is recorded only if it reaches this fraction of the largest amplitude
+  // in its range rows (+-2) within the sensor's record region. The array's far azimuth sidelobes
+  // (-19..-21 dB of an echo in every column, docs/sonar.md) then no longer put a ring of phantom
+  // echoes at the nearest strong echo's range. 0: off (every column's first cell above T_OA).
+  double record_row_fraction = 0.0;  // in [0, 1)
   void validate() const;
 };
 

@@ -34,6 +34,9 @@ struct LoopParams {
   // Hand the policy the robot's measured motion over each tick (odometry.hpp), as a robot's wheel
   // odometry would; false: the policy knows only its own commands (the echo memory moves by them).
   bool odometry = true;
+  // Keep, every tick, the obstacle points the guidance slides on (CommandPolicy::obstacle_points;
+  // for the layered controller, its echo memory): RunResult::obstacle_points_*. Off: none kept.
+  bool record_obstacle_points = false;
   void validate() const;
 };
 

@@ -41,6 +41,13 @@ struct RunResult {
   double mean_clearance_m = 0.0;     // over every physics step
   double path_length_m = 0.0;        // robot centre, summed over physics steps
 
+  // Recorded obstacle points (LoopParams::record_obstacle_points): those the guidance got at tick k
+  // are obstacle_points_[xy]_m[obstacle_point_offsets[k] .. obstacle_point_offsets[k + 1]), in the
+  // robot frame of tick k - 1 (x forward, y left [m]: the policy's points after its last step; at
+  // tick 0, none). Empty when not recorded.
+  std::vector<std::int64_t> obstacle_point_offsets;
+  std::vector<double> obstacle_points_x_m, obstacle_points_y_m;
+
   // Recorded energyscapes: frames[((f * n_sensors + j) * frame_ranges + i) * frame_azimuths + k].
   std::vector<int> frame_ticks;
   std::vector<float> frames;
