@@ -26,15 +26,24 @@ LoopSetup corridor(std::vector<afnav::SensorMount> mounts) {
   s.loop.timeout_s = 40.0;
   return s;
 }
+
+// The eRTIS defaults with the real v3D1 microphone layout.
+ErtisParams v3d1_params() {
+  ErtisParams p;
+  p.array.mic_positions_m = load_microphone_csv(AFNAV_SHARED_DATA_DIR "/ertis_v3d1_microphones_m.csv");
+  return p;
+}
+
+// Table I layout 4: forward, left and right sonars 0.12 m from the centre.
+std::vector<afnav::SensorMount> table1_layout4() {
+  return {afnav::SensorMount(0.0, 0.0, 0.12), afnav::SensorMount(M_PI / 2, 0.0, 0.12),
+          afnav::SensorMount(-M_PI / 2, 0.0, 0.12)};
+}
 }  // namespace
 
 TEST(WorldClosedLoop, ForwardAndSideSonarsDriveDownACorridorWithoutCollision) {
-  ErtisParams p;
-  p.array.mic_positions_m = load_microphone_csv(AFNAV_SHARED_DATA_DIR "/ertis_v3d1_microphones_m.csv");
-  ErtisSimulator sim(p);
-  const std::vector<afnav::SensorMount> layout4 = {afnav::SensorMount(0.0, 0.0, 0.12),
-                                                   afnav::SensorMount(M_PI / 2, 0.0, 0.12),
-                                                   afnav::SensorMount(-M_PI / 2, 0.0, 0.12)};
+  ErtisSimulator sim(v3d1_params());
+  const std::vector<afnav::SensorMount> layout4 = table1_layout4();
   afnav::LayeredController controller(layout4, sim.grid());
   ErtisSource source(sim, SonarMode::fast_path);
   LayeredPolicy policy(controller);
@@ -75,12 +84,8 @@ double off_wall_share(const RunResult& r) {
 }  // namespace
 
 TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
-  ErtisParams p;
-  p.array.mic_positions_m = load_microphone_csv(AFNAV_SHARED_DATA_DIR "/ertis_v3d1_microphones_m.csv");
-  ErtisSimulator sim(p);
-  const std::vector<afnav::SensorMount> layout4 = {afnav::SensorMount(0.0, 0.0, 0.12),
-                                                   afnav::SensorMount(M_PI / 2, 0.0, 0.12),
-                                                   afnav::SensorMount(-M_PI / 2, 0.0, 0.12)};
+  ErtisSimulator sim(v3d1_params());
+  const std::vector<afnav::SensorMount> layout4 = table1_layout4();
   ErtisSource source(sim, SonarMode::fast_path);
   LoopSetup setup = corridor(layout4);
   setup.loop.timeout_s = 15.0;
