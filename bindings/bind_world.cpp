@@ -231,6 +231,7 @@ void bind_world(py::module_& parent) {
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)
       .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
       .def_readwrite("slide_side_hold_s", &GuidanceParams::slide_side_hold_s)
+      .def_readwrite("slide_switch_margin_rad", &GuidanceParams::slide_switch_margin_rad)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")

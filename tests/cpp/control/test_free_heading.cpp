@@ -69,6 +69,24 @@ TEST(FreeHeading, NearestFreeHeadingOnEitherSideAndOnThePreferredOne) {
   EXPECT_EQ(nearest_free_heading(end.data(), end.size(), deg(-90.0), 1, p).side, 1);
 }
 
+TEST(FreeHeading, APreferredSideGivesWayWhenTheOtherIsNearerByMoreThanTheMargin) {
+  FreeHeadingParams p;  // 5 deg steps
+  const auto wall = wall_y(-0.55, -3.0, 3.0);
+  // Desired -60 deg, diagonally into the wall: free from -10 deg on the left (50 deg away; -15 deg
+  // reaches 0.9 sin 15 + 0.35 cos 15 = 0.57 > 0.55) and from -170 deg on the right (110 deg away).
+  EXPECT_NEAR(nearest_free_heading(wall.data(), wall.size(), deg(-60.0), -1, p).heading_rad, deg(-170.0), 1e-12);
+  p.switch_margin_rad = deg(45.0);  // the left is nearer by 60 deg: it wins
+  FreeHeading f = nearest_free_heading(wall.data(), wall.size(), deg(-60.0), -1, p);
+  EXPECT_NEAR(f.heading_rad, deg(-10.0), 1e-12);
+  EXPECT_EQ(f.side, 1);
+  p.switch_margin_rad = deg(90.0);  // not by more than 90 deg: the preferred side stays
+  f = nearest_free_heading(wall.data(), wall.size(), deg(-60.0), -1, p);
+  EXPECT_NEAR(f.heading_rad, deg(-170.0), 1e-12);
+  EXPECT_EQ(f.side, -1);
+  p.switch_margin_rad = -1.0;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+}
+
 TEST(FreeHeading, SurroundedKeepsTheDesiredHeadingAndSaysSo) {
   std::vector<Eigen::Vector2d> ring;
   for (int k = 0; k < 360; ++k) ring.emplace_back(0.5 * std::cos(deg(k)), 0.5 * std::sin(deg(k)));

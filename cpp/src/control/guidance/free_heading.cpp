@@ -11,6 +11,8 @@ void FreeHeadingParams::validate() const {
   require_positive("FreeHeadingParams", "look_ahead_m", look_ahead_m);
   require_positive("FreeHeadingParams", "half_width_m", half_width_m);
   require_positive("FreeHeadingParams", "step_rad", step_rad);
+  if (!(switch_margin_rad >= 0.0))
+    fail_argument("FreeHeadingParams", "switch_margin_rad", switch_margin_rad, "must be >= 0");
   if (step_rad > kPiRad / 2) fail_argument("FreeHeadingParams", "step_rad", step_rad, "must be <= pi/2");
 }
 
@@ -40,10 +42,14 @@ FreeHeading nearest_free_heading(const Eigen::Vector2d* points_m, std::size_t n,
   };
   if (preferred_side != 0) {
     const int first = preferred_side > 0 ? 1 : -1;
-    for (int k = 1; k <= steps; ++k)
-      if (try_side(first, k)) return out;
-    for (int k = 1; k <= steps; ++k)
+    int k_first = 0;
+    for (int k = 1; k <= steps && k_first == 0; ++k)
+      if (heading_free(points_m, n, desired_rad + first * k * p.step_rad, p)) k_first = k;
+    // The other side, as far as it could win: nearer than the preferred side's by more than the margin.
+    const double limit = k_first == 0 ? steps + 1.0 : k_first - p.switch_margin_rad / p.step_rad;
+    for (int k = 1; k <= steps && k < limit; ++k)
       if (try_side(-first, k)) return out;
+    if (k_first != 0 && try_side(first, k_first)) return out;
   } else {
     for (int k = 1; k <= steps; ++k)
       if (try_side(1, k) || try_side(-1, k)) return out;

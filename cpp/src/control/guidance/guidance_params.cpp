@@ -29,6 +29,7 @@ void GuidanceParams::validate() const {
   require_non_negative("GuidanceParams", "slide_look_ahead_m", slide_look_ahead_m);
   require_positive("GuidanceParams", "slide_half_width_m", slide_half_width_m);
   require_non_negative("GuidanceParams", "slide_side_hold_s", slide_side_hold_s);
+  require_non_negative("GuidanceParams", "slide_switch_margin_rad", slide_switch_margin_rad);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);
   require_at_most("slide_step_rad", slide_step_rad, kPiRad / 2, "must be <= pi/2");
 }

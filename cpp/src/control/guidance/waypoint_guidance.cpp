@@ -109,6 +109,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
       fp.look_ahead_m = p.slide_look_ahead_m;
       fp.half_width_m = p.slide_half_width_m;
       fp.step_rad = p.slide_step_rad;
+      if (p.slide_switch_margin_rad > 0.0) fp.switch_margin_rad = p.slide_switch_margin_rad;
       const int prefer = slide_side_ != 0 ? slide_side_ : (t_s_ <= held_until_s_ ? held_side_ : 0);
       const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, prefer, fp);
       slide_side_ = free.found ? free.side : 0;

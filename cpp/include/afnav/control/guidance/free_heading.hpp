@@ -15,6 +15,7 @@
 //
 // afnav::control: Eigen and the standard library only; allocation free.
 #include <cstddef>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -24,6 +25,9 @@ struct FreeHeadingParams {
   double look_ahead_m = 0.9;   // strip length from the robot's centre [m], > 0
   double half_width_m = 0.35;  // strip half width [m] (robot radius 0.2 + 0.15), > 0
   double step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
+  // With a preferred side: the other side is taken instead when its nearest free heading is closer
+  // to the desired one by more than this [rad], >= 0; +inf (default): the preferred side always.
+  double switch_margin_rad = std::numeric_limits<double>::infinity();
   void validate() const;  // throws afnav::InvalidArgument naming the field and value
 };
 
@@ -38,7 +42,8 @@ struct FreeHeading {
 };
 
 // The free heading nearest to desired_rad (relative). preferred_side +1 / -1 searches that side
-// first (the full half turn), then the other; 0 searches both outwards, the nearer first (at equal
+// first (the full half turn), then the other, and keeps the preferred side's unless the other's is
+// nearer by more than p.switch_margin_rad; 0 searches both outwards, the nearer first (at equal
 // distance: left).
 FreeHeading nearest_free_heading(const Eigen::Vector2d* points_m, std::size_t n, double desired_rad,
                                  int preferred_side, const FreeHeadingParams& p);

@@ -42,6 +42,9 @@ struct GuidanceParams {
   // The side chosen is kept this long after the heading was last blocked [s], >= 0 (an obstacle
   // the sonars see only now and then, e.g. a wall at grazing incidence, does not flip the side).
   double slide_side_hold_s = 0.0;
+  // The kept side gives way to the other when the other's free heading is nearer to the waypoint's
+  // by more than this [rad], >= 0; 0: never (the side is kept while the heading stays blocked).
+  double slide_switch_margin_rad = 0.0;
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };
