@@ -78,7 +78,8 @@ def test_the_guidance_slides_round_a_wall_across_its_way_with_the_controllers_po
              "thick_walls": [{"a": [2.5, -1.2], "b": [2.5, 1.2], "thickness_m": 0.1, "label": "cross wall"}]}
     sc = shortened("single_wall", world=world, waypoints=[[5.0, 0.3]],
                    start={"x_m": [0.2, 0.4], "y_m": [-0.1, 0.1], "heading_deg": [-5, 5]})
-    on = ["guidance.slide_look_ahead_m=0.9", "guidance.turn_in_place_rad=1.2"]
+    # The side is kept while the heading stays blocked (no switch to a nearer side).
+    on = ["guidance.slide_look_ahead_m=0.9", "guidance.turn_in_place_rad=1.2", "guidance.slide_switch_margin_rad=0"]
     r = afnav.run_scenario(S.load_scenario(sc, overrides=on), seed=1, fast=True, layout="2", timeout_s=90.0)
     assert r.outcome == "reached" and r.collisions == [], (r.outcome, r.collisions, r.end)
     slid = r.raw["slide_side"]

@@ -106,6 +106,7 @@ TEST(GuidanceSliding, SteersAlongAWallBetweenTheRobotAndItsWaypointAndKeepsItsSi
   const auto wall = wall_y(-0.55, -3.0, 3.0);
   GuidanceParams p;
   p.detour_after_s = 0.0;
+  p.slide_switch_margin_rad = 0.0;  // the side is kept while the heading stays blocked
   p.slide_look_ahead_m = 0.0;  // off
   WaypointGuidance plain({{0.0, -5.0}}, p);
   p.slide_look_ahead_m = 0.9;
@@ -140,6 +141,7 @@ TEST(GuidanceSliding, AHeldSideSurvivesTicksOnWhichTheObstacleIsNotSeen) {
   const auto end = wall_y(-0.55, 0.3, 3.0);  // alone, the right side is nearer (test above)
   GuidanceParams p;
   p.detour_after_s = 0.0;
+  p.slide_switch_margin_rad = 0.0;  // the held side alone decides
   p.slide_look_ahead_m = 0.9;
   p.slide_side_hold_s = 2.0;
   WaypointGuidance g({{0.0, -5.0}}, p);
