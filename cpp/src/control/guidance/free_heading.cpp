@@ -49,7 +49,11 @@ FreeHeading nearest_free_heading(const Eigen::Vector2d* points_m, std::size_t n,
     const double limit = k_first == 0 ? steps + 1.0 : k_first - p.switch_margin_rad / p.step_rad;
     for (int k = 1; k <= steps && k < limit; ++k)
       if (try_side(-first, k)) return out;
-    if (k_first != 0 && try_side(first, k_first)) return out;
+    if (k_first != 0) {  // known free: no second strip test
+      out.heading_rad = wrap_angle_rad(desired_rad + first * k_first * p.step_rad);
+      out.side = first;
+      return out;
+    }
   } else {
     for (int k = 1; k <= steps; ++k)
       if (try_side(1, k) || try_side(-1, k)) return out;

@@ -44,7 +44,8 @@ struct GuidanceParams {
   double slide_side_hold_s = 0.0;
   // The kept side gives way to the other when the other's free heading is nearer to the waypoint's
   // by more than this [rad], >= 0; 0: never (the side is kept while the heading stays blocked).
-  // 45 deg: measured in docs/experiment.md (25 failing runs of 300 against 39 without).
+  // 45 deg: measured in docs/experiment.md (16, 9 and 21 failing runs in three samples of 150
+  // fast-path runs, against 17 and 22 without).
   double slide_switch_margin_rad = 0.785398163397448310;
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
