@@ -135,6 +135,10 @@ void bind_control(py::module_& parent) {
   params_class<EchoMemoryParams>(m, "EchoMemoryParams",
                                  "Echo memory: obstacles seen, moved with the robot's motion, kept while unobservable.")
       .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept this long [s]; 0: off")
+      .def_readwrite("near_radius_m", &EchoMemoryParams::near_radius_m,
+                     "unobservable echoes this close to the robot's centre are kept near_horizon_s [m]")
+      .def_readwrite("near_horizon_s", &EchoMemoryParams::near_horizon_s,
+                     "how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)")
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")
       .def_readwrite("record_radius_m", &EchoMemoryParams::record_radius_m, "echoes this close to the centre and above T_OA are remembered [m]")
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
@@ -142,7 +146,9 @@ void bind_control(py::module_& parent) {
       .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
-                     "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)");
+                     "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")
+      .def_readwrite("record_peak_m", &EchoMemoryParams::record_peak_m,
+                     "> 0: remember an echo with its column's peak over this range beyond its first cell [m]");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
       .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");

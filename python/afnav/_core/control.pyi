@@ -217,6 +217,30 @@ class EchoMemoryParams:
     def max_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def near_horizon_s(self) -> float:
+        """
+        how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)
+        """
+    @near_horizon_s.setter
+    def near_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def near_radius_m(self) -> float:
+        """
+        unobservable echoes this close to the robot's centre are kept near_horizon_s [m]
+        """
+    @near_radius_m.setter
+    def near_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_peak_m(self) -> float:
+        """
+        > 0: remember an echo with its column's peak over this range beyond its first cell [m]
+        """
+    @record_peak_m.setter
+    def record_peak_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def record_radius_m(self) -> float:
         """
         echoes this close to the centre and above T_OA are remembered [m]

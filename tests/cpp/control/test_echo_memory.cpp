@@ -71,6 +71,7 @@ TEST(EchoMemory, PredictMovesAStationaryPointAsTheRobotMoves) {
 
 TEST(EchoMemory, ForgetsPastTheHorizonBeyondMaxDistanceAndTheOldestWhenFull) {
   EchoMemoryParams p = on(0.25);
+  p.near_horizon_s = 0.0;  // these echoes are within near_radius_m: one horizon for all
   p.capacity = 2;
   EchoMemory mem(p);
   mem.add({0.3, 0.0}, 1.f);
@@ -89,6 +90,42 @@ TEST(EchoMemory, ForgetsPastTheHorizonBeyondMaxDistanceAndTheOldestWhenFull) {
   far.add({1.5, 0.0}, 1.f);
   far.predict(-0.2, 0.0, 1.0);  // backs away 0.2 m: the echo is now 1.7 m > 1.6 m away
   EXPECT_EQ(far.size(), 0u);
+}
+
+// An echo inside every sensor's blind range (within near_radius_m of the centre) is kept up to
+// near_horizon_s, one farther out only up to horizon_s; one that the robot backs away from, out of
+// the near radius, goes at horizon_s again. Ages count 0.1 s ticks (float sums: checked mid-tick).
+TEST(EchoMemory, KeepsAnEchoWithinTheNearRadiusUpToTheNearHorizon) {
+  EchoMemoryParams p = on(3.0);
+  p.near_radius_m = 0.7;
+  p.near_horizon_s = 10.0;
+  EchoMemory mem(p);
+  mem.add({0.6, 0.1}, 1.f);   // 0.61 m from the centre: near
+  mem.add({0.0, -0.69}, 2.f);  // 0.69 m: near
+  mem.add({0.8, 0.0}, 3.f);   // 0.8 m: not near
+  for (int tick = 0; tick < 35; ++tick) mem.predict(0.0, 0.0, 0.1);  // 3.5 s
+  ASSERT_EQ(mem.size(), 2u);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_LT(e.amplitude, 2.5f);
+  for (int tick = 0; tick < 60; ++tick) mem.predict(0.0, 0.0, 0.1);  // 9.5 s
+  EXPECT_EQ(mem.size(), 2u);
+  for (int tick = 0; tick < 10; ++tick) mem.predict(0.0, 0.0, 0.1);  // 10.5 s
+  EXPECT_EQ(mem.size(), 0u);
+
+  EchoMemory backing(p);
+  backing.add({0.6, 0.0}, 1.f);
+  backing.predict(-0.2, 0.0, 1.0);  // backs off 0.2 m: 0.8 m away, age 1 s
+  ASSERT_EQ(backing.size(), 1u);
+  EXPECT_NEAR(backing.echoes()[0].position_m.x(), 0.8, 1e-12);
+  backing.predict(0.0, 0.0, 2.5);  // age 3.5 s > horizon_s
+  EXPECT_EQ(backing.size(), 0u);
+
+  p.near_horizon_s = 1.0;  // shorter than horizon_s: horizon_s holds for every echo
+  EchoMemory shorter(p);
+  shorter.add({0.3, 0.0}, 1.f);
+  shorter.predict(0.0, 0.0, 2.5);
+  EXPECT_EQ(shorter.size(), 1u);
+  shorter.predict(0.0, 0.0, 1.0);
+  EXPECT_EQ(shorter.size(), 0u);
 }
 
 TEST(EchoMemory, ForgetsOnlyWhatAUsedSensorCanObserve) {
@@ -137,6 +174,12 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("tick_period_s"), std::string::npos) << e.what();
   }
+  p = EchoMemoryParams{};
+  p.near_horizon_s = -0.5;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p = EchoMemoryParams{};
+  p.near_radius_m = std::nan("");
+  EXPECT_THROW(p.validate(), InvalidArgument);
   p = EchoMemoryParams{};
   p.capacity = 0;
   EXPECT_THROW(p.validate(), InvalidArgument);
@@ -270,6 +313,58 @@ TEST(EchoMemory, RowFilterDropsASidelobeButNotALoneWeakEcho) {
   EXPECT_EQ(recorded_columns(0.5f), (std::vector<int>{weak, strong}));
   EchoMemoryParams bad;
   bad.record_row_fraction = 1.0;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
+// With peak_rows > 0 an echo is kept at its column's peak: a hand-built rising edge 0.12, 0.3, 0.6
+// then 0.4 in rows 60..63 (floor 0.05, threshold 0.05: the first cell is row 60, 0.07 above the
+// floor). Kept: 0.07 with peak_rows 0, 0.25 with 1, 0.55 with 2 or more; always at row 60's range.
+// A second column whose echo begins 5 rows later is followed from its own first row.
+TEST(EchoMemory, PeakRowsKeepAnEchoAtItsColumnsPeak) {
+  const PolarGrid grid;
+  const int n_az = grid.n_azimuths;
+  std::vector<float> image(static_cast<std::size_t>(grid.n_ranges) * n_az, 0.f);
+  const int col = 70, later = 120;
+  const float edge[4] = {0.12f, 0.3f, 0.6f, 0.4f};
+  for (int k = 0; k < 4; ++k) {
+    image[static_cast<std::size_t>(60 + k) * n_az + col] = edge[k];
+    image[static_cast<std::size_t>(65 + k) * n_az + later] = edge[3 - k] * 0.5f;  // 0.2, 0.3, 0.15, 0.06
+  }
+  RunMask mask;  // every cell of rows 0 .. 99
+  for (int r = 0; r < 100; ++r) {
+    MaskRun run;
+    run.start = static_cast<std::uint32_t>(r * n_az);
+    run.row = static_cast<std::uint32_t>(r);
+    run.length = static_cast<std::uint16_t>(n_az);
+    mask.runs.push_back(run);
+    mask.cells += n_az;
+  }
+  const std::vector<float> floor(static_cast<std::size_t>(grid.n_ranges), 0.05f);
+  const SensorMount mount(0.0, 0.0, 0.0);
+  std::vector<int> first_row(static_cast<std::size_t>(n_az));
+  std::vector<float> first_amplitude(static_cast<std::size_t>(n_az));
+  auto kept = [&](int peak_rows) {
+    EchoMemory memory{EchoMemoryParams{}};
+    remember_region_echoes(mask, image.data(), 1000.f, floor.data(), 0.05f, mount, grid, first_row.data(),
+                           first_amplitude.data(), memory, 0.f, nullptr, peak_rows);
+    EXPECT_EQ(memory.size(), 2u);
+    std::vector<std::pair<double, float>> out;  // (range, amplitude) by column
+    for (const RememberedEcho& e : memory.echoes()) out.emplace_back(e.position_m.norm(), e.amplitude);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (const int rows : {0, 1, 2, 10}) {
+    const auto k = kept(rows);
+    ASSERT_EQ(k.size(), 2u);
+    EXPECT_NEAR(k[0].first, grid.range_m(60), 1e-9);
+    EXPECT_NEAR(k[1].first, grid.range_m(65), 1e-9);
+    EXPECT_NEAR(k[0].second, rows == 0 ? 0.07f : rows == 1 ? 0.25f : 0.55f, 1e-6) << rows;
+    EXPECT_NEAR(k[1].second, rows == 0 ? 0.15f : 0.25f, 1e-6) << rows;  // 0.2 - 0.05, then 0.3 - 0.05
+  }
+  EchoMemoryParams bad;
+  bad.record_peak_m = -0.01;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+  bad.record_peak_m = 0.6;
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
 }  // namespace

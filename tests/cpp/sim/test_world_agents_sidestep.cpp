@@ -243,6 +243,31 @@ TEST(WorldAgentsSidestep, ARobotAtItsTurningPointMakesItTurnFromItsLane) {
   EXPECT_TRUE(world.collisions().empty());
 }
 
+TEST(WorldAgentsSidestep, NoRoomToStepRoundARobotAtItsTurningPointMakesItTurnRoundWhereItStands) {
+  // As above, but in the 1.5 m corridor where no lane fits: the person stops 0.95 m from the robot,
+  // waits its patience (3 s), then turns round where it stands and walks back east, never nearer
+  // to its turning point; with the robot short of the turning point instead, it keeps waiting.
+  WorldSpec spec = person_towards_robot(3.0, {-0.7, 0.8});
+  spec.agents[0].waypoints_m = {{5.0, 0.0}, {0.0, 0.0}, {5.0, 0.0}};
+  World world(spec, RobotParams{}, Pose2D{-0.2, 0.1, 0.0});
+  const Trace tr = run(world, 2500);  // 25 s
+  const int stop = first_stop(tr);
+  ASSERT_GE(stop, 0);
+  double x_min = 1e9;
+  for (const double x : tr.x) x_min = std::min(x_min, x);
+  EXPECT_NEAR(x_min, -0.2 + 0.95, 0.011);  // it never came nearer than where it yielded
+  for (int k = stop; k <= stop + 295; ++k) ASSERT_NEAR(tr.x[k], tr.x[stop], 1e-9) << "t = " << tr.t[k];
+  EXPECT_GT(tr.x[stop + 300 + 100], tr.x[stop] + 0.5);  // a second after its patience: walking east
+  for (const double y : tr.y) ASSERT_LT(std::abs(y), 1e-9);
+  EXPECT_TRUE(world.collisions().empty());
+
+  WorldSpec short_of = spec;
+  short_of.agents[0].waypoints_m = {{5.0, 0.0}, {-1.0, 0.0}, {5.0, 0.0}};  // turning point beyond the robot
+  World waiting(short_of, RobotParams{}, Pose2D{-0.2, 0.1, 0.0});
+  const Trace tw = run(waiting, 2000);
+  EXPECT_NEAR(tw.x.back(), -0.2 + 0.95, 0.011);  // still waiting where it stopped
+}
+
 TEST(WorldAgentsSidestep, SameRunTwiceIsBitIdentical) {
   auto once = [] {
     WorldSpec spec = person_towards_robot(2.0, {-0.9});

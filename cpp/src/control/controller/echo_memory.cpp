@@ -24,12 +24,15 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
   const double max_d2 = params_.max_distance_m * params_.max_distance_m;
   const float dt = static_cast<float>(dt_s);
   const float horizon = static_cast<float>(params_.horizon_s);
+  const float near_horizon = static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+  const double near_r2 = params_.near_radius_m * params_.near_radius_m;
   auto keep = echoes_.begin();
   for (RememberedEcho& e : echoes_) {
     const Eigen::Vector2d q = e.position_m - t;
     e.position_m = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};  // R(-dtheta) q
     e.age_s += dt;
-    if (e.age_s <= horizon && e.position_m.squaredNorm() <= max_d2) *keep++ = e;
+    const double r2 = e.position_m.squaredNorm();
+    if (r2 <= max_d2 && e.age_s <= (r2 <= near_r2 ? near_horizon : horizon)) *keep++ = e;
   }
   echoes_.erase(keep, echoes_.end());
 }
@@ -91,9 +94,11 @@ void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
 
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
-                            float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak) {
+                            float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak,
+                            int peak_rows) {
   const int n_az = grid.n_azimuths;
   std::fill(first_row, first_row + n_az, -1);
+  int last_first_row = -1;  // the farthest row in which some column had its first hit
   const bool ghosts_out = row_fraction > 0.f && row_peak != nullptr;
   if (ghosts_out) {  // the largest amplitude of the mask's cells per row, then over rows +-2
     const int n_r = grid.n_ranges;
@@ -122,10 +127,22 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
     int c = 0;
     for (; c + 4 <= run.length; c += 4)
       if (e[c] > level || e[c + 1] > level || e[c + 2] > level || e[c + 3] > level) break;
+    const int row = static_cast<int>(run.row);
+    if (peak_rows > 0 && last_first_row >= 0 && row - last_first_row <= peak_rows) {
+      // Some column's echo began within the last peak_rows rows: its amplitude is the largest of
+      // its cells up to peak_rows beyond its first (the echo's peak, not its rising edge).
+      for (int k = 0; k < run.length; ++k) {
+        const int az = az0 + k;
+        if (first_row[az] >= 0 && first_row[az] < row && row - first_row[az] <= peak_rows)
+          first_amplitude[az] =
+              std::max(first_amplitude[az], above_floor(sanitise_amplitude(e[k], cap), row_floor[run.row]));
+      }
+    }
     for (; c < run.length; ++c) {
       const int az = az0 + c;
       if (!(e[c] > level) || first_row[az] >= 0) continue;
-      first_row[az] = static_cast<int>(run.row);
+      first_row[az] = row;
+      last_first_row = row;
       first_amplitude[az] = above_floor(sanitise_amplitude(e[c], cap), row_floor[run.row]);
     }
   }

@@ -73,6 +73,7 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
   first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
   row_peak_.assign(static_cast<std::size_t>(grid_.n_ranges), 0.f);
+  record_peak_rows_ = static_cast<int>(std::lround(params_.memory.record_peak_m / grid_.range_step_m()));
 }
 
 bool LayeredController::set_stale(int sensor, bool stale) {
@@ -175,7 +176,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     if (remember)
       remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
                              layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
-                             memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data());
+                             memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
+                             record_peak_rows_);
   }
   const auto t1 = Clock::now();
 

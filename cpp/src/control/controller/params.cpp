@@ -73,6 +73,8 @@ void FlowFollowingParams::validate() const {
 void EchoMemoryParams::validate() const {
   const char* where = "EchoMemoryParams";
   require_non_negative(where, "horizon_s", horizon_s);
+  require_non_negative(where, "near_radius_m", near_radius_m);
+  require_non_negative(where, "near_horizon_s", near_horizon_s);
   require_positive(where, "tick_period_s", tick_period_s);
   require_positive(where, "record_radius_m", record_radius_m);
   require_positive(where, "max_distance_m", max_distance_m);
@@ -83,6 +85,8 @@ void EchoMemoryParams::validate() const {
   if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
   if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
     fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
+  if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))
+    fail_argument(where, "record_peak_m", record_peak_m, "must be in [0, 0.5]");
   if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
 }
 

@@ -277,6 +277,15 @@ Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::V
         m.held_s = 0.0;
         return Eigen::Vector2d::Zero();  // starts stepping out on the next step
       }
+      // No room to step round, and the robot stands level with or beyond the waypoint it walks to
+      // (a turning point): it turns round there and then, to the next waypoint, as a person would,
+      // instead of waiting for ever (an AGV turning at a hall's corner, the robot in the corner).
+      if ((spec.waypoints_m[m.target] - p_m).dot(u) <= (robot_m - p_m).dot(u) &&
+          (m.target + 1 < static_cast<int>(spec.waypoints_m.size()) || spec.loop)) {
+        m.target = m.target + 1 < static_cast<int>(spec.waypoints_m.size()) ? m.target + 1 : 0;
+        m.held_s = 0.0;
+        return Eigen::Vector2d::Zero();
+      }
     }
     return hold();
   }

@@ -9,7 +9,9 @@
 // acoustic-flow model moves a stationary reflector, and hands it to the CA and OA regions while no
 // used sensor can observe its place. An echo is forgotten as soon
 // as a sensor can observe its place again (the live image is then the truth), when it is older
-// than the horizon, or when it is farther from the robot's centre than max_distance_m.
+// than the horizon (near_horizon_s within near_radius_m of the centre, inside every sensor's blind
+// range, where nothing can be seen to leave), or when it is farther from the robot's centre than
+// max_distance_m.
 #include <cstddef>
 #include <vector>
 
@@ -34,7 +36,8 @@ class EchoMemory {
   explicit EchoMemory(const EchoMemoryParams& params);
 
   // The robot moved with (v, omega) for dt: every echo moves the opposite way in the robot frame
-  // (exact unicycle arc) and ages by dt; echoes past the horizon or max_distance_m are dropped.
+  // (exact unicycle arc) and ages by dt; echoes past the horizon (the near horizon within
+  // near_radius_m) or beyond max_distance_m are dropped.
   void predict(double v_m_s, double omega_rad_s, double dt_s);
   // Drops the echoes that some sensor flagged in `used` can observe (range in the grid and azimuth
   // within it, both with the params' margins): the live image speaks for those places.
@@ -60,9 +63,11 @@ class EchoMemory {
 // memory. first_row is scratch of grid.n_azimuths ints. With row_fraction > 0 a cell also has to
 // reach row_fraction x the largest amplitude of the mask's cells in its range rows +-2
 // (EchoMemoryParams::record_row_fraction); row_peak is then scratch of grid.n_ranges floats.
+// With peak_rows > 0 the amplitude kept is the largest of the column's cells from its first to
+// peak_rows beyond (EchoMemoryParams::record_peak_m): the echo's peak rather than its rising edge.
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction = 0.f,
-                            float* row_peak = nullptr);
+                            float* row_peak = nullptr, int peak_rows = 0);
 
 }  // namespace afnav

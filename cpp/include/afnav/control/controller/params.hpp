@@ -87,6 +87,12 @@ struct FlowFollowingParams {
 // Echo memory (echo_memory.hpp; an afnav addition, docs/controller.md "Echo memory").
 struct EchoMemoryParams {
   double horizon_s = 3.0;           // an unobservable echo is kept this long [s]; 0: no memory (the paper)
+  // An unobservable echo within near_radius_m of the robot's centre is kept up to near_horizon_s
+  // instead (if longer): an obstacle that came inside every sensor's 0.5 m blind range cannot be
+  // seen to leave, and one that stays (a person yielding beside the robot) must not be forgotten
+  // while it is within reach. It goes once a sensor can observe its place, e.g. after CA backs off.
+  double near_radius_m = 0.7;       // robot radius 0.2 + the sonar's 0.5 m blind range [m]
+  double near_horizon_s = 10.0;     // [s], >= 0; <= horizon_s: no effect
   double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
   double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
   double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
@@ -98,6 +104,10 @@ struct EchoMemoryParams {
   // (-19..-21 dB of an echo in every column, docs/sonar.md) then no longer put a ring of phantom
   // echoes at the nearest strong echo's range. 0: off (every column's first cell above T_OA).
   double record_row_fraction = 0.0;  // in [0, 1)
+  // > 0: an echo is remembered with the largest amplitude of its column's cells from the first
+  // one above T_OA to this far beyond (its peak; CA's T_CA is twice T_OA, so a remembered echo
+  // kept at its rising edge's amplitude mostly reached OA only). 0: the first cell's amplitude.
+  double record_peak_m = 0.0;  // [m], in [0, 0.5]
   void validate() const;
 };
 
