@@ -367,5 +367,48 @@ TEST(EchoMemory, PeakRowsKeepAnEchoAtItsColumnsPeak) {
   bad.record_peak_m = 0.6;
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
+
+// The near horizon in the controller: one forward sonar (layout 1, 0.18 m ahead) sees a post 0.85 m
+// ahead once; odometry then puts the robot 0.3 m nearer in one tick (the post 0.37 m from the sonar:
+// blind) and holds it still. Images from the true pose. 3.6 s later (past horizon_s = 3 s) the
+// remembered post still guards the robot: OA, or CA (V <= 0) when echoes are kept at their peak
+// (record_peak_m); with near_horizon_s = 0 it is forgotten and the robot drives on at the input.
+TEST(EchoMemory, TheNearHorizonKeepsAPostInTheBlindRangeGuardedPastTheHorizon) {
+  auto run = [](double near_horizon_s, double record_peak_m, int ticks) {
+    ControllerParams params;
+    params.memory.near_horizon_s = near_horizon_s;
+    params.memory.record_peak_m = record_peak_m;
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    double post_x_m = 0.85;
+    auto tick = [&] {
+      const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, 0.3}}, 1e-3);
+      return c.step(scene.data(), 0.3, 0.0);
+    };
+    tick();
+    EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
+    c.set_odometry(3.0, 0.0);
+    post_x_m -= 0.3;
+    ControllerOutput out = tick();
+    for (int k = 0; k < ticks; ++k) {
+      c.set_odometry(0.0, 0.0);
+      out = tick();
+    }
+    return std::make_pair(out, c.memory().size());
+  };
+  const auto [peak, peak_held] = run(10.0, 0.02, 35);
+  EXPECT_GT(peak_held, 0u);
+  EXPECT_EQ(peak.layer, ActiveLayer::collision_avoidance);
+  EXPECT_LE(peak.v_m_s, 0.0);
+  const auto [edge, edge_held] = run(10.0, 0.0, 35);
+  EXPECT_GT(edge_held, 0u);
+  EXPECT_EQ(edge.layer, ActiveLayer::obstacle_avoidance) << "kept at its rising edge's amplitude: below T_CA";
+  const auto [gone, gone_held] = run(0.0, 0.02, 35);
+  EXPECT_EQ(gone_held, 0u);
+  EXPECT_EQ(gone.layer, ActiveLayer::input);
+  EXPECT_NEAR(gone.v_m_s, 0.3, 1e-9);
+  const auto [early, early_held] = run(0.0, 0.02, 20);  // 2.1 s: within horizon_s, CA either way
+  EXPECT_GT(early_held, 0u);
+  EXPECT_EQ(early.layer, ActiveLayer::collision_avoidance);
+}
 }  // namespace
 }  // namespace afnav

@@ -21,15 +21,10 @@ class LayeredPolicy final : public CommandPolicy {
     return true;
   }
   void set_odometry(double v_m_s, double omega_rad_s) override { ctrl_.set_odometry(v_m_s, omega_rad_s); }
-  // The echo memory's points: the nearest echoes round the robot seen this tick, and the remembered
-  // ones up to the memory's horizon_s. Those kept longer near the robot (near_horizon_s) guard it in
-  // CA and OA only: the slide's choice of way round is made on what was seen within horizon_s, so
-  // an azimuth-sidelobe ghost held beside the robot does not turn it the long way round.
+  // The echo memory's points: the nearest echoes round the robot seen this tick, and the remembered ones.
   void obstacle_points(std::vector<Eigen::Vector2d>& points) const override {
     points.clear();
-    const float horizon_s = static_cast<float>(ctrl_.params().memory.horizon_s);
-    for (const RememberedEcho& e : ctrl_.memory().echoes())
-      if (e.age_s <= horizon_s) points.push_back(e.position_m);
+    for (const RememberedEcho& e : ctrl_.memory().echoes()) points.push_back(e.position_m);
   }
 
  private:
