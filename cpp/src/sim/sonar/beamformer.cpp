@@ -162,6 +162,18 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       k_min = std::min(k_min, kk);
       k_max = std::max(k_max, kk + taps_[d] - 1);
     }
+  // The same weights as {wr, wr, wi, wi} per (direction, run j < taps * mics), for sum_beam_cells().
+  weights_dup_.assign(2 * weights_.size(), 0.0f);
+  for (int d = 0; d < n_dirs_; ++d)
+    for (int j = 0; j < taps_[d] * n_mics_; ++j) {
+      const std::size_t at = static_cast<std::size_t>(d) * n_mics_ * n_taps_ + j;
+      const float wr = weights_[2 * at], wi = weights_[2 * at + 1];
+      float* dup = weights_dup_.data() + 4 * at;
+      dup[0] = wr;
+      dup[1] = wr;
+      dup[2] = wi;
+      dup[3] = wi;
+    }
   decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
   n_lo_ = n.front() + k_min;
   length_ = n.back() + k_max - n_lo_ + 1;
@@ -287,6 +299,16 @@ void Beamformer::run_demand(float scale, float* out, const CellDemand& demand, b
       const RangeInterval* ie = demand.intervals_end(d);
       for (const RangeInterval* sp = sb + cursor; sp < se && sp->begin < r_end; ++sp) {
         const int a = std::max(sp->begin, r.i_first), b = std::min(sp->end, r_end);
+        if (b - a == 1 && (a == sp->begin || b == sp->end)) {
+          // One demanded bin (a span begins and ends with demanded bins): batched with other such
+          // cells of this range block and the same tap count, the same sums (beam_cells.hpp).
+          PendingCells& p = pending_[taps_[d] - 1];
+          p.cells[p.count] = {zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off,
+                              weights_dup_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 4};
+          p.out_index[p.count] = static_cast<std::size_t>(a) * n_dirs_ + d;
+          if (++p.count == kBeamCellBatch) flush_cells(p, taps_[d] * n_mics_, scale, out);
+          continue;
+        }
         sum_runs(zp + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), off, w, taps_[d] * n_mics_, b - a, beam_a,
                  beam_b);
         // The demanded cells of [a, b): the intervals inside this span.
@@ -301,7 +323,20 @@ void Beamformer::run_demand(float scale, float* out, const CellDemand& demand, b
         }
       }
     }
+    for (int g = 0; g < 2; ++g) flush_cells(pending_[g], (g + 1) * n_mics_, scale, out);  // within the block
   }
+}
+
+void Beamformer::flush_cells(PendingCells& p, int n_runs, float scale, float* out) {
+  if (p.count == 0) return;
+  float sums[4 * kBeamCellBatch];
+  sum_beam_cells(p.cells, p.count, n_runs, sums);
+  for (int k = 0; k < p.count; ++k) {
+    const float* s = sums + 4 * k;  // {a_re, a_im, b_re, b_im}: beam = a + i b
+    const float re = s[0] - s[3], im = s[1] + s[2];
+    out[p.out_index[k]] = scale * std::sqrt(re * re + im * im);
+  }
+  p.count = 0;
 }
 void Beamformer::run_complex(std::complex<float>* out) {
   to_polyphase();

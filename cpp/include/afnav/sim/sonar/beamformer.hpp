@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "afnav/sim/sonar/array.hpp"
+#include "afnav/sim/sonar/beam_cells.hpp"
 #include "afnav/sim/sonar/cell_demand.hpp"
 
 namespace afnav::sim {
@@ -95,11 +96,20 @@ class Beamformer {
   std::vector<Run> runs_;
   std::vector<std::int32_t> offsets_;       // [run][direction][mic][tap < n_taps_], complex-sample offsets into poly_
   std::vector<float> weights_;              // [direction][mic][tap < n_taps_][re, im] (one-tap directions: [mic][re, im] first)
+  std::vector<float> weights_dup_;          // weights_ as {wr, wr, wi, wi} per (direction, run): sum_beam_cells()
   std::vector<int> taps_;                   // [direction]: taps used (n_taps_, or 1 near boresight)
   std::vector<std::complex<float>> lin_;    // [mic][window]
   std::vector<std::complex<float>> poly_;   // [mic][phase][poly_length]
   std::vector<std::complex<float>> beam_;   // one run's beam (scratch): [real-weight part | imaginary-weight part]
   std::vector<std::uint32_t> span_cursor_;  // per direction: first span of the demand not yet finished (scratch)
+  // run_demand()'s one-bin spans waiting for a pass of sum_beam_cells(), by tap count (scratch).
+  struct PendingCells {
+    BeamCell cells[kBeamCellBatch];
+    std::size_t out_index[kBeamCellBatch];
+    int count = 0;
+  };
+  PendingCells pending_[2];
+  void flush_cells(PendingCells& p, int n_runs, float scale, float* out);
 };
 
 }  // namespace afnav::sim
