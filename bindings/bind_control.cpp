@@ -291,6 +291,9 @@ void bind_control(py::module_& parent) {
            "Measured motion since the last step; the next step moves the echo memory by it (once).")
       .def("stale", &LayeredController::stale, py::arg("sensor"))
       .def("reset", &LayeredController::reset)
+      .def("__copy__", [](const LayeredController& c) { return LayeredController(c); },
+           "An independent controller in the same state (masks, parameters, echo memory, layer state).")
+      .def("__deepcopy__", [](const LayeredController& c, py::dict) { return LayeredController(c); }, py::arg("memo"))
       .def_property_readonly("sensor_count", &LayeredController::sensor_count)
       .def_property_readonly("layout", &LayeredController::layout)
       .def_property_readonly("grid", &LayeredController::grid)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import json
 import math
 import tomllib
 from dataclasses import dataclass, field
@@ -617,12 +618,38 @@ def _reactive_parts(sc: Scenario, sensors: list):
         sim = _simulator(settings)
     except ValueError as e:
         raise ScenarioError(f"{sc.source}: sonar = {table!r}: {e}") from None
+    table = sc.data.get("controller", {})
+    mounts = tuple((float(m.alpha_rad), float(m.beta_rad), float(m.l_m)) for m in sensors)
     try:
-        params = _control.params_from_dict(sc.data.get("controller", {}), where="controller")
-        controller = _core.control.LayeredController(layout=list(sensors), grid=_core.PolarGrid(), params=params)
+        key = json.dumps(table, sort_keys=True)
+    except (TypeError, ValueError):
+        key = None  # not JSON-able: no cache, params_from_dict reports what is wrong
+    try:
+        if key is None:
+            controller = _new_controller(mounts, table)
+        else:
+            controller = copy.copy(_controller_prototype(mounts, key))
     except ValueError as e:
         raise ScenarioError(f"{sc.source}: {e}") from None
     return sim, controller
+
+
+def _new_controller(mounts: tuple, table: dict):
+    """A layered controller for these sensor mounts ((alpha_rad, beta_rad, l_m) each) from a
+    [controller] table, built afresh (its region and flow-line masks: ~40 ms for 3 sensors)."""
+    from . import control as _control
+
+    params = _control.params_from_dict(table, where="controller")
+    layout = [_core.SensorMount(*m) for m in mounts]
+    return _core.control.LayeredController(layout=layout, grid=_core.PolarGrid(), params=params)
+
+
+@functools.lru_cache(maxsize=16)
+def _controller_prototype(mounts: tuple, table_json: str):
+    """A never-stepped controller per distinct (mounts, [controller] table as sorted JSON) and
+    process. Runs get copies of it (LayeredController.__copy__), so each starts from exactly the
+    state a new one has; the prototype itself is never run."""
+    return _new_controller(mounts, json.loads(table_json))
 
 
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,

@@ -799,6 +799,12 @@ class LayeredController:
     """
     The paper's layered controller over a sensor layout.
     """
+    def __copy__(self) -> LayeredController:
+        """
+        An independent controller in the same state (masks, parameters, echo memory, layer state).
+        """
+    def __deepcopy__(self, memo: dict) -> LayeredController:
+        ...
     def __init__(self, layout: collections.abc.Sequence[afnav._core.SensorMount], grid: afnav._core.PolarGrid = ..., params: ControllerParams = ...) -> None:
         ...
     def _bench(self, energyscapes: collections.abc.Sequence, v_in_m_s: typing.SupportsFloat | typing.SupportsIndex, omega_in_rad_s: typing.SupportsFloat | typing.SupportsIndex, n_ticks: typing.SupportsInt | typing.SupportsIndex) -> dict:
