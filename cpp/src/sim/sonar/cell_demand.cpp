@@ -1,6 +1,7 @@
 #include "afnav/sim/sonar/cell_demand.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "afnav/control/error.hpp"
@@ -15,34 +16,40 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
   grid.validate();
   const std::size_t size = grid.size();
   if (n > 0 && cells == nullptr) fail_argument("CellDemand", "cells", "null", "with " + std::to_string(n) + " cells");
-  // Column-major keys (azimuth, range) so each column's bins come out ascending.
-  std::vector<std::uint64_t> key(n);
+  // A mark per cell in column-major order (column k's bins at k * n_ranges + i), read column by
+  // column, so each column's bins come out ascending: linear in the grid and the cells (sorting
+  // the cells took most of the time). Eight unmarked bins are skipped at once.
+  std::vector<unsigned char> marked(size + 8, 0);
+  const auto n_az = static_cast<std::uint32_t>(n_azimuths_);
   for (std::size_t q = 0; q < n; ++q) {
     if (cells[q] >= size)
       fail_argument("CellDemand", "cells[" + std::to_string(q) + "]", cells[q],
                     "is outside the grid (" + std::to_string(n_ranges_) + " x " + std::to_string(n_azimuths_) +
                         " = " + std::to_string(size) + " cells)");
-    const std::uint64_t i = cells[q] / static_cast<std::uint32_t>(n_azimuths_), k = cells[q] % static_cast<std::uint32_t>(n_azimuths_);
-    key[q] = k * static_cast<std::uint64_t>(n_ranges_) + i;
+    marked[static_cast<std::size_t>(cells[q] % n_az) * n_ranges_ + cells[q] / n_az] = 1;
   }
-  std::sort(key.begin(), key.end());
-  key.erase(std::unique(key.begin(), key.end()), key.end());
-  cell_count_ = key.size();
+  cell_count_ = 0;
   interval_at_.assign(static_cast<std::size_t>(n_azimuths_) + 1, 0);
   span_at_.assign(interval_at_.size(), 0);
-  std::size_t q = 0;
   for (int k = 0; k < n_azimuths_; ++k) {
     interval_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(intervals_.size());
     span_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(spans_.size());
-    const std::uint64_t col_end = static_cast<std::uint64_t>(k + 1) * n_ranges_;
-    while (q < key.size() && key[q] < col_end) {
-      const int i = static_cast<int>(key[q] - static_cast<std::uint64_t>(k) * n_ranges_);
-      if (!intervals_.empty() && intervals_.size() > interval_at_[static_cast<std::size_t>(k)] &&
-          intervals_.back().end == i)
-        ++intervals_.back().end;
-      else
-        intervals_.push_back({i, i + 1});
-      ++q;
+    const unsigned char* col = marked.data() + static_cast<std::size_t>(k) * n_ranges_;
+    for (int i = 0; i < n_ranges_;) {
+      std::uint64_t eight;
+      std::memcpy(&eight, col + i, sizeof eight);  // bins i .. i + 7 (past the column's end: the next one's, or padding)
+      if (eight == 0) {
+        i += 8;
+        continue;
+      }
+      if (col[i]) {
+        ++cell_count_;
+        if (intervals_.size() > interval_at_[static_cast<std::size_t>(k)] && intervals_.back().end == i)
+          ++intervals_.back().end;
+        else
+          intervals_.push_back({i, i + 1});
+      }
+      ++i;
     }
     for (std::size_t t = interval_at_[static_cast<std::size_t>(k)]; t < intervals_.size(); ++t) {
       const RangeInterval& iv = intervals_[t];
