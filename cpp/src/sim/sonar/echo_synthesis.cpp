@@ -6,6 +6,7 @@
 #include <string>
 
 #include "afnav/control/error.hpp"
+#include "afnav/sim/sonar/echo_batch.hpp"
 #include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/fft.hpp"
 
@@ -108,10 +109,15 @@ const AxpyPhases axpy_phases = axpy_phases_baseline;
 // Reflectors all of whose echoes lie outside the window [0, len) (beyond the grid's last range)
 // are skipped whole: |x - mic| is within the largest microphone radius of |x|, so their paths and
 // pulses need not be computed (place() would add nothing).
-template <typename Place>
-inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
-                          const PointReflector* reflectors, std::size_t n, int n_mics, int n_lo, int len,
-                          Place&& place) {
+// Calls visit(r, src) for every reflector r with an echo possibly inside the window [0, len)
+// (src = echo_source(array, reflectors[r]): the emitter half of its paths).
+// Reflectors all of whose echoes lie outside the window (beyond the grid's last range) are
+// skipped whole: |x - mic| is within the largest microphone radius of |x|, so their paths and
+// pulses need not be computed (no echo would be added).
+template <typename Visit>
+inline void for_each_reflector(const ArrayParams& array, const MediumParams& medium, double fs_hz,
+                               const PulseTable& pulses, const PointReflector* reflectors, std::size_t n, int n_mics,
+                               int n_lo, int len, Visit&& visit) {
   const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
   double mic_radius_m = 0.0;
   for (int m = 0; m < n_mics; ++m) mic_radius_m = std::max(mic_radius_m, array.mic_positions_m.row(m).norm());
@@ -120,13 +126,27 @@ inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, 
     const EchoSource src = echo_source(array, reflectors[r]);
     const double centre = (src.r_e_m + reflectors[r].position_m.norm()) * samples_per_m - pulses.half_length() - n_lo;
     if (centre - margin >= len || centre + margin + pulses.length() <= 0.0) continue;
-    for (int m = 0; m < n_mics; ++m) {
-      const EchoPath e = echo_path(array, m, reflectors[r], src);
-      if (e.amplitude == 0.0) continue;
-      const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
-      place(r, m, p, static_cast<float>(e.amplitude) * p.level, p.n_first - n_lo);
-    }
+    visit(r, src);
   }
+}
+
+// Calls place(r, m, pulse, amplitude, first) for every echo (reflector x microphone) with a non-zero
+// amplitude; first is the window index of the pulse's sample 0 (relative to window start n_lo). The
+// emitter half of each path is computed once per reflector. Shared by both channel layouts.
+template <typename Place>
+inline void for_each_echo(const ArrayParams& array, const MediumParams& medium, double fs_hz, const PulseTable& pulses,
+                          const PointReflector* reflectors, std::size_t n, int n_mics, int n_lo, int len,
+                          Place&& place) {
+  const double samples_per_m = fs_hz / medium.speed_of_sound_m_s;
+  for_each_reflector(array, medium, fs_hz, pulses, reflectors, n, n_mics, n_lo, len,
+                     [&](std::size_t r, const EchoSource& src) {
+                       for (int m = 0; m < n_mics; ++m) {
+                         const EchoPath e = echo_path(array, m, reflectors[r], src);
+                         if (e.amplitude == 0.0) continue;
+                         const PulseTable::Entry p = pulses.entry(e.path_m, e.path_m * samples_per_m);
+                         place(r, m, p, static_cast<float>(e.amplitude) * p.level, p.n_first - n_lo);
+                       }
+                     });
 }
 }  // namespace
 
@@ -173,19 +193,18 @@ PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
 }
 
 namespace {
-// One echo (pulse p, amplitude a, pulse sample 0 at window index first) into microphone m's
-// polyphase rows.
-inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, Beamformer& bf, int m,
-                            const PulseTable::Entry& p, float a, int first, float tail_threshold) {
+// One echo (tabulated pulse `index`, amplitude a, pulse sample 0 at window index first) into
+// microphone m's polyphase rows; kept: its kept vectors per sub-pulse (whole pulses where clipped).
+inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, Beamformer& bf, int m, int index,
+                            float a, int first, int kept) {
   const int len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
   if (first >= 0 && first + dec * poly.sub_stride() <= len) {
     // Samples l = j + D t of the pulse go to window index first + j + D t: row
     // (first + j) % D, elements from (first + j) / D on, contiguous.
     float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
     const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
-    const int v = tail_threshold > 0.0f ? poly.kept_vectors(p.index, std::abs(a), tail_threshold) : poly.vectors();
-    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(p.index, 0)), poly.sub_stride(), rows, row_step, first, dec,
-                poly.kept_begin(v), v);
+    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(index, 0)), poly.sub_stride(), rows, row_step, first, dec,
+                poly.kept_begin(kept), kept);
     return;
   }
   // Clipped at the window's ends: the same sub-pulse runs, each cut to the window's samples.
@@ -199,9 +218,13 @@ inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& pol
     const int t0 = std::max(0, -q), t1 = std::min({(plen - j + dec - 1) / dec, n_row - q, stride});
     if (t0 >= t1) continue;
     float* y = reinterpret_cast<float*>(bf.poly_row(m, row) + q);
-    const float* x = reinterpret_cast<const float*>(poly.sub(p.index, j));
+    const float* x = reinterpret_cast<const float*>(poly.sub(index, j));
     axpy(a, x + 2 * t0, y + 2 * t0, 2 * (t1 - t0));
   }
+}
+
+inline int kept_of(const PolyphasePulses& poly, int index, float a, float tail_threshold) {
+  return tail_threshold > 0.0f ? poly.kept_vectors(index, std::abs(a), tail_threshold) : poly.vectors();
 }
 
 void check_decimation(const char* where, const PolyphasePulses& poly, const Beamformer& bf) {
@@ -220,20 +243,43 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
   // gets its echoes in reflector order (only one microphone's echoes reach it), so the sums are
   // the same.
   constexpr int kGroup = 8, kSlots = 512;
+  const int n_mics = bf.n_mics();
+  if (n_mics > kSlots / kGroup) {
+    for_each_echo(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
+                  [&](std::size_t, int m, const PulseTable::Entry& p, float a, int first) {
+                    place_polyphase(pulses, poly, bf, m, p.index, a, first, kept_of(poly, p.index, a, tail_threshold));
+                  });
+    return;
+  }
+  const EchoBatch batch(array, medium, fs_hz, pulses, poly, bf.window_start(), tail_threshold);
+  if (batch.available()) {
+    // Every microphone's echo of a reflector at once (echo_batch.hpp: the same values), groups of
+    // kGroup reflectors with an echo placed microphone by microphone as below.
+    static_assert(kGroup * EchoBatch::kMaxMics <= kSlots, "slots for a group");
+    EchoPlacement slots[kSlots];
+    int in_group = 0;
+    auto flush = [&] {
+      for (int m = 0; m < n_mics; ++m)
+        for (int g = 0; g < in_group; ++g) {
+          const EchoPlacement& e = slots[g * n_mics + m];
+          if (e.kept > 0) place_polyphase(pulses, poly, bf, m, e.index, e.a, e.first, e.kept);
+        }
+      in_group = 0;
+    };
+    for_each_reflector(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
+                       [&](std::size_t r, const EchoSource& src) {
+                         batch.reflector(reflectors[r], src, slots + in_group * n_mics);
+                         if (++in_group == kGroup) flush();
+                       });
+    flush();
+    return;
+  }
   struct Slot {
     PulseTable::Entry p;
     float a;
     int first;
     bool used;
   };
-  const int n_mics = bf.n_mics();
-  if (n_mics > kSlots / kGroup) {
-    for_each_echo(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
-                  [&](std::size_t, int m, const PulseTable::Entry& p, float a, int first) {
-                    place_polyphase(pulses, poly, bf, m, p, a, first, tail_threshold);
-                  });
-    return;
-  }
   Slot slots[kSlots];
   for (Slot& sl : slots) sl.used = false;
   std::size_t group_first = 0;
@@ -243,7 +289,7 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
       for (int g = 0; g < kGroup; ++g) {
         Slot& sl = slots[g * n_mics + m];
         if (!sl.used) continue;
-        place_polyphase(pulses, poly, bf, m, sl.p, sl.a, sl.first, tail_threshold);
+        place_polyphase(pulses, poly, bf, m, sl.p.index, sl.a, sl.first, kept_of(poly, sl.p.index, sl.a, tail_threshold));
         sl.used = false;
       }
     any = false;

@@ -45,6 +45,7 @@ class PolyphasePulses {
   bool tails_descend() const { return tails_descend_; }  // tail(index, v) never increases with v
   int kept_begin(int v) const { return begin_[static_cast<std::size_t>(v)]; }
   float tail(int index, int v) const { return tail_[static_cast<std::size_t>(index) * (vectors() + 1) + v]; }
+  const float* tails(int index) const { return tail_.data() + static_cast<std::size_t>(index) * (vectors() + 1); }  // [v <= vectors()]
   int kept_vectors(int index, float amplitude, float threshold) const {
     const float* t = tail_.data() + static_cast<std::size_t>(index) * (vectors() + 1);
     if (tails_descend_) {

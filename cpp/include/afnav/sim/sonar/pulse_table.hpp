@@ -36,6 +36,11 @@ class PulseTable {
   // |p_R(0)|: the matched-filter peak of an echo of amplitude 1 after path_m (interpolated).
   double peak(double path_m) const;
   std::size_t memory_bytes() const { return table_.size() * sizeof(std::complex<float>); }
+  // What entry() computes with (for EchoBatch, which does the same per microphone, four at once).
+  double path_step_m() const { return path_step_m_; }
+  int fractional_steps() const { return frac_steps_; }
+  int path_count() const { return n_paths_; }
+  const double* log_peaks() const { return log_peak_.data(); }  // [path_count()]
 
  private:
   int half_, frac_steps_, n_paths_;
