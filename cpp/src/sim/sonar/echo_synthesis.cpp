@@ -10,6 +10,10 @@
 #include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/fft.hpp"
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define AFNAV_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -94,8 +98,55 @@ __attribute__((target("avx2,fma"))) void axpy_phases_avx2(float a, const float* 
       axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
   }
 }
+// The same with 16 floats per fused multiply-add where the CPU has AVX-512 (the same operation
+// per float, so the same bits; an odd vector count ends with one 8-float step). Measured ~4 %
+// less CPU time on the full-chain loop than the AVX2 kernel (docs/sonar.md, "Branch speed3").
+template <int V>
+__attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void axpy_phases_512(
+    float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first, int dec, int begin) {
+  const int n = 2 * stride;
+  const __m512 a16 = _mm512_set1_ps(a);
+  int row = first % dec, q = first / dec;
+  for (int j = 0; j < dec; ++j, ++row) {
+    if (row == dec) {
+      row = 0;
+      ++q;
+    }
+    const float* x = sub + static_cast<std::ptrdiff_t>(j) * n + 2 * begin;
+    float* y = rows + row * row_step + 2 * (static_cast<std::ptrdiff_t>(q) + begin);
+    for (int t = 0; t + 16 <= 8 * V; t += 16)
+      _mm512_storeu_ps(y + t, _mm512_fmadd_ps(a16, _mm512_loadu_ps(x + t), _mm512_loadu_ps(y + t)));
+    if constexpr (V % 2 == 1) {
+      const int t = 8 * (V - 1);
+      _mm256_storeu_ps(y + t, _mm256_fmadd_ps(_mm512_castps512_ps256(a16), _mm256_loadu_ps(x + t), _mm256_loadu_ps(y + t)));
+    }
+  }
+}
+__attribute__((target("avx512f,avx512vl,avx2,fma"))) void axpy_phases_avx512(float a, const float* sub, int stride,
+                                                                             float* rows, std::ptrdiff_t row_step,
+                                                                             int first, int dec, int begin, int n_vec) {
+  switch (n_vec) {
+#define AFNAV_PHASES_CASE(V) \
+  case V:                    \
+    return axpy_phases_512<V>(a, sub, stride, rows, row_step, first, dec, begin);
+    AFNAV_PHASES_CASE(1)
+    AFNAV_PHASES_CASE(2)
+    AFNAV_PHASES_CASE(3)
+    AFNAV_PHASES_CASE(4)
+    AFNAV_PHASES_CASE(5)
+    AFNAV_PHASES_CASE(6)
+    AFNAV_PHASES_CASE(7)
+    AFNAV_PHASES_CASE(8)
+    AFNAV_PHASES_CASE(9)
+    AFNAV_PHASES_CASE(10)
+#undef AFNAV_PHASES_CASE
+    default:
+      axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
+  }
+}
 AxpyPhases pick_axpy_phases() {
   __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return axpy_phases_avx512;
   return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? axpy_phases_avx2 : axpy_phases_baseline;
 }
 const AxpyPhases axpy_phases = pick_axpy_phases();
