@@ -91,8 +91,39 @@ __attribute__((target("avx2,fma"))) void sum_runs_avx2(const float* zp, const st
                                                        int n_mics, int count, float* a, float* b) {
   sum_runs_body(zp, off, w, n_mics, count, a, b);
 }
+// sum_runs_body() with the 16-bin chunks as two 16-float vectors per part where the CPU has
+// AVX-512 (F + VL): the same fused multiply-add per float and bin, so the same sums.
+typedef float V16 __attribute__((vector_size(64), aligned(4), may_alias));
+__attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void fma16(V16& acc, float w, const V16& s) {
+  for (int i = 0; i < 16; ++i) acc[i] = __builtin_fmaf(w, s[i], acc[i]);
+}
+__attribute__((target("avx512f,avx512vl,avx2,fma"))) void sum_runs_avx512(const float* zp, const std::int32_t* off,
+                                                                          const float* w, int n_runs, int count,
+                                                                          float* beam_a, float* beam_b) {
+  int c0 = 0;
+  for (; count - c0 > 12; c0 += kChunk) {
+    V16 a0 = {}, a1 = {}, b0 = {}, b1 = {};
+    for (int m = 0; m < n_runs; ++m) {
+      const V16* src = reinterpret_cast<const V16*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
+      const float wr = w[2 * m], wi = w[2 * m + 1];
+      const V16 s0 = src[0], s1 = src[1];
+      fma16(a0, wr, s0);
+      fma16(a1, wr, s1);
+      fma16(b0, wi, s0);
+      fma16(b1, wi, s1);
+    }
+    V16* da = reinterpret_cast<V16*>(beam_a + 2 * c0);
+    V16* db = reinterpret_cast<V16*>(beam_b + 2 * c0);
+    da[0] = a0;
+    da[1] = a1;
+    db[0] = b0;
+    db[1] = b1;
+  }
+  if (c0 < count) sum_runs_body(zp + 2 * c0, off, w, n_runs, count - c0, beam_a + 2 * c0, beam_b + 2 * c0);
+}
 SumRuns pick_sum_runs() {
   __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return sum_runs_avx512;
   return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_runs_avx2 : sum_runs_baseline;
 }
 const SumRuns sum_runs = pick_sum_runs();
