@@ -118,7 +118,7 @@ __attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void 
       _mm512_storeu_ps(y + t, _mm512_fmadd_ps(a16, _mm512_loadu_ps(x + t), _mm512_loadu_ps(y + t)));
     if constexpr (V % 2 == 1) {
       const int t = 8 * (V - 1);
-      _mm256_storeu_ps(y + t, _mm256_fmadd_ps(_mm512_castps512_ps256(a16), _mm256_loadu_ps(x + t), _mm256_loadu_ps(y + t)));
+      _mm256_storeu_ps(y + t, _mm256_fmadd_ps(_mm256_set1_ps(a), _mm256_loadu_ps(x + t), _mm256_loadu_ps(y + t)));
     }
   }
 }
