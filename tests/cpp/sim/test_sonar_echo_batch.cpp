@@ -63,7 +63,9 @@ TEST(SonarEchoBatch, EqualsTheEchoByEchoDefinition) {
     const PolyphasePulses poly(*table, 10);
     for (float threshold : {0.0f, 1e-5f, 3e-3f}) {
       const EchoBatch batch(p.array, p.medium, fs, *table, poly, n_lo, threshold);
-      if (!batch.available()) GTEST_SKIP() << "no AVX2 + FMA: the echo-by-echo path is used";
+      if (!batch.available()) {
+        GTEST_SKIP() << "no AVX2 + FMA: the echo-by-echo path is used";
+      }
       Reference count;
       std::vector<PointReflector> refl;
       for (int q = 0; q < 400; ++q) {
@@ -87,7 +89,9 @@ TEST(SonarEchoBatch, EqualsTheEchoByEchoDefinition) {
       for (const PointReflector& r : refl)
         expect_same(batch, p.array, *table, poly, spm, n_lo, threshold, r, count);
       EXPECT_GT(count.echoes, 350 * 32);
-      if (table == &coarse) EXPECT_GT(count.outside_polynomial, 100);
+      if (table == &coarse) {
+        EXPECT_GT(count.outside_polynomial, 100);
+      }
     }
   }
 }
