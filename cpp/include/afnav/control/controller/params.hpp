@@ -91,8 +91,10 @@ struct EchoMemoryParams {
   // instead (if longer): an obstacle that came inside every sensor's 0.5 m blind range cannot be
   // seen to leave, and one that stays (a person yielding beside the robot) must not be forgotten
   // while it is within reach. It goes once a sensor can observe its place, e.g. after CA backs off.
+  // Off by default: at 10 s it cut the paper runs' collisions but kept sidelobe ghosts beside the
+  // robot, and deadlocks rose more (docs/controller.md, "The near horizon").
   double near_radius_m = 0.7;       // robot radius 0.2 + the sonar's 0.5 m blind range [m]
-  double near_horizon_s = 10.0;     // [s], >= 0; <= horizon_s: no effect
+  double near_horizon_s = 0.0;      // [s], >= 0; <= horizon_s: no effect (the default)
   double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
   double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
   double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
