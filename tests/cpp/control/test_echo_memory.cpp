@@ -43,6 +43,20 @@ Eigen::Vector2d world_to_robot(const Pose& p, const Eigen::Vector2d& w) {
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
+// A run mask of every cell of range rows 0 .. n_rows - 1.
+RunMask whole_rows(int n_rows, int n_az) {
+  RunMask mask;
+  for (int r = 0; r < n_rows; ++r) {
+    MaskRun run;
+    run.start = static_cast<std::uint32_t>(r * n_az);
+    run.row = static_cast<std::uint32_t>(r);
+    run.length = static_cast<std::uint16_t>(n_az);
+    mask.runs.push_back(run);
+    mask.cells += n_az;
+  }
+  return mask;
+}
+
 EchoMemoryParams on(double horizon_s = 5.0) {
   EchoMemoryParams m;
   m.horizon_s = horizon_s;
@@ -279,15 +293,7 @@ TEST(EchoMemory, RowFilterDropsASidelobeButNotALoneWeakEcho) {
   image[static_cast<std::size_t>(row) * n_az + strong] = 1.0f;
   image[static_cast<std::size_t>(row) * n_az + side] = 0.1f;
   image[static_cast<std::size_t>(far_row) * n_az + weak] = 0.12f;
-  RunMask mask;  // every cell of rows 0 .. far_row + 10
-  for (int r = 0; r <= far_row + 10; ++r) {
-    MaskRun run;
-    run.start = static_cast<std::uint32_t>(r * n_az);
-    run.row = static_cast<std::uint32_t>(r);
-    run.length = static_cast<std::uint16_t>(n_az);
-    mask.runs.push_back(run);
-    mask.cells += n_az;
-  }
+  const RunMask mask = whole_rows(far_row + 11, n_az);
   const std::vector<float> floor(static_cast<std::size_t>(grid.n_ranges), 0.0f);
   const SensorMount mount(0.0, 0.0, 0.0);
   std::vector<int> first_row(static_cast<std::size_t>(n_az));
@@ -330,15 +336,7 @@ TEST(EchoMemory, PeakRowsKeepAnEchoAtItsColumnsPeak) {
     image[static_cast<std::size_t>(60 + k) * n_az + col] = edge[k];
     image[static_cast<std::size_t>(65 + k) * n_az + later] = edge[3 - k] * 0.5f;  // 0.2, 0.3, 0.15, 0.06
   }
-  RunMask mask;  // every cell of rows 0 .. 99
-  for (int r = 0; r < 100; ++r) {
-    MaskRun run;
-    run.start = static_cast<std::uint32_t>(r * n_az);
-    run.row = static_cast<std::uint32_t>(r);
-    run.length = static_cast<std::uint16_t>(n_az);
-    mask.runs.push_back(run);
-    mask.cells += n_az;
-  }
+  const RunMask mask = whole_rows(100, n_az);
   const std::vector<float> floor(static_cast<std::size_t>(grid.n_ranges), 0.05f);
   const SensorMount mount(0.0, 0.0, 0.0);
   std::vector<int> first_row(static_cast<std::size_t>(n_az));
