@@ -11,14 +11,11 @@
 namespace afnav::sim {
 namespace {
 
-// Per cell four fma chains (the correctly rounded fmaf: the same bits as hardware FMA), from 0 or
-// (Load) from the values in sums.
-template <bool Load>
+// Per cell four fma chains (the correctly rounded fmaf: the same bits as hardware FMA).
 void sum_beam_cells_baseline(const BeamCell* cells, int count, int n_runs, float* sums) {
   for (int k = 0; k < count; ++k) {
     const BeamCell& c = cells[k];
     float ar = 0.0f, ai = 0.0f, br = 0.0f, bi = 0.0f;
-    if constexpr (Load) ar = sums[4 * k], ai = sums[4 * k + 1], br = sums[4 * k + 2], bi = sums[4 * k + 3];
     for (int j = 0; j < n_runs; ++j) {
       const float* z = c.z + 2 * static_cast<std::ptrdiff_t>(c.off[j]);
       const float wr = c.wdup[4 * j], wi = c.wdup[4 * j + 2];
@@ -59,48 +56,35 @@ __attribute__((target("avx2,fma"), always_inline)) inline void sum_pairs(const B
 }
 
 static_assert(kBeamCellBatch == 4, "sum_beam_cells_avx2 takes two pairs");
-template <bool Load>
 __attribute__((target("avx2,fma"))) void sum_beam_cells_avx2(const BeamCell* cells, int count, int n_runs,
                                                              float* sums) {
   // Missing cells of the last pair repeat cell 0 (valid memory; their sums are dropped).
   const BeamCell c[kBeamCellBatch] = {cells[0], cells[count > 1 ? 1 : 0], cells[count > 2 ? 2 : 0],
                                       cells[count > 3 ? 3 : 0]};
   __m256 acc[2] = {_mm256_setzero_ps(), _mm256_setzero_ps()};
-  // Lanes {a_re, a_im, b_re, b_im} of cells (0, 1) and (2, 3); masks keep to the count cells' sums.
-  const __m256i lane = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
-  const __m256i m0 = _mm256_cmpgt_epi32(_mm256_set1_epi32(count), lane);
-  const __m256i m1 = _mm256_cmpgt_epi32(_mm256_set1_epi32(count - 2), lane);
-  if constexpr (Load) {
-    acc[0] = _mm256_maskload_ps(sums, m0);
-    acc[1] = _mm256_maskload_ps(sums + 8, m1);
-  }
   if (count > 2) sum_pairs<2>(c, n_runs, acc);
   else sum_pairs<1>(c, n_runs, acc);
-  _mm256_maskstore_ps(sums, m0, acc[0]);
-  _mm256_maskstore_ps(sums + 8, m1, acc[1]);
+  // Lanes {a_re, a_im, b_re, b_im} of cells (0, 1) and (2, 3), stored for the count cells only by
+  // masks (a memcpy of a variable size was a libc call per batch, ~1 % of a demand render).
+  const __m256i lane = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
+  _mm256_maskstore_ps(sums, _mm256_cmpgt_epi32(_mm256_set1_epi32(count), lane), acc[0]);
+  _mm256_maskstore_ps(sums + 8, _mm256_cmpgt_epi32(_mm256_set1_epi32(count - 2), lane), acc[1]);
 }
 
 using SumBeamCells = void (*)(const BeamCell*, int, int, float*);
-template <bool Load>
 SumBeamCells pick_sum_beam_cells() {
   __builtin_cpu_init();
-  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_beam_cells_avx2<Load>
-                                                                            : sum_beam_cells_baseline<Load>;
+  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_beam_cells_avx2
+                                                                            : sum_beam_cells_baseline;
 }
-const SumBeamCells sum_beam_cells_impl = pick_sum_beam_cells<false>();
-const SumBeamCells sum_beam_cells_from_impl = pick_sum_beam_cells<true>();
+const SumBeamCells sum_beam_cells_impl = pick_sum_beam_cells();
 #else
-void (*const sum_beam_cells_impl)(const BeamCell*, int, int, float*) = sum_beam_cells_baseline<false>;
-void (*const sum_beam_cells_from_impl)(const BeamCell*, int, int, float*) = sum_beam_cells_baseline<true>;
+void (*const sum_beam_cells_impl)(const BeamCell*, int, int, float*) = sum_beam_cells_baseline;
 #endif
 }  // namespace
 
 void sum_beam_cells(const BeamCell* cells, int count, int n_runs, float* sums) {
   sum_beam_cells_impl(cells, count, n_runs, sums);
-}
-
-void sum_beam_cells_from(const BeamCell* cells, int count, int n_runs, float* sums) {
-  sum_beam_cells_from_impl(cells, count, n_runs, sums);
 }
 
 }  // namespace afnav::sim

@@ -40,20 +40,11 @@ inline __attribute__((always_inline)) void fma8(V8& acc, float w, const V8& s) {
 // product without shuffles in the loop). Bins go kChunk at a time while more than 12 remain, then
 // kNarrowChunk at a time (every bin's sum has the same terms in the same order either way). Reads
 // up to kChunk - 1 complex samples beyond each run; the buffers are padded for it.
-// Load = true: the sums continue from the values in beam_a / beam_b (a microphone block's partial
-// sums, Beamformer::sum_demand_block) instead of from 0; the fma chain per float is then the same
-// as one pass over all runs. Writes (and with Load reads) up to the next multiple of 4 bins.
-template <bool Load>
 inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const std::int32_t* off, const float* w,
                                                          int n_runs, int count, float* beam_a, float* beam_b) {
   int c0 = 0;
   for (; count - c0 > 12; c0 += kChunk) {
     V8 a0 = {}, a1 = {}, a2 = {}, a3 = {}, b0 = {}, b1 = {}, b2 = {}, b3 = {};
-    if constexpr (Load) {
-      const V8* la = reinterpret_cast<const V8*>(beam_a + 2 * c0);
-      const V8* lb = reinterpret_cast<const V8*>(beam_b + 2 * c0);
-      a0 = la[0], a1 = la[1], a2 = la[2], a3 = la[3], b0 = lb[0], b1 = lb[1], b2 = lb[2], b3 = lb[3];
-    }
     for (int m = 0; m < n_runs; ++m) {
       const V8* src = reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
       const float wr = w[2 * m], wi = w[2 * m + 1];
@@ -80,10 +71,6 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
   }
   for (; c0 < count; c0 += kNarrowChunk) {
     V8 a0 = {}, b0 = {};
-    if constexpr (Load) {
-      a0 = *reinterpret_cast<const V8*>(beam_a + 2 * c0);
-      b0 = *reinterpret_cast<const V8*>(beam_b + 2 * c0);
-    }
     for (int m = 0; m < n_runs; ++m) {
       const V8 s0 = *reinterpret_cast<const V8*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
       fma8(a0, w[2 * m], s0);
@@ -95,16 +82,14 @@ inline __attribute__((always_inline)) void sum_runs_body(const float* zp, const 
 }
 
 using SumRuns = void (*)(const float*, const std::int32_t*, const float*, int, int, float*, float*);
-template <bool Load>
 void sum_runs_baseline(const float* zp, const std::int32_t* off, const float* w, int n_mics, int count, float* a,
                        float* b) {
-  sum_runs_body<Load>(zp, off, w, n_mics, count, a, b);
+  sum_runs_body(zp, off, w, n_mics, count, a, b);
 }
 #ifdef AFNAV_X86_DISPATCH
-template <bool Load>
 __attribute__((target("avx2,fma"))) void sum_runs_avx2(const float* zp, const std::int32_t* off, const float* w,
                                                        int n_mics, int count, float* a, float* b) {
-  sum_runs_body<Load>(zp, off, w, n_mics, count, a, b);
+  sum_runs_body(zp, off, w, n_mics, count, a, b);
 }
 // sum_runs_body() with the 16-bin chunks as two 16-float vectors per part where the CPU has
 // AVX-512 (F + VL): the same fused multiply-add per float and bin, so the same sums.
@@ -112,18 +97,12 @@ typedef float V16 __attribute__((vector_size(64), aligned(4), may_alias));
 __attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void fma16(V16& acc, float w, const V16& s) {
   for (int i = 0; i < 16; ++i) acc[i] = __builtin_fmaf(w, s[i], acc[i]);
 }
-template <bool Load>
 __attribute__((target("avx512f,avx512vl,avx2,fma"))) void sum_runs_avx512(const float* zp, const std::int32_t* off,
                                                                           const float* w, int n_runs, int count,
                                                                           float* beam_a, float* beam_b) {
   int c0 = 0;
   for (; count - c0 > 12; c0 += kChunk) {
     V16 a0 = {}, a1 = {}, b0 = {}, b1 = {};
-    if constexpr (Load) {
-      const V16* la = reinterpret_cast<const V16*>(beam_a + 2 * c0);
-      const V16* lb = reinterpret_cast<const V16*>(beam_b + 2 * c0);
-      a0 = la[0], a1 = la[1], b0 = lb[0], b1 = lb[1];
-    }
     for (int m = 0; m < n_runs; ++m) {
       const V16* src = reinterpret_cast<const V16*>(zp + 2 * (static_cast<std::ptrdiff_t>(off[m]) + c0));
       const float wr = w[2 * m], wi = w[2 * m + 1];
@@ -140,20 +119,16 @@ __attribute__((target("avx512f,avx512vl,avx2,fma"))) void sum_runs_avx512(const 
     db[0] = b0;
     db[1] = b1;
   }
-  if (c0 < count) sum_runs_body<Load>(zp + 2 * c0, off, w, n_runs, count - c0, beam_a + 2 * c0, beam_b + 2 * c0);
+  if (c0 < count) sum_runs_body(zp + 2 * c0, off, w, n_runs, count - c0, beam_a + 2 * c0, beam_b + 2 * c0);
 }
-template <bool Load>
 SumRuns pick_sum_runs() {
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return sum_runs_avx512<Load>;
-  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_runs_avx2<Load>
-                                                                            : sum_runs_baseline<Load>;
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return sum_runs_avx512;
+  return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? sum_runs_avx2 : sum_runs_baseline;
 }
-const SumRuns sum_runs = pick_sum_runs<false>();
-const SumRuns sum_runs_from = pick_sum_runs<true>();  // continues from the partial sums in beam_a / beam_b
+const SumRuns sum_runs = pick_sum_runs();
 #else
-const SumRuns sum_runs = sum_runs_baseline<false>;
-const SumRuns sum_runs_from = sum_runs_baseline<true>;
+const SumRuns sum_runs = sum_runs_baseline;
 #endif
 }  // namespace
 
@@ -266,20 +241,12 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   for (const Run& r : runs_) longest = std::max(longest, r.count);
   beam_.assign(2 * static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
   span_cursor_.assign(static_cast<std::size_t>(n_dirs_), 0);
-  if (mic_blocks() > 0) {
-    blk_.assign(static_cast<std::size_t>(kMicBlock) * decimation_ * poly_length_, {0.0f, 0.0f});
-    const std::int32_t block_elems = static_cast<std::int32_t>(kMicBlock) * decimation_ * poly_length_;
-    offsets_blk_.resize(offsets_.size());
-    for (std::size_t i = 0; i < offsets_.size(); ++i) offsets_blk_[i] = offsets_[i] % block_elems;
-  }
 }
 
 void Beamformer::clear_channels() { std::fill(lin_.begin(), lin_.end(), std::complex<float>(0.0f, 0.0f)); }
 
 std::size_t Beamformer::memory_bytes() const {
-  return (offsets_.size() + offsets_blk_.size()) * sizeof(std::int32_t) +
-         (weights_.size() + weights_dup_.size() + partials_.size()) * sizeof(float) +
-         (lin_.size() + poly_.size() + blk_.size()) * sizeof(std::complex<float>);
+  return offsets_.size() * sizeof(std::int32_t) + weights_.size() * sizeof(float) + (lin_.size() + poly_.size()) * sizeof(std::complex<float>);
 }
 
 void Beamformer::to_polyphase() {
@@ -402,126 +369,6 @@ void Beamformer::flush_cells(PendingCells& p, int n_runs, float scale, float* ou
   }
   p.count = 0;
 }
-void Beamformer::clear_block() { std::fill(blk_.begin(), blk_.end(), std::complex<float>(0.0f, 0.0f)); }
-
-void Beamformer::begin_demand_blocks(const CellDemand& demand) {
-  demand.require_shape("Beamformer.begin_demand_blocks", n_ranges_, n_dirs_);
-  if (mic_blocks() == 0) fail_argument("Beamformer.begin_demand_blocks", "microphones", n_mics_, "must be a multiple of 8");
-  work_intervals_ = demand.intervals_begin(0);
-  ++work_clock_;
-  WorkList* lru = &work_[0];
-  for (WorkList& w : work_) {
-    if (w.demand_id == demand.id() && w.owner == this) {  // seen lately: its list is still valid
-      current_ = &w;
-      w.last_use = work_clock_;
-      return;
-    }
-    if (w.last_use < lru->last_use) lru = &w;
-  }
-  current_ = lru;
-  std::vector<SpanWork>& span_work_ = lru->spans;
-  std::vector<CellWork>& cell_work_ = lru->cells;
-  // The span walk of run_demand(), recorded instead of summed: the same spans, cut at the range
-  // blocks, and the same one-bin cells (batched by range block and tap count; a cell's sums do not
-  // depend on its batch).
-  span_work_.clear();
-  cell_work_.clear();
-  std::int32_t partial = 0;
-  const float* zb = reinterpret_cast<const float*>(blk_.data());
-  CellWork pending[2];
-  pending[0].count = pending[1].count = 0;
-  auto flush = [&](CellWork& c, int taps) {
-    if (c.count == 0) return;
-    c.taps = taps;
-    c.partial = partial;
-    partial += 4 * kBeamCellBatch;
-    cell_work_.push_back(c);
-    c.count = 0;
-  };
-  for (int d = 0; d < n_dirs_; ++d) span_cursor_[static_cast<std::size_t>(d)] = 0;
-  std::int32_t off = 0;
-  for (const Run& r : runs_) {
-    const int r_end = r.i_first + r.count;
-    for (int d = 0; d < n_dirs_; ++d, off += n_taps_ * n_mics_) {
-      const RangeInterval* sb = demand.spans_begin(d);
-      const RangeInterval* se = demand.spans_end(d);
-      std::uint32_t& cursor = span_cursor_[static_cast<std::size_t>(d)];
-      while (sb + cursor < se && sb[cursor].end <= r.i_first) ++cursor;
-      const RangeInterval* ib = demand.intervals_begin(d);
-      const RangeInterval* ie = demand.intervals_end(d);
-      for (const RangeInterval* sp = sb + cursor; sp < se && sp->begin < r_end; ++sp) {
-        const int a = std::max(sp->begin, r.i_first), b = std::min(sp->end, r_end);
-        if (b - a == 1 && (a == sp->begin || b == sp->end)) {
-          CellWork& p = pending[taps_[d] - 1];
-          p.cells[p.count] = {zb + 2 * static_cast<std::ptrdiff_t>(a - r.i_first), offsets_blk_.data() + off,
-                              weights_dup_.data() + static_cast<std::size_t>(d) * n_mics_ * n_taps_ * 4};
-          p.out_index[p.count] = static_cast<std::size_t>(a) * n_dirs_ + d;
-          if (++p.count == kBeamCellBatch) flush(p, taps_[d]);
-          continue;
-        }
-        SpanWork s;
-        s.z = 2 * (a - r.i_first);
-        s.off = off;
-        s.w = d * n_mics_ * n_taps_ * 2;
-        s.count = b - a;
-        s.partial = partial;
-        partial += 2 * 2 * ((s.count + 3) / 4 * 4);
-        s.a = a;
-        s.d = d;
-        s.taps = taps_[d];
-        s.iv = static_cast<std::int32_t>(
-            std::upper_bound(ib, ie, a, [](int i, const RangeInterval& x) { return i < x.end; }) - work_intervals_);
-        s.ie = static_cast<std::int32_t>(ie - work_intervals_);
-        span_work_.push_back(s);
-      }
-    }
-    for (int g = 0; g < 2; ++g) flush(pending[g], g + 1);
-  }
-  if (partials_.size() < static_cast<std::size_t>(partial)) partials_.resize(static_cast<std::size_t>(partial));
-  lru->demand_id = demand.id();
-  lru->owner = this;
-  lru->last_use = work_clock_;
-}
-
-void Beamformer::sum_demand_block(int block, float scale, float* out, bool clear_outside) {
-  const bool first = block == 0, last = block == mic_blocks() - 1;
-  if (first && clear_outside) std::fill(out, out + static_cast<std::size_t>(n_ranges_) * n_dirs_, 0.0f);
-  const float* zp = reinterpret_cast<const float*>(blk_.data());
-  const SumRuns sum = first ? sum_runs : sum_runs_from;
-  for (const SpanWork& s : current_->spans) {
-    const int skip = s.taps * kMicBlock * block;  // runs of the blocks before (run j = mic x taps + tap)
-    float* pa = partials_.data() + s.partial;
-    float* pb = pa + 2 * ((s.count + 3) / 4 * 4);
-    sum(zp + s.z, offsets_blk_.data() + s.off + skip, weights_.data() + s.w + 2 * skip, s.taps * kMicBlock, s.count,
-        pa, pb);
-    if (!last) continue;
-    const int b = s.a + s.count;
-    const RangeInterval* ie = work_intervals_ + s.ie;
-    for (const RangeInterval* iv = work_intervals_ + s.iv; iv < ie && iv->begin < b; ++iv) {
-      const int c0 = std::max(iv->begin, s.a), c1 = std::min(iv->end, b);
-      for (int i = c0; i < c1; ++i) {
-        const int t = i - s.a;
-        const float re = pa[2 * t] - pb[2 * t + 1], im = pa[2 * t + 1] + pb[2 * t];
-        out[static_cast<std::size_t>(i) * n_dirs_ + s.d] = scale * std::sqrt(re * re + im * im);
-      }
-    }
-  }
-  for (const CellWork& c : current_->cells) {
-    const int skip = c.taps * kMicBlock * block;
-    BeamCell cells[kBeamCellBatch];
-    for (int k = 0; k < c.count; ++k) cells[k] = {c.cells[k].z, c.cells[k].off + skip, c.cells[k].wdup + 4 * skip};
-    float* sums = partials_.data() + c.partial;
-    if (first) sum_beam_cells(cells, c.count, c.taps * kMicBlock, sums);
-    else sum_beam_cells_from(cells, c.count, c.taps * kMicBlock, sums);
-    if (!last) continue;
-    for (int k = 0; k < c.count; ++k) {
-      const float* q = sums + 4 * k;  // {a_re, a_im, b_re, b_im}: beam = a + i b
-      const float re = q[0] - q[3], im = q[1] + q[2];
-      out[c.out_index[k]] = scale * std::sqrt(re * re + im * im);
-    }
-  }
-}
-
 void Beamformer::run_complex(std::complex<float>* out) {
   to_polyphase();
   run_impl<true>(1.0f, nullptr, out);

@@ -1,7 +1,5 @@
 #include "afnav/sim/sonar/cell_demand.hpp"
 
-#include <atomic>
-
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -12,11 +10,6 @@ namespace afnav::sim {
 namespace {
 int chunks(int bins) { return (bins + CellDemand::kSpanChunkBins - 1) / CellDemand::kSpanChunkBins; }
 }  // namespace
-
-std::uint64_t CellDemand::next_id() {
-  static std::atomic<std::uint64_t> counter{0};
-  return ++counter;
-}
 
 CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::size_t n)
     : n_ranges_(grid.n_ranges), n_azimuths_(grid.n_azimuths) {

@@ -246,18 +246,16 @@ PolyphasePulses::PolyphasePulses(const PulseTable& pulses, int decimation)
 namespace {
 // One echo (tabulated pulse `index`, amplitude a, pulse sample 0 at window index first) into
 // microphone m's polyphase rows; kept: its kept vectors per sub-pulse (whole pulses where clipped).
-// mic_rows: the microphone's polyphase row 0, row_step complex samples from one row to the next
-// (Beamformer::poly_row or block_row).
-inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, int len,
-                            std::complex<float>* mic_rows, std::ptrdiff_t row_step, int index, float a, int first,
-                            int kept) {
-  const int plen = pulses.length(), dec = poly.decimation();
+inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, Beamformer& bf, int m, int index,
+                            float a, int first, int kept) {
+  const int len = bf.window_length(), plen = pulses.length(), dec = poly.decimation();
   if (first >= 0 && first + dec * poly.sub_stride() <= len) {
     // Samples l = j + D t of the pulse go to window index first + j + D t: row
     // (first + j) % D, elements from (first + j) / D on, contiguous.
-    float* rows = reinterpret_cast<float*>(mic_rows);
-    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(index, 0)), poly.sub_stride(), rows,
-                dec > 1 ? 2 * row_step : 0, first, dec, poly.kept_begin(kept), kept);
+    float* rows = reinterpret_cast<float*>(bf.poly_row(m, 0));
+    const std::ptrdiff_t row_step = dec > 1 ? reinterpret_cast<float*>(bf.poly_row(m, 1)) - rows : 0;
+    axpy_phases(a, reinterpret_cast<const float*>(poly.sub(index, 0)), poly.sub_stride(), rows, row_step, first, dec,
+                poly.kept_begin(kept), kept);
     return;
   }
   // Clipped at the window's ends: the same sub-pulse runs, each cut to the window's samples.
@@ -270,18 +268,10 @@ inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& pol
     // Elements t of sub-pulse j: pulse sample j + D t < plen, window element q + t in [0, n_row).
     const int t0 = std::max(0, -q), t1 = std::min({(plen - j + dec - 1) / dec, n_row - q, stride});
     if (t0 >= t1) continue;
-    float* y = reinterpret_cast<float*>(mic_rows + row * row_step + q);
+    float* y = reinterpret_cast<float*>(bf.poly_row(m, row) + q);
     const float* x = reinterpret_cast<const float*>(poly.sub(index, j));
     axpy(a, x + 2 * t0, y + 2 * t0, 2 * (t1 - t0));
   }
-}
-
-// place_polyphase() into microphone m's polyphase channels of bf.
-inline void place_polyphase(const PulseTable& pulses, const PolyphasePulses& poly, Beamformer& bf, int m, int index,
-                            float a, int first, int kept) {
-  std::complex<float>* rows = bf.poly_row(m, 0);
-  const std::ptrdiff_t row_step = bf.decimation() > 1 ? bf.poly_row(m, 1) - rows : 0;
-  place_polyphase(pulses, poly, bf.window_length(), rows, row_step, index, a, first, kept);
 }
 
 inline int kept_of(const PolyphasePulses& poly, int index, float a, float tail_threshold) {
@@ -365,43 +355,6 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
   if (any) flush();
 }
 
-std::size_t echo_placements(const ArrayParams& array, const MediumParams& medium, double fs_hz,
-                            const PulseTable& pulses, const PolyphasePulses& poly, const PointReflector* reflectors,
-                            std::size_t n, const Beamformer& bf, float tail_threshold, EchoPlacement* out) {
-  check_decimation("echo_placements", poly, bf);
-  const int n_mics = bf.n_mics();
-  const EchoBatch batch(array, medium, fs_hz, pulses, poly, bf.window_start(), tail_threshold);
-  if (!batch.available() || n_mics > EchoBatch::kMaxMics)
-    fail_argument("echo_placements", "microphones", n_mics, "need EchoBatch (AVX2, omnidirectional microphones)");
-  std::size_t k = 0;
-  for_each_reflector(array, medium, fs_hz, pulses, reflectors, n, n_mics, bf.window_start(), bf.window_length(),
-                     [&](std::size_t r, const EchoSource& src) {
-                       batch.reflector(reflectors[r], src, out + k * static_cast<std::size_t>(n_mics));
-                       ++k;
-                     });
-  return k;
-}
-
-void place_echo_block(const PulseTable& pulses, const PolyphasePulses& poly, const EchoPlacement* placements,
-                      std::size_t n_reflectors, int block, Beamformer& bf) {
-  // As add_echoes_polyphase(): groups of 8 reflectors placed microphone by microphone, each
-  // sample's echoes in reflector order.
-  constexpr std::size_t kGroup = 8;
-  const int n_mics = bf.n_mics(), m0 = block * Beamformer::kMicBlock;
-  const int len = bf.window_length();
-  std::complex<float>* rows0 = bf.block_row(0, 0);
-  const std::ptrdiff_t row_step = bf.decimation() > 1 ? bf.block_row(0, 1) - rows0 : 0;
-  const std::ptrdiff_t mic_step = bf.block_row(1, 0) - rows0;
-  for (std::size_t g0 = 0; g0 < n_reflectors; g0 += kGroup) {
-    const std::size_t g1 = std::min(n_reflectors, g0 + kGroup);
-    for (int mb = 0; mb < Beamformer::kMicBlock; ++mb)
-      for (std::size_t g = g0; g < g1; ++g) {
-        const EchoPlacement& e = placements[g * static_cast<std::size_t>(n_mics) + m0 + mb];
-        if (e.kept > 0) place_polyphase(pulses, poly, len, rows0 + mb * mic_step, row_step, e.index, e.a, e.first, e.kept);
-      }
-  }
-}
-
 NoiseBank::NoiseBank(const std::vector<float>& call_samples, int n_channels, int min_length)
     : n_channels_(n_channels) {
   const int n_call = static_cast<int>(call_samples.size());
@@ -475,24 +428,15 @@ AFNAV_CLONES void scale_copy(float sigma, const float* __restrict s, float* __re
 }  // namespace
 
 void NoiseBank::set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const {
-  set_rows(seed, sigma, bf, 0, bf.n_mics(), false);
-}
-
-void NoiseBank::set_polyphase_block(std::uint64_t seed, float sigma, Beamformer& bf, int block) const {
-  set_rows(seed, sigma, bf, block * Beamformer::kMicBlock, (block + 1) * Beamformer::kMicBlock, true);
-}
-
-void NoiseBank::set_rows(std::uint64_t seed, float sigma, Beamformer& bf, int m0, int m1, bool into_block) const {
   std::uint64_t state = seed ^ 0xA0761D6478BD642Full;  // the draws of noise_into()
   const int shift = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_channels_));
-  for (int m = 0; m < m0; ++m) splitmix64(state);  // the positions of the microphones before
   const int len = bf.window_length(), dec = bf.decimation();
-  for (int m = m0; m < m1; ++m) {
+  for (int m = 0; m < bf.n_mics(); ++m) {
     const int ch = (m + shift) % n_channels_;
     const std::complex<float>* src = bank_.data() + static_cast<std::ptrdiff_t>(ch) * length_;
     int pos = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(length_));
-    std::complex<float>* rows = into_block ? bf.block_row(m - m0, 0) : bf.poly_row(m, 0);
-    const std::ptrdiff_t row_step = (into_block ? bf.block_row(m - m0, 1 % dec) : bf.poly_row(m, 1 % dec)) - rows;  // 0 when dec == 1
+    std::complex<float>* rows = bf.poly_row(m, 0);
+    const std::ptrdiff_t row_step = bf.poly_row(m, 1 % dec) - rows;  // 0 when dec == 1
     if (dec == poly_dec_ && len <= length_) {
       // Row p holds window samples g = p + D e, i.e. bank samples pos + p + D e (mod length): one
       // contiguous run of the bank's phase (pos + p) % D, and a second one after the wrap.

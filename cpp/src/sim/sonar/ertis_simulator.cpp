@@ -103,10 +103,6 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   calibration_ = 1.0 / peak;
 
   fast_ = std::make_unique<FastPath>(params_, pulses_, noise_.get(), carrier_hz_);
-
-  const EchoBatch batch(params_.array, params_.medium, fs, pulses_, poly_pulses_, beamformer_.window_start(),
-                        pulse_tail_threshold());
-  mic_blocks_available_ = batch.available() && beamformer_.mic_blocks() > 0 && n_mics() <= EchoBatch::kMaxMics;
 }
 
 std::size_t ErtisSimulator::memory_bytes() const {
@@ -148,35 +144,11 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
   std::sort(by_arrival_.begin(), by_arrival_.end());
   sorted_.clear();
   for (const auto& v : by_arrival_) sorted_.push_back(reflectors[v.second]);
-  if (demand != nullptr && mic_blocks_used()) {
-    render_mic_blocks(n, seed, sigma, out, *demand, clear_outside);
-    return;
-  }
   if (noise_) noise_->set_polyphase(seed, sigma, beamformer_);
   else beamformer_.clear_polyphase();
   add_echoes_polyphase(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_, sorted_.data(), n,
                        beamformer_, pulse_tail_threshold());
   beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand, clear_outside);
-}
-
-void ErtisSimulator::render_mic_blocks(std::size_t n, std::uint64_t seed, float sigma, float* out,
-                                       const CellDemand& demand, bool clear_outside) {
-  // Per block of 8 microphones: their noise (the same draws), their echoes (every reflector's,
-  // computed once for all microphones), then their share of each demanded cell's sums. A sample of
-  // microphone m gets noise and m's echoes in the same order as in the 32-microphone path, and each
-  // cell's fma chain runs over the same runs in the same order (blocks in microphone order), so
-  // the cells get the same bits (SonarMicBlocks.*).
-  // Grows to the most reflectors seen (as the extractor's buffers do), then allocates no more.
-  if (placements_.size() < n * static_cast<std::size_t>(n_mics())) placements_.resize(n * static_cast<std::size_t>(n_mics()));
-  const std::size_t n_refl = echo_placements(params_.array, params_.medium, params_.call.fs_hz, pulses_, poly_pulses_,
-                                             sorted_.data(), n, beamformer_, pulse_tail_threshold(), placements_.data());
-  beamformer_.begin_demand_blocks(demand);
-  for (int b = 0; b < beamformer_.mic_blocks(); ++b) {
-    if (noise_) noise_->set_polyphase_block(seed, sigma, beamformer_, b);
-    else beamformer_.clear_block();
-    place_echo_block(pulses_, poly_pulses_, placements_.data(), n_refl, b, beamformer_);
-    beamformer_.sum_demand_block(b, static_cast<float>(calibration_), out, clear_outside);
-  }
 }
 
 float ErtisSimulator::pulse_tail_threshold() const {

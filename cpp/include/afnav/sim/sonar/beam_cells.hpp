@@ -25,8 +25,5 @@ constexpr int kBeamCellBatch = 4;  // cells per pass
 
 // sums[4 k .. 4 k + 3] = {a_re, a_im, b_re, b_im} of cells[k], k < count (1 .. kBeamCellBatch).
 void sum_beam_cells(const BeamCell* cells, int count, int n_runs, float* sums);
-// The same, each float's chain continued from the value in sums (partial sums of the runs before,
-// e.g. of earlier microphone blocks): the same bits as one call over all the runs.
-void sum_beam_cells_from(const BeamCell* cells, int count, int n_runs, float* sums);
 
 }  // namespace afnav::sim

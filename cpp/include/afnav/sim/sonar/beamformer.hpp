@@ -82,23 +82,6 @@ class Beamformer {
   void run_polyphase(float scale, float* out, const CellDemand* demand = nullptr, bool clear_outside = true);
   std::size_t memory_bytes() const;
 
-  // Demand render by microphone blocks (ErtisSimulator::energyscape with a demand): the channels of kMicBlock microphones at
-  // a time in one reused buffer (0.8 MB for the eRTIS: it stays in L2 through noise, echoes and
-  // that block's part of the delay-and-sum; the 32 microphones' 3.1 MB do not fit). Block row
-  // (m - block * kMicBlock, phase) stands for poly_row(m, phase); same layout and zero padding.
-  // begin_demand_blocks() turns the demand into a work list (spans, batches of isolated cells)
-  // with a partial sum per cell (kept for the last 4 demands); sum_demand_block(b) adds block b's runs to them, each float's
-  // fma chain continued in run order, and the last block writes the cells: exactly
-  // run_polyphase()'s values with the demand.
-  static constexpr int kMicBlock = 8;
-  int mic_blocks() const { return n_mics_ % kMicBlock == 0 ? n_mics_ / kMicBlock : 0; }  // 0: not available
-  std::complex<float>* block_row(int m_in_block, int phase) {
-    return blk_.data() + (static_cast<std::ptrdiff_t>(m_in_block) * decimation_ + phase) * poly_length_;
-  }
-  void clear_block();
-  void begin_demand_blocks(const CellDemand& demand);
-  void sum_demand_block(int block, float scale, float* out, bool clear_outside = true);
-
  private:
   template <bool Complex>
   void run_impl(float scale, float* out_mag, std::complex<float>* out_cpx);
@@ -127,39 +110,6 @@ class Beamformer {
   };
   PendingCells pending_[2];
   void flush_cells(PendingCells& p, int n_runs, float scale, float* out);
-
-  // Microphone blocks (see kMicBlock).
-  std::vector<std::complex<float>> blk_;      // [mic in block][phase][poly_length]
-  std::vector<std::int32_t> offsets_blk_;     // offsets_ into blk_ (mic m as m % kMicBlock)
-  struct SpanWork {
-    std::int32_t z;        // float offset of the span's first bin from its range block's offsets
-    std::int32_t off;      // offsets_blk_ index of the (range block, direction)
-    std::int32_t w;        // weights_ float index of the direction
-    std::int32_t count;    // bins
-    std::int32_t partial;  // partials_ float index: a part (2 x count rounded up to 4 bins), then b part
-    std::int32_t a, d, taps;
-    std::int32_t iv;  // the demand's first interval ending after bin a (index from intervals_begin(0))
-    std::int32_t ie;  // the column's intervals' end (same indexing)
-  };
-  struct CellWork {
-    BeamCell cells[kBeamCellBatch];  // block 0's runs (blk_, offsets_blk_, weights_dup_)
-    std::size_t out_index[kBeamCellBatch];
-    std::int32_t count, taps, partial;  // partials_: 4 floats per cell
-  };
-  // Work lists of the last kWorkLists demands (a closed loop renders its sensors' demands in turn).
-  struct WorkList {
-    std::uint64_t demand_id = 0;           // CellDemand::id() (0: unused)
-    const Beamformer* owner = nullptr;     // the object whose buffers the cells' pointers are into
-    std::uint64_t last_use = 0;
-    std::vector<SpanWork> spans;
-    std::vector<CellWork> cells;
-  };
-  static constexpr int kWorkLists = 4;
-  WorkList work_[kWorkLists];
-  WorkList* current_ = nullptr;
-  std::uint64_t work_clock_ = 0;
-  std::vector<float> partials_;                    // of the current work list
-  const RangeInterval* work_intervals_ = nullptr;  // the current demand's intervals_begin(0)
 };
 
 }  // namespace afnav::sim

@@ -58,16 +58,10 @@ class CellDemand {
   int mask_words() const { return mask_words_; }
   void columns_meeting(int i0, int i1, std::uint64_t* mask) const;
 
-  // Different for every constructed demand, the same for its copies (a demand never changes after
-  // construction): lets a renderer keep what it derived from a demand (Beamformer's work list).
-  std::uint64_t id() const { return id_; }
-
   bool contains(int range_index, int azimuth_index) const;
   std::vector<std::uint32_t> cells() const;  // flat indices, sorted
 
  private:
-  static std::uint64_t next_id();
-  std::uint64_t id_ = next_id();
   int n_ranges_ = 0, n_azimuths_ = 0;
   std::size_t cell_count_ = 0;
   std::vector<RangeInterval> intervals_, spans_;       // column after column

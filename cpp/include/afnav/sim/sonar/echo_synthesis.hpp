@@ -78,19 +78,6 @@ void add_echoes_polyphase(const ArrayParams& array, const MediumParams& medium, 
                           const PolyphasePulses& poly, const PointReflector* reflectors, std::size_t n, Beamformer& bf,
                           float tail_threshold = 0.0f);
 
-// For the demand render by microphone blocks (ErtisSimulator::energyscape with a demand): add_echoes_polyphase() in two steps.
-// echo_placements() writes every microphone's echo of each reflector with an echo in the window
-// (EchoBatch; out[k * n_mics + m] for the k-th such reflector, in the given order) and returns their
-// count; it needs EchoBatch::available() (throws InvalidArgument otherwise). place_echo_block()
-// then adds the echoes of bf's microphone block `block` into its block rows, in the order of
-// add_echoes_polyphase(), so every sample gets the same sums.
-struct EchoPlacement;
-std::size_t echo_placements(const ArrayParams& array, const MediumParams& medium, double fs_hz,
-                            const PulseTable& pulses, const PolyphasePulses& poly, const PointReflector* reflectors,
-                            std::size_t n, const Beamformer& bf, float tail_threshold, EchoPlacement* out);
-void place_echo_block(const PulseTable& pulses, const PolyphasePulses& poly, const EchoPlacement* placements,
-                      std::size_t n_reflectors, int block, Beamformer& bf);
-
 // A bank of matched-filtered analytic white noise (unit variance per microphone sample before
 // the filter), made at construction by the same FFT matched filter as process(). Each call takes,
 // for every microphone, a different bank channel at a seeded random circular offset.
@@ -103,9 +90,6 @@ class NoiseBank {
   void set(std::uint64_t seed, float sigma, Beamformer& bf) const;
   // The same, written into bf's polyphase channels (for run_polyphase()).
   void set_polyphase(std::uint64_t seed, float sigma, Beamformer& bf) const;
-  // The same draws and values for the microphones of block `block` only (Beamformer::kMicBlock of
-  // them), written into bf's block rows (block_row(m - first microphone, phase)).
-  void set_polyphase_block(std::uint64_t seed, float sigma, Beamformer& bf, int block) const;
   // Keeps a copy of the bank split by sample phase for beamformers of this decimation, so that
   // set_polyphase() writes every polyphase row as contiguous runs (the same values).
   void prepare_polyphase(int decimation);
@@ -120,7 +104,6 @@ class NoiseBank {
   std::vector<std::complex<float>> bank_;  // [channel][length]
   int poly_dec_ = 0, poly_stride_ = 0;
   std::vector<std::complex<float>> poly_bank_;  // [channel][phase][poly_stride_]: bank sample phase + D e
-  void set_rows(std::uint64_t seed, float sigma, Beamformer& bf, int m0, int m1, bool into_block) const;
 };
 
 // splitmix64: a tiny, well-mixed generator for seeds and hash-based positions.

@@ -19,7 +19,6 @@
 #include "afnav/sim/scene.hpp"
 #include "afnav/sim/sonar/beamformer.hpp"
 #include "afnav/sim/sonar/cell_demand.hpp"
-#include "afnav/sim/sonar/echo_batch.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 #include "afnav/sim/sonar/ertis_params.hpp"
 #include "afnav/sim/sonar/fast_path.hpp"
@@ -74,13 +73,6 @@ class ErtisSimulator {
                    SonarMode mode = SonarMode::full_chain, const CellDemand* demand = nullptr,
                    bool clear_outside = true);
 
-  // Full chain with a demand: noise, echoes and delay-and-sum one block of Beamformer::kMicBlock
-  // microphones at a time through one buffer that stays in L2, each cell's sums continued from
-  // block to block (true, the default, where available: AVX2 EchoBatch and a multiple of 8
-  // microphones), or the whole 32-microphone channels per step (false). Both give the same bits.
-  void set_mic_blocks(bool on) { mic_blocks_ = on; }
-  bool mic_blocks_used() const { return mic_blocks_ && mic_blocks_available_; }
-
   // Time-domain microphone signals out[m * recording_samples() + t] (n_mics() channels).
   void mic_signals(const Scene& scene_world, const Pose2D& sensor_pose_world, std::uint64_t noise_seed, float* out);
   void mic_signals(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float* out);
@@ -95,8 +87,6 @@ class ErtisSimulator {
 
  private:
   void check_recording(int channels, int samples) const;
-  void render_mic_blocks(std::size_t n, std::uint64_t seed, float sigma, float* out, const CellDemand& demand,
-                         bool clear_outside);
   MatchedFilter& matched_filter(int samples, int window_end);
 
   ErtisParams params_;
@@ -108,8 +98,6 @@ class ErtisSimulator {
   std::unique_ptr<NoiseBank> noise_;
   std::vector<std::pair<double, std::uint32_t>> by_arrival_;  // scratch of the per-tick synthesis:
   std::vector<PointReflector> sorted_;                         // the reflectors by arrival time
-  std::vector<EchoPlacement> placements_;                      // [reflector][mic] (render_mic_blocks)
-  bool mic_blocks_ = true, mic_blocks_available_ = false;
   SceneReflectors extractor_;
   MicSynthesizer mic_;
   double calibration_ = 1.0;
