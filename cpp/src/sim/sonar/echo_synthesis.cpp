@@ -40,6 +40,24 @@ const Axpy axpy = pick_axpy();
 const Axpy axpy = axpy_baseline;
 #endif
 
+// The vector counts 1..10 unrolled by a kernel template KERNEL<V>, longer echoes by the generic
+// body: one switch for every instruction-set clone (expanded inside each, so the clone's target
+// attributes apply to the inlined kernel).
+#define AFNAV_AXPY_PHASES_DISPATCH(KERNEL)                                                  \
+  switch (n_vec) {                                                                          \
+    case 1: return KERNEL<1>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 2: return KERNEL<2>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 3: return KERNEL<3>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 4: return KERNEL<4>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 5: return KERNEL<5>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 6: return KERNEL<6>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 7: return KERNEL<7>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 8: return KERNEL<8>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 9: return KERNEL<9>(a, sub, stride, rows, row_step, first, dec, begin);            \
+    case 10: return KERNEL<10>(a, sub, stride, rows, row_step, first, dec, begin);          \
+    default: axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);    \
+  }
+
 // One echo into D polyphase rows: sub-pulse j (sub + j * 2 stride floats, 2 stride floats, stride
 // a multiple of 4) goes to row (first + j) % D from element (first + j) / D on; rows are row_step
 // floats apart.
@@ -79,24 +97,7 @@ inline __attribute__((always_inline)) void axpy_phases_fixed(float a, const floa
 __attribute__((target("avx2,fma"))) void axpy_phases_avx2(float a, const float* sub, int stride, float* rows,
                                                           std::ptrdiff_t row_step, int first, int dec, int begin,
                                                           int n_vec) {
-  switch (n_vec) {
-#define AFNAV_PHASES_CASE(V) \
-  case V:                    \
-    return axpy_phases_fixed<V>(a, sub, stride, rows, row_step, first, dec, begin);
-    AFNAV_PHASES_CASE(1)
-    AFNAV_PHASES_CASE(2)
-    AFNAV_PHASES_CASE(3)
-    AFNAV_PHASES_CASE(4)
-    AFNAV_PHASES_CASE(5)
-    AFNAV_PHASES_CASE(6)
-    AFNAV_PHASES_CASE(7)
-    AFNAV_PHASES_CASE(8)
-    AFNAV_PHASES_CASE(9)
-    AFNAV_PHASES_CASE(10)
-#undef AFNAV_PHASES_CASE
-    default:
-      axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
-  }
+  AFNAV_AXPY_PHASES_DISPATCH(axpy_phases_fixed)
 }
 // The same with 16 floats per fused multiply-add where the CPU has AVX-512 (the same operation
 // per float, so the same bits; an odd vector count ends with one 8-float step). Measured ~4 %
@@ -125,24 +126,7 @@ __attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void 
 __attribute__((target("avx512f,avx512vl,avx2,fma"))) void axpy_phases_avx512(float a, const float* sub, int stride,
                                                                              float* rows, std::ptrdiff_t row_step,
                                                                              int first, int dec, int begin, int n_vec) {
-  switch (n_vec) {
-#define AFNAV_PHASES_CASE(V) \
-  case V:                    \
-    return axpy_phases_512<V>(a, sub, stride, rows, row_step, first, dec, begin);
-    AFNAV_PHASES_CASE(1)
-    AFNAV_PHASES_CASE(2)
-    AFNAV_PHASES_CASE(3)
-    AFNAV_PHASES_CASE(4)
-    AFNAV_PHASES_CASE(5)
-    AFNAV_PHASES_CASE(6)
-    AFNAV_PHASES_CASE(7)
-    AFNAV_PHASES_CASE(8)
-    AFNAV_PHASES_CASE(9)
-    AFNAV_PHASES_CASE(10)
-#undef AFNAV_PHASES_CASE
-    default:
-      axpy_phases_body(a, sub, stride, rows, row_step, first, dec, begin, n_vec);
-  }
+  AFNAV_AXPY_PHASES_DISPATCH(axpy_phases_512)
 }
 AxpyPhases pick_axpy_phases() {
   __builtin_cpu_init();
