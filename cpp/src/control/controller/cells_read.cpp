@@ -6,10 +6,10 @@
 // must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
 // tests, which render only these cells, would catch a miss).
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/marked_cells.hpp"
 #include "afnav/control/error.hpp"
 
 namespace afnav {
@@ -38,20 +38,10 @@ std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
     for (std::uint32_t c = 0; c < n_cells; ++c) cells.push_back(c);
   }
   // Sorted and without repeats, through a mark per grid cell (linear; a sort took most of the time).
-  // Eight unmarked cells are skipped at once (the mark vector has 8 unmarked bytes of padding).
-  std::vector<unsigned char> marked(grid_.size() + 8, 0);
+  std::vector<unsigned char> marked(grid_.size() + 8, 0);  // 8 bytes of padding: for_each_marked
   for (std::uint32_t c : cells) marked[c] = 1;
   cells.clear();
-  for (std::size_t c = 0; c < grid_.size();) {
-    std::uint64_t eight;
-    std::memcpy(&eight, marked.data() + c, sizeof eight);
-    if (eight == 0) {
-      c += 8;
-      continue;
-    }
-    if (marked[c]) cells.push_back(static_cast<std::uint32_t>(c));
-    ++c;
-  }
+  for_each_marked(marked.data(), grid_.size(), [&](std::size_t c) { cells.push_back(static_cast<std::uint32_t>(c)); });
   return cells;
 }
 

@@ -1,10 +1,10 @@
 #include "afnav/sim/sonar/cell_demand.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "afnav/control/error.hpp"
+#include "afnav/control/marked_cells.hpp"
 
 namespace afnav::sim {
 namespace {
@@ -18,7 +18,7 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
   if (n > 0 && cells == nullptr) fail_argument("CellDemand", "cells", "null", "with " + std::to_string(n) + " cells");
   // A mark per cell in column-major order (column k's bins at k * n_ranges + i), read column by
   // column, so each column's bins come out ascending: linear in the grid and the cells (sorting
-  // the cells took most of the time). Eight unmarked bins are skipped at once.
+  // the cells took most of the time).
   std::vector<unsigned char> marked(size + 8, 0);
   const auto n_az = static_cast<std::uint32_t>(n_azimuths_);
   for (std::size_t q = 0; q < n; ++q) {
@@ -35,22 +35,15 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
     interval_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(intervals_.size());
     span_at_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(spans_.size());
     const unsigned char* col = marked.data() + static_cast<std::size_t>(k) * n_ranges_;
-    for (int i = 0; i < n_ranges_;) {
-      std::uint64_t eight;
-      std::memcpy(&eight, col + i, sizeof eight);  // bins i .. i + 7 (past the column's end: the next one's, or padding)
-      if (eight == 0) {
-        i += 8;
-        continue;
-      }
-      if (col[i]) {
-        ++cell_count_;
-        if (intervals_.size() > interval_at_[static_cast<std::size_t>(k)] && intervals_.back().end == i)
-          ++intervals_.back().end;
-        else
-          intervals_.push_back({i, i + 1});
-      }
-      ++i;
-    }
+    // Bins past the column's end are the next column's marks or the padding: readable.
+    for_each_marked(col, static_cast<std::size_t>(n_ranges_), [&](std::size_t bin) {
+      const int i = static_cast<int>(bin);
+      ++cell_count_;
+      if (intervals_.size() > interval_at_[static_cast<std::size_t>(k)] && intervals_.back().end == i)
+        ++intervals_.back().end;
+      else
+        intervals_.push_back({i, i + 1});
+    });
     for (std::size_t t = interval_at_[static_cast<std::size_t>(k)]; t < intervals_.size(); ++t) {
       const RangeInterval& iv = intervals_[t];
       if (spans_.size() > span_at_[static_cast<std::size_t>(k)]) {
