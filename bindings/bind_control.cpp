@@ -148,7 +148,14 @@ void bind_control(py::module_& parent) {
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
                      "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")
       .def_readwrite("record_peak_m", &EchoMemoryParams::record_peak_m,
-                     "> 0: remember an echo with its column's peak over this range beyond its first cell [m]");
+                     "> 0: remember an echo with its column's peak over this range beyond its first cell [m]")
+      .def_readwrite("sidelobe_envelope", &EchoMemoryParams::sidelobe_envelope,
+                     "the sonar's sidelobe envelope G(du) (odd length, step sidelobe_du; empty: no ghost test)")
+      .def_readwrite("sidelobe_du", &EchoMemoryParams::sidelobe_du, "step of sidelobe_envelope in u = sin(azimuth)")
+      .def_readwrite("ghost_window_m", &EchoMemoryParams::ghost_window_m,
+                     "range over which a strong echo's sidelobes spread, each side [m]")
+      .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,
+                     "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
       .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");

@@ -234,6 +234,20 @@ void bind_sonar(py::module_& parent) {
       .def_property_readonly("calibration", &ErtisSimulator::calibration)
       .def_property_readonly("memory_bytes", &ErtisSimulator::memory_bytes)
       .def_property_readonly("params", &ErtisSimulator::params)
+      .def("sidelobe_envelope",
+           [](ErtisSimulator& s, double max_range_m, double du_step, double window_m) {
+             std::vector<float> g;
+             {
+               py::gil_scoped_release release;
+               g = s.sidelobe_envelope(max_range_m, du_step, window_m);
+             }
+             py::array_t<float> a(static_cast<py::ssize_t>(g.size()));
+             std::copy(g.begin(), g.end(), a.mutable_data());
+             return a;
+           },
+           py::arg("max_range_m") = 1.2, py::arg("du_step") = 0.01, py::arg("window_m") = 0.045,
+           "The array's azimuth sidelobe envelope G(du) from full-chain point-reflector images (0 over "
+           "the main lobe), du = (j - (n - 1) / 2) x du_step: EchoMemoryParams.sidelobe_envelope")
       .def_property_readonly("call", [](const ErtisSimulator& s) {
         py::array_t<float> a(static_cast<py::ssize_t>(s.call().size()));
         std::copy(s.call().begin(), s.call().end(), a.mutable_data());

@@ -86,6 +86,12 @@ def params_from_dict(table: dict, where: str = "controller parameters") -> Contr
 
 def _set(obj, name: str, value, where: str) -> None:
     current = getattr(obj, name)
+    if isinstance(current, list):  # a list of numbers (memory.sidelobe_envelope)
+        if not isinstance(value, (list, tuple)) or any(isinstance(v, bool) or not isinstance(v, (int, float))
+                                                       for v in value):
+            raise ValueError(f"{where} = {value!r}: must be a list of numbers")
+        setattr(obj, name, [float(v) for v in value])
+        return
     if isinstance(current, bool):
         if not isinstance(value, bool):
             raise ValueError(f"{where} = {value!r}: must be true or false")

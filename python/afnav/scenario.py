@@ -618,7 +618,7 @@ def _reactive_parts(sc: Scenario, sensors: list):
         sim = _simulator(settings)
     except ValueError as e:
         raise ScenarioError(f"{sc.source}: sonar = {table!r}: {e}") from None
-    table = sc.data.get("controller", {})
+    table = _with_sidelobe_envelope(sc.data.get("controller", {}), settings)
     mounts = tuple((float(m.alpha_rad), float(m.beta_rad), float(m.l_m)) for m in sensors)
     try:
         key = json.dumps(table, sort_keys=True)
@@ -632,6 +632,31 @@ def _reactive_parts(sc: Scenario, sensors: list):
     except ValueError as e:
         raise ScenarioError(f"{sc.source}: {e}") from None
     return sim, controller
+
+
+@functools.lru_cache(maxsize=4)
+def _sidelobe_envelope(settings: tuple) -> tuple:
+    """The simulated sonar's sidelobe envelope (ErtisSimulator.sidelobe_envelope, ~0.3 s), per
+    [sonar] table and process."""
+    return tuple(float(g) for g in _simulator(settings).sidelobe_envelope())
+
+
+def _with_sidelobe_envelope(table, settings: tuple):
+    """The [controller] table with memory.sidelobe_envelope filled in from the simulated sonar
+    when the echo memory's ghost test is on (memory.ghost_margin > 0, the default) and the table
+    gives no envelope of its own: the envelope belongs to the sonar, which the scenario's [sonar]
+    table defines (docs/controller.md, "Sidelobe ghosts")."""
+    if not isinstance(table, dict):
+        return table  # params_from_dict reports it
+    memory = table.get("memory", {})
+    if not isinstance(memory, dict) or "sidelobe_envelope" in memory:
+        return table
+    margin = memory.get("ghost_margin", _core.control.ControllerParams().memory.ghost_margin)
+    if isinstance(margin, bool) or not isinstance(margin, (int, float)) or not margin > 0:
+        return table
+    out = dict(table)
+    out["memory"] = {**memory, "sidelobe_envelope": list(_sidelobe_envelope(settings))}
+    return out
 
 
 def _new_controller(mounts: tuple, table: dict):

@@ -201,6 +201,22 @@ class EchoMemoryParams:
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def ghost_margin(self) -> float:
+        """
+        > 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off
+        """
+    @ghost_margin.setter
+    def ghost_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ghost_window_m(self) -> float:
+        """
+        range over which a strong echo's sidelobes spread, each side [m]
+        """
+    @ghost_window_m.setter
+    def ghost_window_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def horizon_s(self) -> float:
         """
         an unobservable echo is kept this long [s]; 0: off
@@ -255,6 +271,22 @@ class EchoMemoryParams:
         """
     @record_row_fraction.setter
     def record_row_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sidelobe_du(self) -> float:
+        """
+        step of sidelobe_envelope in u = sin(azimuth)
+        """
+    @sidelobe_du.setter
+    def sidelobe_du(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sidelobe_envelope(self) -> list[float]:
+        """
+        the sonar's sidelobe envelope G(du) (odd length, step sidelobe_du; empty: no ghost test)
+        """
+    @sidelobe_envelope.setter
+    def sidelobe_envelope(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def tick_period_s(self) -> float:

@@ -402,6 +402,10 @@ class ErtisSimulator:
         ...
     def _reflectors_scene(self, segments_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], segment_roughness: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circles_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], circle_reflectivity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], sensor_pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int8]]:
         ...
+    def sidelobe_envelope(self, max_range_m: typing.SupportsFloat | typing.SupportsIndex = 1.2, du_step: typing.SupportsFloat | typing.SupportsIndex = 0.01, window_m: typing.SupportsFloat | typing.SupportsIndex = 0.045) -> numpy.typing.NDArray[numpy.float32]:
+        """
+        The array's azimuth sidelobe envelope G(du) from full-chain point-reflector images (0 over the main lobe), du = (j - (n - 1) / 2) x du_step: EchoMemoryParams.sidelobe_envelope
+        """
     @property
     def calibration(self) -> float:
         ...

@@ -95,8 +95,15 @@ void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak,
-                            int peak_rows) {
+                            int peak_rows, SidelobeFilter* ghosts) {
   const int n_az = grid.n_azimuths;
+  if (ghosts != nullptr && !ghosts->enabled()) ghosts = nullptr;
+  if (ghosts != nullptr && !mask.runs.empty()) {
+    // The lowest level a recorded cell can have: no strong cell below it can matter.
+    float min_floor = row_floor[mask.runs.front().row];
+    for (const MaskRun& run : mask.runs) min_floor = std::min(min_floor, row_floor[run.row]);
+    ghosts->begin(mask, energyscape, cap, min_floor + threshold);
+  }
   std::fill(first_row, first_row + n_az, -1);
   int last_first_row = -1;  // the farthest row in which some column had its first hit
   const bool ghosts_out = row_fraction > 0.f && row_peak != nullptr;
@@ -141,6 +148,7 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
     for (; c < run.length; ++c) {
       const int az = az0 + c;
       if (!(e[c] > level) || first_row[az] >= 0) continue;
+      if (ghosts != nullptr && !(e[c] > ghosts->bound(row, az))) continue;  // a sidelobe: look further
       first_row[az] = row;
       last_first_row = row;
       first_amplitude[az] = above_floor(sanitise_amplitude(e[c], cap), row_floor[run.row]);

@@ -74,6 +74,9 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
   row_peak_.assign(static_cast<std::size_t>(grid_.n_ranges), 0.f);
   record_peak_rows_ = static_cast<int>(std::lround(params_.memory.record_peak_m / grid_.range_step_m()));
+  if (params_.memory.ghost_margin > 0.0 && !params_.memory.sidelobe_envelope.empty())
+    ghosts_ = SidelobeFilter(params_.memory.sidelobe_envelope, params_.memory.sidelobe_du, grid_,
+                             params_.memory.ghost_window_m, params_.memory.ghost_margin);
 }
 
 bool LayeredController::set_stale(int sensor, bool stale) {
@@ -177,7 +180,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
                              layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
                              memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
-                             record_peak_rows_);
+                             record_peak_rows_, &ghosts_);
   }
   const auto t1 = Clock::now();
 

@@ -1,5 +1,7 @@
 #include "afnav/control/controller/params.hpp"
 
+#include <string>
+
 #include <cmath>
 
 #include "afnav/control/error.hpp"
@@ -88,6 +90,17 @@ void EchoMemoryParams::validate() const {
   if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))
     fail_argument(where, "record_peak_m", record_peak_m, "must be in [0, 0.5]");
   if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
+  if (!sidelobe_envelope.empty() && sidelobe_envelope.size() % 2 == 0)
+    fail_argument(where, "sidelobe_envelope length", sidelobe_envelope.size(),
+                  "length must be odd (du = 0 in the middle)");
+  for (std::size_t j = 0; j < sidelobe_envelope.size(); ++j)
+    if (!(sidelobe_envelope[j] >= 0.f && sidelobe_envelope[j] <= 2.f))
+      fail_argument(where, "sidelobe_envelope[" + std::to_string(j) + "]",
+                    static_cast<double>(sidelobe_envelope[j]), "must be in [0, 2]");
+  require_positive(where, "sidelobe_du", sidelobe_du);
+  if (!(ghost_window_m > 0.0 && ghost_window_m <= 0.5))
+    fail_argument(where, "ghost_window_m", ghost_window_m, "must be in (0, 0.5]");
+  require_non_negative(where, "ghost_margin", ghost_margin);
 }
 
 void ControllerParams::validate() const {

@@ -105,6 +105,59 @@ ErtisSimulator::ErtisSimulator(const ErtisParams& params)
   fast_ = std::make_unique<FastPath>(params_, pulses_, noise_.get(), carrier_hz_);
 }
 
+std::vector<float> ErtisSimulator::sidelobe_envelope(double max_range_m, double du_step, double window_m) {
+  const char* where = "ErtisSimulator::sidelobe_envelope";
+  if (!(max_range_m >= 0.6 && max_range_m <= grid().r_max_m))
+    throw InvalidArgument(std::string(where) + ": max_range_m = " + std::to_string(max_range_m) +
+                          " must be in [0.6, the grid's last range]");
+  if (!(du_step > 0.0 && du_step <= 0.1))
+    throw InvalidArgument(std::string(where) + ": du_step = " + std::to_string(du_step) + " must be in (0, 0.1]");
+  if (!(window_m > 0.0 && window_m <= 0.5))
+    throw InvalidArgument(std::string(where) + ": window_m = " + std::to_string(window_m) + " must be in (0, 0.5]");
+  const PolarGrid& g = grid();
+  const int half = static_cast<int>(std::lround(2.0 / du_step)), n = 2 * half + 1;
+  const int window_rows = std::max(1, static_cast<int>(std::lround(window_m / g.range_step_m())));
+  std::vector<float> env(static_cast<std::size_t>(n), 0.0f);
+  std::vector<float> img(g.size());
+  std::vector<double> u(static_cast<std::size_t>(g.n_azimuths));
+  for (int k = 0; k < g.n_azimuths; ++k) u[static_cast<std::size_t>(k)] = std::sin(g.azimuth_rad(k));
+  const double noise = params_.noise_std;
+  params_.noise_std = 0.0;  // noise-free images (restored below, also on a throw)
+  struct Restore {
+    double& x;
+    double v;
+    ~Restore() { x = v; }
+  } restore{params_.noise_std, noise};
+  for (double r = 0.6; r <= max_range_m + 1e-9; r += 0.15) {
+    for (int a_deg = -85; a_deg <= 85; a_deg += 5) {
+      const double a = a_deg * M_PI / 180.0;
+      PointReflector ref;
+      ref.position_m = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      energyscape(&ref, 1, 0, img.data(), SonarMode::full_chain);
+      const auto peak_it = std::max_element(img.begin(), img.end());
+      if (!(*peak_it > 0.0f)) continue;
+      const int i0 = static_cast<int>((peak_it - img.begin()) / g.n_azimuths);
+      const int i_lo = std::max(0, i0 - window_rows), i_hi = std::min(g.n_ranges - 1, i0 + window_rows);
+      for (int k = 0; k < g.n_azimuths; ++k) {
+        float m = 0.0f;
+        for (int i = i_lo; i <= i_hi; ++i) m = std::max(m, img[static_cast<std::size_t>(g.index(i, k))]);
+        const int j = static_cast<int>(std::lround((u[static_cast<std::size_t>(k)] - std::sin(a)) / du_step)) + half;
+        if (j >= 0 && j < n) env[static_cast<std::size_t>(j)] = std::max(env[static_cast<std::size_t>(j)], m / *peak_it);
+      }
+    }
+  }
+  // The main lobe: du = 0 out to the first minimum on each side (bins no reflector reached, 0, end it).
+  int right = half, left = half;
+  while (right + 1 < n && env[static_cast<std::size_t>(right) + 1] > 0.0f &&
+         env[static_cast<std::size_t>(right) + 1] <= env[static_cast<std::size_t>(right)])
+    ++right;
+  while (left > 0 && env[static_cast<std::size_t>(left) - 1] > 0.0f &&
+         env[static_cast<std::size_t>(left) - 1] <= env[static_cast<std::size_t>(left)])
+    --left;
+  for (int q = left; q <= right; ++q) env[static_cast<std::size_t>(q)] = 0.0f;
+  return env;
+}
+
 std::size_t ErtisSimulator::memory_bytes() const {
   return pulses_.memory_bytes() + poly_pulses_.memory_bytes() + beamformer_.memory_bytes() +
          (noise_ ? noise_->memory_bytes() : 0) +

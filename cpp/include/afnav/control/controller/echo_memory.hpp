@@ -19,6 +19,7 @@
 
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/controller/region_sums.hpp"
+#include "afnav/control/controller/sidelobe_filter.hpp"
 #include "afnav/control/polar_grid.hpp"
 #include "afnav/control/regions.hpp"
 #include "afnav/control/sensor_mount.hpp"
@@ -65,9 +66,11 @@ class EchoMemory {
 // (EchoMemoryParams::record_row_fraction); row_peak is then scratch of grid.n_ranges floats.
 // With peak_rows > 0 the amplitude kept is the largest of the column's cells from its first to
 // peak_rows beyond (EchoMemoryParams::record_peak_m): the echo's peak rather than its rising edge.
+// With an enabled `ghosts` filter, a cell the array's sidelobes can explain (at most
+// ghosts->bound()) is no echo: the column's first cell above it is recorded instead.
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction = 0.f,
-                            float* row_peak = nullptr, int peak_rows = 0);
+                            float* row_peak = nullptr, int peak_rows = 0, SidelobeFilter* ghosts = nullptr);
 
 }  // namespace afnav

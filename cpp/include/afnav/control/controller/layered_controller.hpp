@@ -87,6 +87,7 @@ class LayeredController {
   std::vector<float> first_amplitude_;
   std::vector<float> row_peak_;   // scratch of remember_region_echoes, one per range row
   int record_peak_rows_ = 0;      // EchoMemoryParams::record_peak_m in range rows
+  SidelobeFilter ghosts_;         // the memory's sidelobe ghost test (off without an envelope)
   EchoMemory memory_;
   Command last_command_;          // the previous tick's output (what the robot did since)
   bool has_odometry_ = false;     // set_odometry() since the last step

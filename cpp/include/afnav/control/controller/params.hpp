@@ -8,6 +8,7 @@
 // scatterers are ~0.02-0.3 per cell, the noise floor ~1e-3. Why each value: docs/controller.md.
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "afnav/control/controller/capacity.hpp"
 #include "afnav/control/controller/layer_regions.hpp"
@@ -110,6 +111,16 @@ struct EchoMemoryParams {
   // one above T_OA to this far beyond (its peak; CA's T_CA is twice T_OA, so a remembered echo
   // kept at its rising edge's amplitude mostly reached OA only). 0: the first cell's amplitude.
   double record_peak_m = 0.0;  // [m], in [0, 0.5]
+  // The sidelobe ghost test (sidelobe_filter.hpp, docs/controller.md "Sidelobe ghosts"): with the
+  // sonar's sidelobe envelope G(du) and ghost_margin > 0, a column's echo is recorded only if it
+  // is above ghost_margin x the largest sidelobe that the strong cells within ghost_window_m of its
+  // range put into its column. The envelope belongs to the sonar (microphone layout and call):
+  // ErtisSimulator::sidelobe_envelope() for the simulated eRTIS; the closed loop fills it in from
+  // the simulator when it is empty. Empty: the test is off, whatever the margin.
+  std::vector<float> sidelobe_envelope;  // G at du = (j - (n - 1) / 2) x sidelobe_du, n odd; each in [0, 2]
+  double sidelobe_du = 0.01;             // its step in u = sin(azimuth), > 0
+  double ghost_window_m = 0.03;          // range over which a strong echo's sidelobes spread, each side [m], in (0, 0.5]
+  double ghost_margin = 0.0;             // >= 0; 0: off
   void validate() const;
 };
 

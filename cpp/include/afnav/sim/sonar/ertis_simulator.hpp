@@ -53,6 +53,14 @@ class ErtisSimulator {
   // Per-microphone magnitude (channel units) that the left-out samples of a truncated echo pulse
   // stay within in the full chain (ProcessingParams::pulse_tail_noise_fraction); 0 without noise.
   float pulse_tail_threshold() const;
+  // The array's azimuth sidelobe envelope, for the echo memory's ghost test
+  // (EchoMemoryParams::sidelobe_envelope): G[j] at du = (j - (n - 1) / 2) x du_step, n = 2 round(2 /
+  // du_step) + 1, the largest ratio, over full-chain images of one noise-free point reflector
+  // at the ranges 0.6 m .. max_range_m and azimuths -85 .. 85 deg (every 5 deg), of a column's
+  // largest cell within window_m of the echo's range to the echo's peak, binned by du = u(column)
+  // - u(reflector), u = sin(azimuth); 0 over the main lobe (du = 0 out to the first minimum each
+  // side) and where no reflector reached. ~100 renders: build it once per sonar.
+  std::vector<float> sidelobe_envelope(double max_range_m = 1.2, double du_step = 0.01, double window_m = 0.045);
 
   // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
   // the sensor frame; valid until the next call that takes a Scene.
