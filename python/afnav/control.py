@@ -16,6 +16,7 @@ Example::
 from __future__ import annotations
 
 import math
+import numbers
 import tomllib
 from dataclasses import dataclass
 from importlib import resources
@@ -87,9 +88,13 @@ def params_from_dict(table: dict, where: str = "controller parameters") -> Contr
 def _set(obj, name: str, value, where: str) -> None:
     current = getattr(obj, name)
     if isinstance(current, list):  # a list of numbers (memory.sidelobe_envelope)
-        if not isinstance(value, (list, tuple)) or any(isinstance(v, bool) or not isinstance(v, (int, float))
-                                                       for v in value):
-            raise ValueError(f"{where} = {value!r}: must be a list of numbers")
+        if isinstance(value, np.ndarray):
+            value = value.tolist()
+        bad = (not isinstance(value, (list, tuple)) or
+               any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real) for v in value))
+        if bad:
+            text = repr(value) if len(repr(value)) <= 80 else repr(value)[:77] + "..."
+            raise ValueError(f"{where} = {text}: must be a list of numbers")
         setattr(obj, name, [float(v) for v in value])
         return
     if isinstance(current, bool):
