@@ -13,6 +13,7 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
 #include "test_controller_scene.hpp"
+#include "test_run_masks.hpp"
 
 namespace afnav {
 namespace {
@@ -43,19 +44,7 @@ Eigen::Vector2d world_to_robot(const Pose& p, const Eigen::Vector2d& w) {
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-// A run mask of every cell of range rows 0 .. n_rows - 1.
-RunMask whole_rows(int n_rows, int n_az) {
-  RunMask mask;
-  for (int r = 0; r < n_rows; ++r) {
-    MaskRun run;
-    run.start = static_cast<std::uint32_t>(r * n_az);
-    run.row = static_cast<std::uint32_t>(r);
-    run.length = static_cast<std::uint16_t>(n_az);
-    mask.runs.push_back(run);
-    mask.cells += n_az;
-  }
-  return mask;
-}
+using testing::whole_rows;
 
 EchoMemoryParams on(double horizon_s = 5.0) {
   EchoMemoryParams m;

@@ -13,6 +13,7 @@
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/controller/sidelobe_filter.hpp"
 #include "afnav/control/error.hpp"
+#include "test_run_masks.hpp"
 
 namespace afnav {
 namespace {
@@ -28,19 +29,6 @@ std::vector<float> step_envelope() {
   return g;
 }
 
-RunMask rows_mask(int n_rows, int n_az) {
-  RunMask mask;
-  for (int r = 0; r < n_rows; ++r) {
-    MaskRun run;
-    run.start = static_cast<std::uint32_t>(r * n_az);
-    run.row = static_cast<std::uint32_t>(r);
-    run.length = static_cast<std::uint16_t>(n_az);
-    mask.runs.push_back(run);
-    mask.cells += static_cast<std::size_t>(n_az);
-  }
-  return mask;
-}
-
 // The default grid: 181 azimuths at 1 deg from -90 deg (column 90 = boresight, u = 0), range step
 // 3.8 mm, so a 3 cm window is 8 rows (bands of 8 rows; a cell sees the strong cells of its band and
 // the two next to it).
@@ -54,7 +42,7 @@ TEST(SidelobeFilter, BoundIsMarginTimesEnvelopeTimesTheStrongCellsNearItsRange) 
   img[g.index(row, centre)] = 2.0f;
   SidelobeFilter f(step_envelope(), kDu, g, 0.03, 1.5);
   ASSERT_TRUE(f.enabled());
-  const RunMask mask = rows_mask(300, n_az);
+  const RunMask mask = testing::whole_rows(300, n_az);
   f.begin(mask, img.data(), 1000.f, 0.1f);
   // sin(30 deg) = 0.5: G = 0.1, so 1.5 x 0.1 x 2 = 0.3; sin(-90 deg) = -1: G = 0.3, 0.9.
   EXPECT_NEAR(f.bound(row, column_at_deg(g, 30.0)), 0.3f, 1e-6);
@@ -113,7 +101,7 @@ TEST(SidelobeFilter, MemoryRecordsTheFirstCellAboveTheSidelobesInItsColumn) {
   img[g.index(row + 1, c30)] = 0.25f;
   img[g.index(row + 80, c30)] = 0.2f;
   img[g.index(row, c60)] = 0.35f;
-  const RunMask mask = rows_mask(300, n_az);
+  const RunMask mask = testing::whole_rows(300, n_az);
   const std::vector<float> floor(static_cast<std::size_t>(g.n_ranges), 0.f);
   const SensorMount mount(0.0, 0.0, 0.0);
   std::vector<int> first_row(static_cast<std::size_t>(n_az));
