@@ -155,7 +155,10 @@ void bind_control(py::module_& parent) {
       .def_readwrite("ghost_window_m", &EchoMemoryParams::ghost_window_m,
                      "range over which a strong echo's sidelobes spread, each side [m]")
       .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,
-                     "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off");
+                     "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off")
+      .def_readwrite("approach_gain_exponent", &EchoMemoryParams::approach_gain_exponent,
+                     "a remembered echo counts with its amplitude x (range seen / range now)^this; 0: off")
+      .def_readwrite("approach_gain_max", &EchoMemoryParams::approach_gain_max, "the approach gain's largest factor");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
       .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");

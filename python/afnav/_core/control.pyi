@@ -193,6 +193,22 @@ class EchoMemoryParams:
         Throws ValueError naming the field and value.
         """
     @property
+    def approach_gain_exponent(self) -> float:
+        """
+        a remembered echo counts with its amplitude x (range seen / range now)^this; 0: off
+        """
+    @approach_gain_exponent.setter
+    def approach_gain_exponent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def approach_gain_max(self) -> float:
+        """
+        the approach gain's largest factor
+        """
+    @approach_gain_max.setter
+    def approach_gain_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def capacity(self) -> int:
         """
         most echoes held

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "afnav/control/controller/echo_memory.hpp"
@@ -396,6 +398,83 @@ TEST(EchoMemory, TheNearHorizonKeepsAPostInTheBlindRangeGuardedPastTheHorizon) {
   const auto [early, early_held] = run(0.0, 0.02, 20);  // 2.1 s: within horizon_s, CA either way
   EXPECT_GT(early_held, 0u);
   EXPECT_EQ(early.layer, ActiveLayer::collision_avoidance);
+}
+
+// The approach gain: a remembered echo counts as (seen range / range now)^n x its amplitude, both
+// ranges from the sensor that saw it (plain geometry here), at most approach_gain_max; 1 when off or
+// when the sensor is unknown.
+TEST(EchoMemory, TheApproachGainScalesAnEchoByItsRangeRatioFromItsSensor) {
+  const ControllerRegions regions = default_regions(RegionGeometry{});
+  const Eigen::Vector2d sensor(0.18, 0.0), seen(0.6, 0.1);
+  const double seen_range_m = (seen - sensor).norm();
+  const double now_range_m = (Eigen::Vector2d(0.3, 0.1) - sensor).norm();  // after 0.3 m straight on
+  auto peak_after = [&](double exponent, double max_gain, bool known_sensor) {
+    EchoMemoryParams p = on();
+    p.approach_gain_exponent = exponent;
+    p.approach_gain_max = max_gain;
+    EchoMemory mem(p);
+    if (known_sensor)
+      mem.add(seen, 0.06f, static_cast<float>(seen_range_m), sensor);
+    else
+      mem.add(seen, 0.06f);
+    mem.predict(3.0, 0.0, 0.1);
+    EXPECT_NEAR(mem.echoes().front().position_m.x(), 0.3, 1e-12);
+    RegionSums ca;
+    mem.add_to(regions.ca, ca);
+    EXPECT_EQ(ca.remembered, 1u);
+    return ca.peak;
+  };
+  const double ratio = seen_range_m / now_range_m;  // 0.432 / 0.156 = 2.77
+  EXPECT_NEAR(peak_after(0.0, 8.0, true), 0.06, 1e-7) << "off: the amplitude as seen";
+  EXPECT_NEAR(peak_after(1.0, 8.0, true), 0.06 * ratio, 1e-6);
+  EXPECT_NEAR(peak_after(2.0, 8.0, true), 0.06 * ratio * ratio, 1e-6);
+  EXPECT_NEAR(peak_after(2.0, 4.0, true), 0.06 * 4.0, 1e-6) << "at most approach_gain_max";
+  EXPECT_NEAR(peak_after(2.0, 8.0, false), 0.06, 1e-7) << "no sensor recorded: no gain";
+  EXPECT_GT(0.06 * ratio, ControllerParams{}.ca.threshold) << "the case: OA's level as seen, CA's now";
+}
+
+// A post recorded at its rising edge (just above T_OA), then inside the blind range of the one
+// forward sonar: without the approach gain it holds OA only (the robot creeps on); with it, CA.
+TEST(EchoMemory, TheApproachGainLiftsABlindPostToCollisionAvoidance) {
+  auto run = [](double exponent) {
+    ControllerParams params;
+    params.memory.approach_gain_exponent = exponent;
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    double post_x_m = 0.85;
+    auto tick = [&] {
+      const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, 0.3}}, 1e-3);
+      return c.step(scene.data(), 0.3, 0.0);
+    };
+    tick();
+    EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
+    c.set_odometry(3.0, 0.0);  // 0.3 m on: the post inside the sonar's 0.5 m blind range
+    post_x_m -= 0.3;
+    return tick();
+  };
+  const ControllerOutput edge = run(0.0);
+  EXPECT_EQ(edge.layer, ActiveLayer::obstacle_avoidance);
+  EXPECT_GT(edge.v_m_s, 0.0);
+  const ControllerOutput gained = run(1.0);
+  EXPECT_GT(gained.ca.sums.remembered, 0u);
+  EXPECT_EQ(gained.layer, ActiveLayer::collision_avoidance);
+  EXPECT_LE(gained.v_m_s, 0.0);
+}
+
+TEST(EchoMemory, TheApproachGainParamsValidateNameTheField) {
+  for (const auto& [exponent, max_gain, field] : std::vector<std::tuple<double, double, std::string>>{
+           {-0.5, 8.0, "approach_gain_exponent"}, {2.5, 8.0, "approach_gain_exponent"},
+           {std::nan(""), 8.0, "approach_gain_exponent"}, {1.0, 0.5, "approach_gain_max"},
+           {1.0, std::nan(""), "approach_gain_max"}}) {
+    EchoMemoryParams p;
+    p.approach_gain_exponent = exponent;
+    p.approach_gain_max = max_gain;
+    try {
+      p.validate();
+      ADD_FAILURE() << field << " accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  }
 }
 }  // namespace
 }  // namespace afnav

@@ -64,11 +64,14 @@ void EchoMemory::forget_observable(const std::vector<SensorMount>& layout, const
                 echoes_.end());
 }
 
-void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude) {
+void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m,
+                     const Eigen::Vector2d& sensor_m) {
   if (params_.capacity <= 0) return;
   RememberedEcho e;
   e.position_m = position_m;
   e.amplitude = amplitude;
+  e.seen_range_m = seen_range_m;
+  e.sensor_m = sensor_m;
   if (echoes_.size() < static_cast<std::size_t>(params_.capacity)) {
     echoes_.push_back(e);
     return;
@@ -78,10 +81,17 @@ void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude) {
   *oldest = e;
 }
 
+double EchoMemory::approach_gain(const RememberedEcho& e) const {
+  const double n = params_.approach_gain_exponent;
+  if (n <= 0.0 || !(e.seen_range_m > 0.f)) return 1.0;
+  const double range_now_m = std::max((e.position_m - e.sensor_m).norm(), 0.05);
+  return std::min(std::pow(static_cast<double>(e.seen_range_m) / range_now_m, n), params_.approach_gain_max);
+}
+
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
   for (const RememberedEcho& e : echoes_) {
     if (e.age_s <= 0.f || !region.contains(e.position_m)) continue;  // age 0: in this tick's image
-    const double a = e.amplitude;
+    const double a = e.amplitude * approach_gain(e);
     const double r = std::max(e.position_m.norm(), 0.1);
     const int side = side_of(e.position_m);
     sums.peak = std::max(sums.peak, a);
@@ -156,7 +166,8 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
   }
   for (int az = 0; az < n_az; ++az)
     if (first_row[az] >= 0)
-      memory.add(mount.to_robot(grid.range_m(first_row[az]), grid.azimuth_rad(az)), first_amplitude[az]);
+      memory.add(mount.to_robot(grid.range_m(first_row[az]), grid.azimuth_rad(az)), first_amplitude[az],
+                 static_cast<float>(grid.range_m(first_row[az])), mount.position_m());
 }
 
 }  // namespace afnav

@@ -98,6 +98,10 @@ void EchoMemoryParams::validate() const {
       fail_argument(where, "sidelobe_envelope[" + std::to_string(j) + "]",
                     static_cast<double>(sidelobe_envelope[j]), "must be in [0, 2]");
   require_positive(where, "sidelobe_du", sidelobe_du);
+  if (!(approach_gain_exponent >= 0.0 && approach_gain_exponent <= 2.0))
+    fail_argument(where, "approach_gain_exponent", approach_gain_exponent, "must be in [0, 2]");
+  if (!(approach_gain_max >= 1.0 && approach_gain_max <= 1000.0))
+    fail_argument(where, "approach_gain_max", approach_gain_max, "must be in [1, 1000]");
   if (!(ghost_window_m > 0.0 && ghost_window_m <= 0.5))
     fail_argument(where, "ghost_window_m", ghost_window_m, "must be in (0, 0.5]");
   require_non_negative(where, "ghost_margin", ghost_margin);

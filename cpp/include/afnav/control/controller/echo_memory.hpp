@@ -30,6 +30,8 @@ struct RememberedEcho {
   Eigen::Vector2d position_m{0.0, 0.0};  // robot frame (x forward, y left) [m]
   float amplitude = 0.f;                 // above its row's clutter floor when seen [amplitude]
   float age_s = 0.f;                     // time since it was last seen [s]
+  float seen_range_m = 0.f;              // its range from the sensor that saw it, then [m]; 0: unknown
+  Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
 };
 
 class EchoMemory {
@@ -43,11 +45,16 @@ class EchoMemory {
   // Drops the echoes that some sensor flagged in `used` can observe (range in the grid and azimuth
   // within it, both with the params' margins): the live image speaks for those places.
   void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
-  // Remembers an echo seen now; when full, it replaces the oldest.
-  void add(const Eigen::Vector2d& position_m, float amplitude);
-  // Adds the echoes inside `region` to `sums` as cells of their amplitude (side by y, 1/r^2 by the
-  // distance from the robot's centre, at least 0.1 m), and counts them in sums.remembered. Echoes
-  // added since the last predict() (age 0, so in the live image) are left out.
+  // Remembers an echo seen now, at seen_range_m from a sensor at sensor_m (robot frame; 0: unknown,
+  // no approach gain); when full, it replaces the oldest.
+  void add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m = 0.f,
+           const Eigen::Vector2d& sensor_m = Eigen::Vector2d::Zero());
+  // The factor an echo's amplitude counts with now: (seen range / range now from the same sensor,
+  // at least 0.05 m)^approach_gain_exponent, at most approach_gain_max; 1 when off or unknown.
+  double approach_gain(const RememberedEcho& e) const;
+  // Adds the echoes inside `region` to `sums` as cells of their amplitude x approach_gain (side by
+  // y, 1/r^2 by the distance from the robot's centre, at least 0.1 m), and counts them in
+  // sums.remembered. Echoes added since the last predict() (age 0, so in the live image) are left out.
   void add_to(const Region& region, RegionSums& sums) const;
 
   void clear() { echoes_.clear(); }
