@@ -226,6 +226,7 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
       .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
+      .def_readwrite("detour_follows_slide", &GuidanceParams::detour_follows_slide)
       .def_readwrite("turn_in_place_rad", &GuidanceParams::turn_in_place_rad)
       .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)

@@ -166,6 +166,7 @@ _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_a
                     "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad", "slide_side_hold_s",
                     "slide_switch_margin_rad",
                     "turn_in_place_rad")
+_GUIDANCE_FLAGS = ("detour_follows_slide",)
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller"}
@@ -190,7 +191,7 @@ class Scenario:
 
     def guidance_params(self) -> _world.GuidanceParams:
         g = _fill(_Reader(self.source), _world.GuidanceParams(), self.data.get("guidance", {}), _GUIDANCE_FIELDS,
-                  "guidance")
+                  "guidance", _GUIDANCE_FLAGS)
         r = self.robot_params()
         # Unless given, the guidance shares the robot's limits, but turns at most GUIDANCE_TURN_SHARE
         # of the robot's turn rate (the reactive layers keep the rest, docs/world.md).
@@ -256,12 +257,16 @@ class Scenario:
         return copy.deepcopy(self.data.get("controller", {}))
 
 
-def _fill(rd: _Reader, obj, table: dict, fields, path: str):
+def _fill(rd: _Reader, obj, table: dict, fields, path: str, flags=()):
     if not isinstance(table, dict):
         rd.fail(path, table, "must be a table")
-    rd.no_unknown(table, set(fields), path)
+    rd.no_unknown(table, set(fields) | set(flags), path)
     for k in fields:
         v = rd.number(table, k, f"{path}.{k}")
+        if v is not None:
+            setattr(obj, k, v)
+    for k in flags:
+        v = rd.boolean(table, k, f"{path}.{k}")
         if v is not None:
             setattr(obj, k, v)
     try:

@@ -52,6 +52,7 @@ def test_shipped_scenarios_load():
     (("closed_start = true", "closed_start = true, doors = [{ side = \"up\", at_m = 2.0, width_m = 1.0 }]"),
      "world.corridors[0].doors[0].side", "'up'"),
     (("[sensors]", "[run]\nsonar = \"slow\"\n[sensors]"), "run.sonar", "'slow'"),
+    (("[sensors]", "[guidance]\ndetour_follows_slide = 1\n[sensors]"), "guidance.detour_follows_slide", "1"),
 ])
 def test_malformed_scenario_names_file_key_and_value(tmp_path, edit, key, value):
     p = write(tmp_path, GOOD.replace(*edit), "bad.toml")
@@ -59,6 +60,13 @@ def test_malformed_scenario_names_file_key_and_value(tmp_path, edit, key, value)
         S.load_scenario(p)
     msg = str(err.value)
     assert msg.startswith(f"{p}: {key} = {value}"), msg
+
+
+def test_guidance_flags_are_read_as_booleans(tmp_path):
+    p = write(tmp_path, GOOD.replace("[sensors]", "[guidance]\ndetour_follows_slide = true\n[sensors]"), "flag.toml")
+    assert S.load_scenario(p).guidance_params().detour_follows_slide is True
+    assert S.load_scenario(p, ["guidance.detour_follows_slide=false"]).guidance_params().detour_follows_slide is False
+    assert S.load_scenario(write(tmp_path, GOOD, "plain.toml")).guidance_params().detour_follows_slide is False
 
 
 def test_missing_and_unparsable(tmp_path):

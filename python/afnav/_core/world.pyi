@@ -62,6 +62,7 @@ class GuidanceParams:
     """
     Waypoint guidance (Aicardi et al. 1995, h = 0) and its limits.
     """
+    detour_follows_slide: bool
     def __init__(self) -> None:
         ...
     def validate(self) -> None:

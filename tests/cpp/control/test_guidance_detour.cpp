@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
@@ -112,6 +115,40 @@ TEST(GuidanceDetour, SideWindowTakesTheSideTheRobotWasTurnedToOnAverage) {
   GuidanceParams bad;
   bad.detour_side_window_s = -1.0;
   EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+}
+
+// A wall across the way to the waypoint (+x), from 0.2 m right of the line to 3 m left of it, 0.6 m
+// ahead: its free end is on the right, so the slide steers right (-1). The robot is turned left of
+// the bearing (heading 0.3 rad), so the turned-to rule would detour left, back along the wall.
+// With detour_follows_slide the stalled robot's first detour continues the slide, to the right.
+TEST(GuidanceDetour, AFirstDetourFollowsTheSlidesSide) {
+  const double heading_rad = 0.3;
+  std::vector<Eigen::Vector2d> wall_robot_m;  // the wall's points in the robot frame
+  for (double y = -0.2; y <= 3.0 + 1e-9; y += 0.05) {
+    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+    wall_robot_m.emplace_back(c * 0.6 + s * y, -s * 0.6 + c * y);
+  }
+  auto run = [&](bool follows) {
+    GuidanceParams p;
+    p.detour_follows_slide = follows;
+    WaypointGuidance g({{5.0, 0.0}}, p);
+    GuidanceOutput first, o;
+    const int ticks = static_cast<int>(std::lround(p.detour_after_s / kDt)) + 5;
+    for (int k = 0; k < ticks; ++k) {
+      o = g.step(0.0, 0.0, heading_rad, kDt, wall_robot_m.data(), wall_robot_m.size());
+      if (k == 0) first = o;
+    }
+    EXPECT_EQ(first.slide_side, -1) << "the waypoint's heading is blocked; the free end is on the right";
+    EXPECT_EQ(first.detour_side, 0);
+    return o.detour_side;
+  };
+  EXPECT_EQ(run(false), 1) << "turned left of the bearing: the turned-to side";
+  EXPECT_EQ(run(true), -1) << "the slide's side";
+  // With no obstacle the slide never steers, and the turned-to rule decides.
+  GuidanceParams p;
+  p.detour_follows_slide = true;
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  EXPECT_EQ(hold(g, 0.0, 0.0, heading_rad, 105).detour_side, 1);
 }
 
 TEST(GuidanceTurnInPlace, ScalesTheSpeedDownToZeroAboveTheThreshold) {

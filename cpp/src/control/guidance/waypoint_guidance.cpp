@@ -39,6 +39,7 @@ void WaypointGuidance::reset() {
   mean_sin_error_ = 0.0;
   slide_side_ = 0;
   held_side_ = 0;
+  last_slide_side_ = 0;
   held_until_s_ = -1.0;
 }
 
@@ -48,6 +49,7 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad, doubl
   if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour, no held slide side
     progress_index_ = index_;
     held_side_ = 0;
+    last_slide_side_ = 0;
     held_until_s_ = -1.0;
     mean_sin_error_ = std::sin(heading_error_rad);
     ref_distance_m_ = e_m;
@@ -76,7 +78,9 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad, doubl
     }
   } else if (t_s_ - ref_t_s_ >= p.detour_after_s) {
     const double turned = p.detour_side_window_s > 0.0 ? mean_sin_error_ : heading_error_rad;
-    detour_side_ = next_side_ != 0 ? next_side_ : (turned <= 0.0 ? 1 : -1);
+    const int turned_side = turned <= 0.0 ? 1 : -1;
+    const int first_side = p.detour_follows_slide && last_slide_side_ != 0 ? last_slide_side_ : turned_side;
+    detour_side_ = next_side_ != 0 ? next_side_ : first_side;
     detour_t0_s_ = t_s_;
     detour_start_m_ = e_m;
   }
@@ -114,6 +118,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
       const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, prefer, fp);
       slide_side_ = free.found ? free.side : 0;
       if (slide_side_ != 0) {
+        if (detour_side_ == 0) last_slide_side_ = slide_side_;  // round the waypoint's heading, not a detour's
         held_side_ = slide_side_;
         held_until_s_ = t_s_ + p.slide_side_hold_s;
       }

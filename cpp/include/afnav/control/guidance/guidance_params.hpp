@@ -34,6 +34,12 @@ struct GuidanceParams {
   // takes the side it has on average been turned to, an exponential average of sin(heading error)
   // with this time constant [s] (the reactive layers may have just spun it round).
   double detour_side_window_s = 0.0;  // [s], >= 0
+  // A first detour goes to the side the slide (below) last steered to for this waypoint, if it did:
+  // the slide's side is where the obstacle's free end is nearer in angle, and a robot sliding along
+  // a wall makes little progress, so the detour must continue the slide rather than turn it back
+  // (office floor: a robot sliding west along the single wall towards its end was detoured east).
+  // Falls back to detour_side_window_s's rule when the slide never steered. false: that rule alone.
+  bool detour_follows_slide = false;
   // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
   // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
   double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
