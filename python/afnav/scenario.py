@@ -648,7 +648,7 @@ def _sidelobe_envelope(settings: tuple) -> tuple:
 
 def _with_sidelobe_envelope(table, settings: tuple):
     """The [controller] table with memory.sidelobe_envelope filled in from the simulated sonar
-    when the echo memory's ghost test is on (memory.ghost_margin > 0; off by default) and the table
+    when the echo memory's ghost test is on (memory.ghost_margin > 0; on by default) and the table
     gives no envelope of its own: the envelope belongs to the sonar, which the scenario's [sonar]
     table defines (docs/controller.md, "Sidelobe ghosts")."""
     if not isinstance(table, dict):

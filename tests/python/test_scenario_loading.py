@@ -63,10 +63,10 @@ def test_malformed_scenario_names_file_key_and_value(tmp_path, edit, key, value)
 
 
 def test_guidance_flags_are_read_as_booleans(tmp_path):
-    p = write(tmp_path, GOOD.replace("[sensors]", "[guidance]\ndetour_follows_slide = true\n[sensors]"), "flag.toml")
-    assert S.load_scenario(p).guidance_params().detour_follows_slide is True
-    assert S.load_scenario(p, ["guidance.detour_follows_slide=false"]).guidance_params().detour_follows_slide is False
-    assert S.load_scenario(write(tmp_path, GOOD, "plain.toml")).guidance_params().detour_follows_slide is False
+    p = write(tmp_path, GOOD.replace("[sensors]", "[guidance]\ndetour_follows_slide = false\n[sensors]"), "flag.toml")
+    assert S.load_scenario(p).guidance_params().detour_follows_slide is False
+    assert S.load_scenario(p, ["guidance.detour_follows_slide=true"]).guidance_params().detour_follows_slide is True
+    assert S.load_scenario(write(tmp_path, GOOD, "plain.toml")).guidance_params().detour_follows_slide is True  # the default
 
 
 def test_missing_and_unparsable(tmp_path):

@@ -367,6 +367,7 @@ TEST(EchoMemory, TheNearHorizonKeepsAPostInTheBlindRangeGuardedPastTheHorizon) {
     ControllerParams params;
     params.memory.near_horizon_s = near_horizon_s;
     params.memory.record_peak_m = record_peak_m;
+    params.memory.approach_gain_exponent = 0.0;  // the amplitudes as recorded (the gain has its own test)
     LayeredController c(table1_layout(1), PolarGrid{}, params);
     double post_x_m = 0.85;
     auto tick = [&] {

@@ -120,14 +120,14 @@ struct EchoMemoryParams {
   std::vector<float> sidelobe_envelope;  // G at du = (j - (n - 1) / 2) x sidelobe_du, n odd; each in [0, 2]
   double sidelobe_du = 0.01;             // its step in u = sin(azimuth), > 0
   double ghost_window_m = 0.03;          // range over which a strong echo's sidelobes spread, each side [m], in (0, 0.5]
-  double ghost_margin = 0.0;             // >= 0; 0: off
+  double ghost_margin = 1.5;             // >= 0; 0: off (1.5: docs/experiment.md "Deadlocks: the ghost test, the approach gain, the detour side")
   // The approach gain (docs/controller.md "The approach gain"): a remembered echo counts in CA and
   // OA with its amplitude when seen x (range when seen / range now)^approach_gain_exponent, both
   // from the sensor that saw it, at most approach_gain_max: the amplitude the sensor would read if
   // it were not blind (a wall's echo grows as 1/r, a point's as 1/r^2). Without it an obstacle
   // recorded at the edge of the record radius, just above T_OA, never reaches T_CA however close the
   // robot comes. 0: off (the amplitude as seen).
-  double approach_gain_exponent = 0.0;  // in [0, 2]
+  double approach_gain_exponent = 1.0;  // in [0, 2]; 1: a wall's 1/r, the weakest growth of any reflector
   double approach_gain_max = 8.0;       // >= 1
   void validate() const;
 };

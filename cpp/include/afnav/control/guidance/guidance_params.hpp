@@ -39,7 +39,7 @@ struct GuidanceParams {
   // a wall makes little progress, so the detour must continue the slide rather than turn it back
   // (office floor: a robot sliding west along the single wall towards its end was detoured east).
   // Falls back to detour_side_window_s's rule when the slide never steered. false: that rule alone.
-  bool detour_follows_slide = false;
+  bool detour_follows_slide = true;
   // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
   // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
   double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
