@@ -66,6 +66,17 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
     for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
       for (int b = iv->begin / kColumnBlockBins; b <= (iv->end - 1) / kColumnBlockBins; ++b)
         column_masks_[static_cast<std::size_t>(b) * mask_words_ + k / 64] |= std::uint64_t{1} << (k % 64);
+  // Bin-major order: count the cells per bin, then place them column by column (so ascending).
+  bin_cell_at_.assign(static_cast<std::size_t>(n_ranges_) + 1, 0u);
+  for (const RangeInterval& iv : intervals_)
+    for (int i = iv.begin; i < iv.end; ++i) ++bin_cell_at_[static_cast<std::size_t>(i) + 1];
+  for (int i = 0; i < n_ranges_; ++i) bin_cell_at_[static_cast<std::size_t>(i) + 1] += bin_cell_at_[static_cast<std::size_t>(i)];
+  bin_cell_column_.assign(cell_count_, 0u);
+  std::vector<std::uint32_t> next(bin_cell_at_.begin(), bin_cell_at_.end() - 1);
+  for (int k = 0; k < n_azimuths_; ++k)
+    for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
+      for (int i = iv->begin; i < iv->end; ++i)
+        bin_cell_column_[next[static_cast<std::size_t>(i)]++] = static_cast<std::uint32_t>(k);
 }
 
 void CellDemand::columns_meeting(int i0, int i1, std::uint64_t* mask) const {

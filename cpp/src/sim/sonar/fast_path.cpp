@@ -182,8 +182,6 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
   col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
-  col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
-  col_mask_.assign(static_cast<std::size_t>((grid_.n_azimuths + 63) / 64), 0);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -231,107 +229,34 @@ std::size_t FastPath::memory_bytes() const {
 
 void FastPath::render(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
                       float scale, float* out, const CellDemand* demand, bool clear_outside) {
-  if (demand != nullptr) render_impl<true>(reflectors, n, seed, noise_std, scale, out, demand, clear_outside);
-  else render_impl<false>(reflectors, n, seed, noise_std, scale, out, nullptr, true);
+  if (demand != nullptr) render_cells(reflectors, n, seed, noise_std, scale, out, *demand, clear_outside);
+  else render_whole(reflectors, n, seed, noise_std, scale, out);
 }
 
-template <bool kDemand>
-void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
-                           float scale, float* out, const CellDemand* demand, bool clear_outside) {
-  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
+FastPath::NoiseMix FastPath::next_noise_mix(std::uint64_t& state, float noise_std) const {
+  // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
+  // weights (a1, a2), |a1|^2 + |a2|^2 = 1, so the block keeps the full chain's covariance.
+  auto uniform = [&state] { return (static_cast<double>(splitmix64(state) >> 11) + 0.5) / 9007199254740992.0; };
+  auto gauss = [&] {
+    const double r = std::sqrt(-2.0 * std::log(uniform())), ph = 2.0 * M_PI * uniform();
+    return std::complex<double>(r * std::cos(ph), r * std::sin(ph));
+  };
+  const int na = grid_.n_azimuths;
+  const int t1 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
+  int t2 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
+  if (n_tiles_ > 1 && t2 == t1) t2 = (t1 + 1) % n_tiles_;
+  const std::complex<double> g1 = gauss(), g2 = gauss();
+  const double norm = noise_std / std::sqrt(std::norm(g1) + std::norm(g2));
+  NoiseMix m;
+  m.a1r = static_cast<float>(norm * g1.real()), m.a1i = static_cast<float>(norm * g1.imag());
+  m.a2r = static_cast<float>(norm * g2.real()), m.a2i = static_cast<float>(norm * g2.imag());
+  m.s1 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t1) * na * block_);
+  m.s2 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t2) * na * block_);
+  return m;
+}
+
+void FastPath::sort_by_arrival(const PointReflector* reflectors, std::size_t n) {
   const double c = medium_.speed_of_sound_m_s;
-  // The demanded intervals of column k that meet range bins [i0, i1) (all bins without a demand).
-  const RangeInterval whole{0, nr};
-  auto column = [&](int k, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
-    if constexpr (!kDemand) {
-      (void)k, (void)i0, (void)i1;
-      b = &whole;
-      e = &whole + 1;
-    } else {
-      e = demand->intervals_end(k);
-      b = std::upper_bound(demand->intervals_begin(k), e, i0, [](int i, const RangeInterval& x) { return i < x.end; });
-      const RangeInterval* last = b;
-      while (last < e && last->begin < i1) ++last;
-      e = last;
-    }
-  };
-  // The same intervals for the echoes, which come by arrival time, so the first range bin an echo
-  // touches never decreases: a cursor per column replaces the binary search (i0 >= floor).
-  if constexpr (kDemand) std::fill(col_cursor_.begin(), col_cursor_.end(), 0u);
-  auto echo_column = [&](int k, int floor_bin, int i0, int i1, const RangeInterval*& b, const RangeInterval*& e) {
-    if constexpr (!kDemand) {
-      (void)k, (void)floor_bin, (void)i0, (void)i1;
-      b = &whole;
-      e = &whole + 1;
-    } else {
-      const RangeInterval* first = demand->intervals_begin(k);
-      e = demand->intervals_end(k);
-      std::uint32_t& c = col_cursor_[static_cast<std::size_t>(k)];
-      while (first + c < e && first[c].end <= floor_bin) ++c;
-      b = first + c;
-      while (b < e && b->end <= i0) ++b;
-      const RangeInterval* last = b;
-      while (last < e && last->begin < i1) ++last;
-      e = last;
-    }
-  };
-  if (noise_std > 0.0f && n_tiles_ > 0) {
-    // Fresh noise every frame: per block of range bins, two random tiles mixed with random complex
-    // weights (a1, a2), |a1|^2 + |a2|^2 = 1, so the block keeps the full chain's covariance.
-    std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
-    auto uniform = [&state] { return (static_cast<double>(splitmix64(state) >> 11) + 0.5) / 9007199254740992.0; };
-    auto gauss = [&] {
-      const double r = std::sqrt(-2.0 * std::log(uniform())), ph = 2.0 * M_PI * uniform();
-      return std::complex<double>(r * std::cos(ph), r * std::sin(ph));
-    };
-    for (int i0 = 0; i0 < nr; i0 += block_) {
-      const int len = std::min(block_, nr - i0);
-      const int t1 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
-      int t2 = static_cast<int>(splitmix64(state) % static_cast<std::uint64_t>(n_tiles_));
-      if (n_tiles_ > 1 && t2 == t1) t2 = (t1 + 1) % n_tiles_;
-      const std::complex<double> g1 = gauss(), g2 = gauss();
-      const double norm = noise_std / std::sqrt(std::norm(g1) + std::norm(g2));
-      const float a1r = static_cast<float>(norm * g1.real()), a1i = static_cast<float>(norm * g1.imag());
-      const float a2r = static_cast<float>(norm * g2.real()), a2i = static_cast<float>(norm * g2.imag());
-      const float* s1 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t1) * na * block_);
-      const float* s2 = reinterpret_cast<const float*>(tiles_.data() + static_cast<std::size_t>(t2) * na * block_);
-      auto noise_column = [&](int k) __attribute__((always_inline)) {
-        float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
-        const float* x = s1 + 2 * static_cast<std::size_t>(k) * block_;
-        const float* y = s2 + 2 * static_cast<std::size_t>(k) * block_;
-        const RangeInterval *ib, *ie;
-        column(k, i0, i0 + len, ib, ie);
-        for (; ib < ie; ++ib) {
-          const int lo = std::max(ib->begin, i0) - i0, hi = std::min(ib->end, i0 + len) - i0;
-          for (int ii = lo; ii < hi; ++ii) {
-            d[2 * ii] = a1r * x[2 * ii] - a1i * x[2 * ii + 1] + a2r * y[2 * ii] - a2i * y[2 * ii + 1];
-            d[2 * ii + 1] = a1r * x[2 * ii + 1] + a1i * x[2 * ii] + a2r * y[2 * ii + 1] + a2i * y[2 * ii];
-          }
-        }
-      };
-      if constexpr (kDemand) {  // only the columns with demanded cells in this block
-        demand->columns_meeting(i0, i0 + len, col_mask_.data());
-        for (std::size_t w = 0; w < col_mask_.size(); ++w)
-          for (std::uint64_t m = col_mask_[w]; m != 0; m &= m - 1)
-            noise_column(static_cast<int>(64 * w) + __builtin_ctzll(m));
-      } else {
-        for (int k = 0; k < na; ++k) noise_column(k);
-      }
-    }
-  } else if (!kDemand) {
-    std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
-  } else {
-    for (int k = 0; k < na; ++k)
-      for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)
-        std::fill(acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->begin,
-                  acc_.begin() + static_cast<std::ptrdiff_t>(k) * nr + iv->end, std::complex<float>(0.0f, 0.0f));
-  }
-  const double n_first = bin_samples_.front();
-  const double step = nr > 1 ? (bin_samples_.back() - n_first) / (nr - 1) : 1.0;
-  constexpr int kMaxBins = 512;
-  int bins[kMaxBins], taps[kMaxBins];
-  std::complex<float> phases[kMaxBins];
-  double frac[kMaxBins];
   n = std::min(n, order_.capacity());
   order_.clear();
   for (std::size_t r = 0; r < n; ++r) {
@@ -344,58 +269,95 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
     order_.push_back({s_k, static_cast<int>(r)});
   }
   std::sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+bool FastPath::echo_taps(const PointReflector& reflector, EchoTaps& e) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
+  const double c = medium_.speed_of_sound_m_s;
+  const double n_first = bin_samples_.front();
+  const double step = nr > 1 ? (bin_samples_.back() - n_first) / (nr - 1) : 1.0;
+  const Eigen::Vector3d& x = reflector.position_m;
+  const double r0 = x.norm();
+  const double r_e = (x - array_.emitter_position_m).norm();
+  const double s_k = (r_e + r0) * fs_hz_ / c;  // arrival at the array origin [samples]
+  const double level = reflector.strength * directivity(array_.emitter_directivity_p, array_.emitter_position_m, x) *
+                       directivity(array_.mic_directivity_p, Eigen::Vector3d::Zero(), x) / (r_e * r0) *
+                       pulses_->peak(r_e + r0);
+  if (level == 0.0) return false;
+  const double u_k = x.y() / r0;
+  e.s = nearest_slice(r0);
+  // Range bins within +-H samples of the echo, their PSF taps and carrier phases.
+  const double centre = (s_k - n_first) / step;
+  const int i_lo = std::max(0, static_cast<int>(std::floor(centre - half_ / step)) - 1);
+  const int i_hi = std::min(nr - 1, static_cast<int>(std::ceil(centre + half_ / step)) + 1);
+  int nb = 0;
+  for (int i = i_lo; i <= i_hi && nb < EchoTaps::kMaxBins; ++i) {
+    const double dn = bin_samples_[i] - s_k;
+    const int j = static_cast<int>(std::lround(dn));
+    if (j < -half_ || j > half_) continue;
+    e.bins[nb] = i;
+    e.jt[nb] = j + half_;
+    e.taps[nb] = (j + half_) / dec_;
+    // Exact carrier phase of this bin relative to the echo (the bin's own carrier is common to
+    // every echo and drops out of the magnitude): exp(i w0 dn) = exp(i w0 eps) exp(i w0 j), the
+    // second factor is in the passband PSF.
+    e.frac[nb] = dn - j;
+    ++nb;
+  }
+  e.nb = nb;
+  if (nb == 0) return false;
+  // Bins one apart and taps one apart (every bin step D samples): one contiguous run per column.
+  bool contiguous = true;
+  for (int b = 1; b < nb && contiguous; ++b) contiguous = e.bins[b] == e.bins[0] + b && e.jt[b] == e.jt[0] + b * dec_;
+  e.contiguous = contiguous;
+  // Carrier phases (only bin 0's is used by a contiguous run).
+  for (int b = 0; b < (contiguous ? 1 : nb); ++b) {
+    const double ph = 2.0 * M_PI * carrier_hz_ * e.frac[b] / fs_hz_;
+    e.phases[b] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
+  }
+  const int n_half_du = (n_du_ - 1) / 2;
+  // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
+  column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
+  return true;
+}
+
+void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
+                            float scale, float* out) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
+  if (noise_std > 0.0f && n_tiles_ > 0) {
+    std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
+    for (int i0 = 0; i0 < nr; i0 += block_) {
+      const int len = std::min(block_, nr - i0);
+      const NoiseMix mix = next_noise_mix(state, noise_std);
+      for (int k = 0; k < na; ++k) {
+        float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
+        const float* x = mix.s1 + 2 * static_cast<std::size_t>(k) * block_;
+        const float* y = mix.s2 + 2 * static_cast<std::size_t>(k) * block_;
+        for (int ii = 0; ii < len; ++ii) {
+          d[2 * ii] = mix.a1r * x[2 * ii] - mix.a1i * x[2 * ii + 1] + mix.a2r * y[2 * ii] - mix.a2i * y[2 * ii + 1];
+          d[2 * ii + 1] = mix.a1r * x[2 * ii + 1] + mix.a1i * x[2 * ii] + mix.a2r * y[2 * ii + 1] + mix.a2i * y[2 * ii];
+        }
+      }
+    }
+  } else {
+    std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
+  }
+  sort_by_arrival(reflectors, n);
+  EchoTaps e;
   for (const auto& visit : order_) {
-    const std::size_t r = static_cast<std::size_t>(visit.second);
-    const Eigen::Vector3d& x = reflectors[r].position_m;
-    const double r0 = x.norm();
-    const double r_e = (x - array_.emitter_position_m).norm();
-    const double s_k = (r_e + r0) * fs_hz_ / c;  // arrival at the array origin [samples]
-    const double level = reflectors[r].strength *
-                         directivity(array_.emitter_directivity_p, array_.emitter_position_m, x) *
-                         directivity(array_.mic_directivity_p, Eigen::Vector3d::Zero(), x) / (r_e * r0) *
-                         pulses_->peak(r_e + r0);
-    if (level == 0.0) continue;
-    const double u_k = x.y() / r0;
-    const int s = nearest_slice(r0);
-    // Range bins within +-H samples of the echo, their PSF taps and carrier phases.
-    const double centre = (s_k - n_first) / step;
-    const int i_lo = std::max(0, static_cast<int>(std::floor(centre - half_ / step)) - 1);
-    const int i_hi = std::min(nr - 1, static_cast<int>(std::ceil(centre + half_ / step)) + 1);
-    int nb = 0, jt[kMaxBins];
-    for (int i = i_lo; i <= i_hi && nb < kMaxBins; ++i) {
-      const double dn = bin_samples_[i] - s_k;
-      const int j = static_cast<int>(std::lround(dn));
-      if (j < -half_ || j > half_) continue;
-      bins[nb] = i;
-      jt[nb] = j + half_;
-      taps[nb] = (j + half_) / dec_;
-      // Exact carrier phase of this bin relative to the echo (the bin's own carrier is common to
-      // every echo and drops out of the magnitude): exp(i w0 dn) = exp(i w0 eps) exp(i w0 j), the
-      // second factor is in the passband PSF.
-      frac[nb] = dn - j;
-      ++nb;
-    }
-    if (nb == 0) continue;
-    // Bins one apart and taps one apart (every bin step D samples): one contiguous run per column.
-    bool contiguous = true;
-    for (int b = 1; b < nb && contiguous; ++b) contiguous = bins[b] == bins[0] + b && jt[b] == jt[0] + b * dec_;
-    // Carrier phases (only bin 0's is used by a contiguous run).
-    for (int b = 0; b < (contiguous ? 1 : nb); ++b) {
-      const double ph = 2.0 * M_PI * carrier_hz_ * frac[b] / fs_hz_;
-      phases[b] = std::complex<float>(static_cast<float>(level * std::cos(ph)), static_cast<float>(level * std::sin(ph)));
-    }
-    const float cr = phases[0].real(), ci = phases[0].imag();
+    if (!echo_taps(reflectors[static_cast<std::size_t>(visit.second)], e)) continue;
+    const int nb = e.nb, s = e.s;
+    const int* bins = e.bins;
+    const int* jt = e.jt;
+    const int* taps = e.taps;
+    const bool contiguous = e.contiguous;
+    const float cr = e.phases[0].real(), ci = e.phases[0].imag();
     const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
-    const int n_half_du = (n_du_ - 1) / 2;
-    // Linear interpolation between the two PSF rows around du = u_k(grid) - u_k(reflector).
-    column_rows(u_.data(), u_k, du_, n_half_du, col_q_.data(), col_w1_.data(), na);
     const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
     const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
-    // One column's share of the echo (every column without a demand; with one, only the columns
-    // with demanded cells in the echo's range bins: the others would add nothing).
-    auto add_column = [&](int k) __attribute__((always_inline)) {
+    for (int k = 0; k < na; ++k) {
       const int q = col_q_[static_cast<std::size_t>(k)];
-      if (q < 0 || q + 1 >= n_du_) return;
+      if (q < 0 || q + 1 >= n_du_) continue;
       int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
       if (contiguous) {     // from the tabulated bounds of this phase, without scanning
         b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
@@ -403,63 +365,29 @@ void FastPath::render_impl(const PointReflector* reflectors, std::size_t n, std:
       } else {
         const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
         const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-        if (lo > hi) return;  // both rows below the threshold
+        if (lo > hi) continue;  // both rows below the threshold
         while (b0 < b1 && jt[b0] < lo) ++b0;
         while (b1 > b0 && jt[b1 - 1] > hi) --b1;
       }
-      if (b0 >= b1) return;
-      // The demanded bins among bins[b0 .. b1).
-      const RangeInterval *ib, *ie;
-      echo_column(k, bins[0], bins[b0], bins[b1 - 1] + 1, ib, ie);
-      if (ib == ie) return;
+      if (b0 >= b1) continue;
       const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
       float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
       if (contiguous) {
         const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
         const float* r1 = r0 + 2 * n_sub_;
-        if constexpr (!kDemand) {
-          two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
-                       b1 - b0);
-          return;
-        }
-        for (; ib < ie; ++ib) {
-          const int e0 = std::max(ib->begin, bins[b0]) - bins[0], e1 = std::min(ib->end, bins[b1 - 1] + 1) - bins[0];
-          two_row_axpy(d + 2 * bins[e0], r0 + 2 * taps[e0], r1 + 2 * taps[e0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
-                       e1 - e0);
-        }
-        return;
+        two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                     b1 - b0);
+        continue;
       }
-      const float* ph = reinterpret_cast<const float*>(phases);
+      const float* ph = reinterpret_cast<const float*>(e.phases);
       for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
-        while (ib < ie && ib->end <= bins[b]) ++ib;
-        if (ib == ie) break;
-        if (bins[b] < ib->begin) continue;
         const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
         const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
         const float pr = ph[2 * b], pi = ph[2 * b + 1];
         d[2 * bins[b]] += pr * wr - pi * wi;
         d[2 * bins[b] + 1] += pr * wi + pi * wr;
       }
-    };
-    if constexpr (kDemand) {
-      demand->columns_meeting(bins[0], bins[nb - 1] + 1, col_mask_.data());
-      for (std::size_t w = 0; w < col_mask_.size(); ++w)
-        for (std::uint64_t m = col_mask_[w]; m != 0; m &= m - 1)
-          add_column(static_cast<int>(64 * w) + __builtin_ctzll(m));
-    } else {
-      for (int k = 0; k < na; ++k) add_column(k);
     }
-  }
-  if constexpr (kDemand) {
-    // Only the demanded cells: the same magnitude per cell as magnitudes() below, straight into out.
-    if (clear_outside) std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
-    for (int k = 0; k < na; ++k) {
-      const float* a = reinterpret_cast<const float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
-      for (const RangeInterval* iv = demand->intervals_begin(k); iv != demand->intervals_end(k); ++iv)
-        for (int i = iv->begin; i < iv->end; ++i)
-          out[static_cast<std::size_t>(i) * na + k] = scale * std::sqrt(a[2 * i] * a[2 * i] + a[2 * i + 1] * a[2 * i + 1]);
-    }
-    return;
   }
   // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
   // transpose to the energyscape's [range][azimuth].

@@ -58,6 +58,13 @@ class CellDemand {
   int mask_words() const { return mask_words_; }
   void columns_meeting(int i0, int i1, std::uint64_t* mask) const;
 
+  // The same cells range bin by range bin (bin-major, columns ascending within a bin), for
+  // renderers that keep one compact accumulator per demanded cell: range bin i's cells are the
+  // positions [bin_cells_begin(i), bin_cells_begin(i + 1)) of that order, bin_cell_column(c) is
+  // cell c's azimuth column. bin_cells_begin(n_ranges()) == cell_count().
+  std::uint32_t bin_cells_begin(int range_index) const { return bin_cell_at_[static_cast<std::size_t>(range_index)]; }
+  const std::uint32_t* bin_cell_columns() const { return bin_cell_column_.data(); }
+
   bool contains(int range_index, int azimuth_index) const;
   std::vector<std::uint32_t> cells() const;  // flat indices, sorted
 
@@ -68,6 +75,8 @@ class CellDemand {
   std::vector<std::uint32_t> interval_at_{0}, span_at_{0};  // per column + 1: first entry
   int mask_words_ = 0;
   std::vector<std::uint64_t> column_masks_;  // [range block][word]: columns with a demanded cell in the block
+  std::vector<std::uint32_t> bin_cell_at_{0};     // per range bin + 1: first cell in bin-major order
+  std::vector<std::uint32_t> bin_cell_column_;    // per cell in bin-major order: its azimuth column
 };
 
 }  // namespace afnav::sim

@@ -57,9 +57,35 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
-  template <bool kDemand>
-  void render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-                   float scale, float* out, const CellDemand* demand, bool clear_outside);
+  // One echo's share of the image (echo_taps): its PSF slice, the range bins within +-H samples
+  // of it (ascending), their taps and carrier phases x level; contiguous: bins one apart with taps
+  // D samples apart (one run per column, only phases[0] is set).
+  struct EchoTaps {
+    static constexpr int kMaxBins = 512;
+    int s = 0, nb = 0;
+    bool contiguous = true;
+    int bins[kMaxBins], jt[kMaxBins], taps[kMaxBins];
+    std::complex<float> phases[kMaxBins];
+    double frac[kMaxBins];
+  };
+  // Fills e for the reflector and col_q_ / col_w1_ with every column's PSF rows; false: the echo
+  // adds nothing (level 0 or no bin within +-H samples).
+  bool echo_taps(const PointReflector& reflector, EchoTaps& e);
+  // order_ = the reflectors with r > 0 by arrival time at the array origin.
+  void sort_by_arrival(const PointReflector* reflectors, std::size_t n);
+  // The next range block's two noise tiles and their complex weights (x noise_std), drawn from state.
+  struct NoiseMix {
+    const float *s1, *s2;
+    float a1r, a1i, a2r, a2i;
+  };
+  NoiseMix next_noise_mix(std::uint64_t& state, float noise_std) const;
+  void render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+                    float scale, float* out);
+  // With a demand (fast_path_cells.cpp): one compact accumulator per demanded cell, in the
+  // demand's bin-major order (acc_'s first cell_count() entries); each cell gets the same float
+  // operations in the same order as in render_whole.
+  void render_cells(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+                    float scale, float* out, const CellDemand& demand, bool clear_outside);
   // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
   // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
   std::size_t psf_at(int s, int q, int tap) const {
@@ -79,8 +105,6 @@ class FastPath {
   std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
-  std::vector<std::uint64_t> col_mask_;        // columns an echo visits with a demand (scratch, CellDemand::columns_meeting)
-  std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   int block_ = 32, n_tiles_ = 0;
   std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
 };
