@@ -83,14 +83,16 @@ __attribute__((target("avx2"))) void magnitudes_avx2(const float* a, float* m, i
   }
   magnitudes_baseline(a + 2 * t, m + t, n - t, scale);
 }
-void magnitudes(const float* a, float* m, int n, float scale) {
+void magnitudes_impl(const float* a, float* m, int n, float scale) {
   static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   (avx2 ? magnitudes_avx2 : magnitudes_baseline)(a, m, n, scale);
 }
 #else
-void magnitudes(const float* a, float* m, int n, float scale) { magnitudes_baseline(a, m, n, scale); }
+void magnitudes_impl(const float* a, float* m, int n, float scale) { magnitudes_baseline(a, m, n, scale); }
 #endif
 }  // namespace
+
+void fast_path_magnitudes(const float* a, float* m, int n, float scale) { magnitudes_impl(a, m, n, scale); }
 
 FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz)
     : array_(params.array),
@@ -182,6 +184,7 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
   col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
+  col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0u);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -391,7 +394,7 @@ void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std
   }
   // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
   // transpose to the energyscape's [range][azimuth].
-  magnitudes(reinterpret_cast<const float*>(acc_.data()), mag_.data(), nr * na, scale);
+  fast_path_magnitudes(reinterpret_cast<const float*>(acc_.data()), mag_.data(), nr * na, scale);
   const float* m = mag_.data();
   constexpr int kTile = 32;  // transpose in tiles that stay in L1
   for (int i0 = 0; i0 < nr; i0 += kTile) {

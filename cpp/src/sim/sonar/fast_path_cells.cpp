@@ -17,19 +17,31 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
   const std::uint32_t n_cells = demand.bin_cells_begin(nr);
   float* acc = reinterpret_cast<float*>(acc_.data());  // [cell][re, im], n_cells <= the grid's size
   if (noise_std > 0.0f && n_tiles_ > 0) {
+    // Block by block (the tiles and weights drawn for every block, in order, as in the whole
+    // render), column by column within a block, so each tile is read in memory order; a cursor
+    // per column over its intervals, and each cell's bin-major position from the column order.
     std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
+    const std::uint32_t* cell = demand.column_order_cells();
+    std::fill(col_cursor_.begin(), col_cursor_.end(), 0u);
     for (int i0 = 0; i0 < nr; i0 += block_) {
-      const int len = std::min(block_, nr - i0);
-      const NoiseMix mix = next_noise_mix(state, noise_std);  // drawn for every block, as in the whole render
-      for (int ii = 0; ii < len; ++ii) {
-        const std::uint32_t c1 = demand.bin_cells_begin(i0 + ii + 1);
-        for (std::uint32_t c = demand.bin_cells_begin(i0 + ii); c < c1; ++c) {
-          const std::size_t t = 2 * (static_cast<std::size_t>(column[c]) * block_ + ii);
-          const float* x = mix.s1 + t;
-          const float* y = mix.s2 + t;
-          acc[2 * c] = mix.a1r * x[0] - mix.a1i * x[1] + mix.a2r * y[0] - mix.a2i * y[1];
-          acc[2 * c + 1] = mix.a1r * x[1] + mix.a1i * x[0] + mix.a2r * y[1] + mix.a2i * y[0];
+      const int i1 = std::min(nr, i0 + block_);
+      const NoiseMix mix = next_noise_mix(state, noise_std);
+      for (int k = 0; k < na; ++k) {
+        const RangeInterval* iv = demand.intervals_begin(k) + col_cursor_[static_cast<std::size_t>(k)];
+        const RangeInterval* const end = demand.intervals_end(k);
+        const float* x = mix.s1 + 2 * static_cast<std::size_t>(k) * block_;  // x[2 ii]: bin i0 + ii
+        const float* y = mix.s2 + 2 * static_cast<std::size_t>(k) * block_;
+        for (; iv < end && iv->begin < i1; ++iv) {
+          const int lo = std::max(iv->begin, i0), hi = std::min(iv->end, i1);
+          const std::uint32_t* c = cell + demand.interval_first_cell(iv) + (lo - iv->begin);
+          for (int ii = lo - i0; ii < hi - i0; ++ii, ++c) {
+            float* d = acc + 2 * static_cast<std::size_t>(*c);
+            d[0] = mix.a1r * x[2 * ii] - mix.a1i * x[2 * ii + 1] + mix.a2r * y[2 * ii] - mix.a2i * y[2 * ii + 1];
+            d[1] = mix.a1r * x[2 * ii + 1] + mix.a1i * x[2 * ii] + mix.a2r * y[2 * ii + 1] + mix.a2i * y[2 * ii];
+          }
+          if (iv->end > i1) break;  // continues in the next block
         }
+        col_cursor_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(iv - demand.intervals_begin(k));
       }
     }
   } else {
@@ -89,13 +101,13 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
       }
     }
   }
-  // The same magnitude per cell as the whole render's, straight into out.
+  // The same magnitudes as the whole render's (the same function), then into out.
+  fast_path_magnitudes(acc, mag_.data(), static_cast<int>(n_cells), scale);
   if (clear_outside) std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
   for (int i = 0; i < nr; ++i) {
     float* o = out + static_cast<std::size_t>(i) * na;
     const std::uint32_t c1 = demand.bin_cells_begin(i + 1);
-    for (std::uint32_t c = demand.bin_cells_begin(i); c < c1; ++c)
-      o[column[c]] = scale * std::sqrt(acc[2 * c] * acc[2 * c] + acc[2 * c + 1] * acc[2 * c + 1]);
+    for (std::uint32_t c = demand.bin_cells_begin(i); c < c1; ++c) o[column[c]] = mag_[c];
   }
 }
 

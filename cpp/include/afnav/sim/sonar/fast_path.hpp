@@ -33,6 +33,10 @@ namespace afnav::sim {
 
 class NoiseBank;
 
+// m[t] = scale |a[t]| for n interleaved complex values (AVX2 where the CPU has it; the same IEEE
+// results either way).
+void fast_path_magnitudes(const float* a, float* m, int n, float scale);
+
 class FastPath {
  public:
   // noise: if not null, the noise tile bank is made from it through the full chain.
@@ -103,6 +107,7 @@ class FastPath {
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
   std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
+  std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
   int block_ = 32, n_tiles_ = 0;
