@@ -25,6 +25,7 @@
 #include "afnav/sim/sonar/beamformer.hpp"
 #include "afnav/sim/sonar/cell_demand.hpp"
 #include "afnav/sim/sonar/ertis_params.hpp"
+#include "afnav/sim/sonar/huge_pages.hpp"
 #include "afnav/sim/sonar/medium.hpp"
 #include "afnav/sim/sonar/pulse_table.hpp"
 #include "afnav/sim/sonar/reflector.hpp"
@@ -99,10 +100,10 @@ class FastPath {
   int dec_ = 1, n_sub_ = 1, row_len_ = 1;  // polyphase layout of a PSF row
   double slice_log_r_[6];
   double ref_peak_[6];
-  std::vector<std::complex<float>> psf_;     // psf_at(slice, du, tap), passband, normalised
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> psf_;     // psf_at(slice, du, tap), passband, normalised
   std::vector<double> bin_samples_;          // n_i (rounded, as the full chain) per range bin
   std::vector<double> u_;                    // sin(azimuth) per grid azimuth
-  std::vector<std::complex<float>> acc_;     // [azimuth][range]
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> acc_;     // [azimuth][range]
   std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
@@ -111,7 +112,7 @@ class FastPath {
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
   int block_ = 32, n_tiles_ = 0;
-  std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> tiles_;  // [tile][azimuth][block_], empty without noise
 };
 
 }  // namespace afnav::sim
