@@ -28,6 +28,13 @@ void ReflectorModelParams::validate() const {
 namespace {
 double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+// (p - q).norm() < tol, without the square root when a coordinate alone is more than 2 tol apart
+// (the norm is then >= that coordinate's difference, to within far less than a factor 2).
+bool near(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double tol) {
+  if (std::abs(p.x() - q.x()) > 2.0 * tol || std::abs(p.y() - q.y()) > 2.0 * tol) return false;
+  return (p - q).norm() < tol;
+}
+
 // A fixed pseudo-random number in [0, 1) for scatterer j of segment i.
 double unit_hash(std::uint64_t i, std::uint64_t j, std::uint64_t salt) {
   std::uint64_t state = (i * 0x100000001B3ull) ^ (j * 0x9E3779B97F4A7C15ull) ^ salt;
@@ -57,12 +64,24 @@ void SceneReflectors::add(const Eigen::Vector2d& p, double strength, ReflectorKi
 bool SceneReflectors::visible(const Eigen::Vector2d& p, int skip_a, int skip_b, int skip_circle) const {
   const double r = p.norm();
   if (r < params_.min_range_m || r > params_.max_range_m) return false;
-  if (std::abs(std::atan2(p.y(), p.x())) > params_.max_abs_azimuth_rad) return false;
+  // |atan2| <= pi/2 (rounded) in front of the sensor: atan2 only behind it, unless the limit is narrower.
+  if ((p.x() < 0.0 || params_.max_abs_azimuth_rad < 1.6) &&
+      std::abs(std::atan2(p.y(), p.x())) > params_.max_abs_azimuth_rad)
+    return false;
   const Eigen::Vector2d o(0.0, 0.0);
   const double t_max = 1.0 - 1e-9;
-  for (int i = 0; i < static_cast<int>(a_.size()); ++i) {
-    if (i == skip_a || i == skip_b) continue;
-    if (ray_segment_hit(o, p, a_[i], b_[i]) < t_max) return false;
+  // Any segment that blocks decides; the one that blocked last is tried first (neighbouring
+  // scatterers are hidden by the same wall), which changes no answer.
+  const int ns = static_cast<int>(a_.size());
+  if (last_blocker_ >= 0 && last_blocker_ < ns && last_blocker_ != skip_a && last_blocker_ != skip_b &&
+      ray_from_origin_hits_before(p, a_[last_blocker_], b_[last_blocker_], t_max))
+    return false;
+  for (int i = 0; i < ns; ++i) {
+    if (i == skip_a || i == skip_b || i == last_blocker_) continue;
+    if (ray_from_origin_hits_before(p, a_[i], b_[i], t_max)) {
+      last_blocker_ = i;
+      return false;
+    }
   }
   for (int i = 0; i < static_cast<int>(centers_.size()); ++i) {
     if (i == skip_circle) continue;
@@ -101,7 +120,7 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
       for (int e = 0; e < 2; ++e) {
         const Eigen::Vector2d& p = e == 0 ? a_[i] : b_[i];
         int& slot = e == 0 ? joint_a_[i] : joint_b_[i];
-        if (slot < 0 && ((p - a_[j]).norm() < tol || (p - b_[j]).norm() < tol)) slot = j;
+        if (slot < 0 && (near(p, a_[j], tol) || near(p, b_[j], tol))) slot = j;
       }
     }
 

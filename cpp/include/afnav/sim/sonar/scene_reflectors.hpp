@@ -62,6 +62,7 @@ class SceneReflectors {
   std::vector<Eigen::Vector2d> a_, b_, centers_;
   std::vector<double> radii_;
   std::vector<int> joint_a_, joint_b_;  // index of the segment sharing endpoint a / b, or -1
+  mutable int last_blocker_ = -1;       // the segment that hid the last hidden point (a hint only)
 };
 
 }  // namespace afnav::sim
