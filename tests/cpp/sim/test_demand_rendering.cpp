@@ -151,6 +151,44 @@ TEST(CellDemand, ColumnsMeetingHoldsEveryColumnWithADemandedCellInTheRange) {
   EXPECT_LT(set, 300u * g.n_azimuths);  // a filter, not every column
 }
 
+// The compact orders the fast path's demand render relies on, against the cells themselves: the
+// bin-major order is the sorted flat indices (range * n_azimuths + azimuth); the column order
+// walks the intervals column by column and names each cell's bin-major position.
+TEST(CellDemand, BinMajorAndColumnOrdersListEveryCellOnce) {
+  const PolarGrid g;
+  const LayeredController ctrl(layout2(), g);
+  std::vector<CellDemand> demands;
+  demands.emplace_back(g, ctrl.cells_read(0));
+  demands.emplace_back(g, edge_cells(g, 11));
+  demands.emplace_back(g, std::vector<std::uint32_t>{});
+  for (const CellDemand& d : demands) {
+    const std::vector<std::uint32_t> sorted = d.cells();
+    ASSERT_EQ(d.bin_cells_begin(g.n_ranges), sorted.size());
+    ASSERT_EQ(d.bin_cells_begin(0), 0u);
+    std::vector<std::uint32_t> bin_major;
+    for (int i = 0; i < g.n_ranges; ++i) {
+      ASSERT_LE(d.bin_cells_begin(i), d.bin_cells_begin(i + 1));
+      for (std::uint32_t c = d.bin_cells_begin(i); c < d.bin_cells_begin(i + 1); ++c)
+        bin_major.push_back(static_cast<std::uint32_t>(g.index(i, static_cast<int>(d.bin_cell_columns()[c]))));
+    }
+    EXPECT_EQ(bin_major, sorted);
+    std::vector<int> seen(sorted.size(), 0);
+    std::size_t p = 0;
+    for (int k = 0; k < g.n_azimuths; ++k)
+      for (const RangeInterval* iv = d.intervals_begin(k); iv != d.intervals_end(k); ++iv) {
+        EXPECT_EQ(d.interval_first_cell(iv), p);
+        for (int i = iv->begin; i < iv->end; ++i, ++p) {
+          const std::uint32_t c = d.column_order_cells()[p];
+          ASSERT_LT(c, sorted.size());
+          EXPECT_EQ(sorted[c], g.index(i, k)) << "column " << k << ", bin " << i;
+          ++seen[c];
+        }
+      }
+    EXPECT_EQ(p, sorted.size());
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  }
+}
+
 TEST(CellDemand, CellOutsideTheGridAndWrongShapeThrowNamingThem) {
   PolarGrid g;
   const std::vector<std::uint32_t> cells = {0, 5, static_cast<std::uint32_t>(g.size())};

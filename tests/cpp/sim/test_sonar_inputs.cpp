@@ -1,8 +1,11 @@
 // Bad input raises clear errors; ray casts against exact geometry.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include "afnav/control/error.hpp"
 #include "afnav/sim/sonar/ray_cast.hpp"
@@ -87,6 +90,44 @@ TEST(SonarRayCast, SegmentHitsAtTheIntersection) {
   EXPECT_TRUE(std::isinf(ray_segment_hit(o, d, Eigen::Vector2d(1, 0.5), Eigen::Vector2d(1, 1))));
   EXPECT_TRUE(std::isinf(ray_segment_hit(o, Eigen::Vector2d(-1, 0), a, b)));  // behind
   EXPECT_TRUE(std::isinf(ray_segment_hit(o, d, Eigen::Vector2d(0, 1), Eigen::Vector2d(3, 1))));  // parallel
+}
+
+// The extraction's inline occlusion test gives ray_segment_hit's answer in every case: random
+// segments and targets, targets on the segment's line and at its ends, segments through the
+// origin, parallel and zero-length segments, rays along the segment, tiny and huge coordinates.
+TEST(SonarRayCast, InlineTestFromTheOriginAgreesWithTheRayCast) {
+  const double t_max = 1.0 - 1e-9;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), unit(0.0, 1.0);
+  std::vector<std::array<Eigen::Vector2d, 3>> cases;  // d, a, b
+  for (int q = 0; q < 200000; ++q) cases.push_back({Eigen::Vector2d(u(rng), u(rng)), Eigen::Vector2d(u(rng), u(rng)),
+                                                    Eigen::Vector2d(u(rng), u(rng))});
+  for (int q = 0; q < 20000; ++q) {  // targets on the segment (scatterers of another wall meeting it)
+    const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
+    const double s = q % 3 == 0 ? 0.0 : (q % 3 == 1 ? 1.0 : unit(rng));
+    cases.push_back({a + s * (b - a), a, b});
+    cases.push_back({(a + s * (b - a)) * (1.0 + 1e-12), a, b});
+    cases.push_back({a + s * (b - a), b, a});
+  }
+  for (double scale : {1e-200, 1e-150, 1.0, 1e150}) {
+    cases.push_back({Eigen::Vector2d(2, 0) * scale, Eigen::Vector2d(1, -1) * scale, Eigen::Vector2d(1, 1) * scale});
+    cases.push_back({Eigen::Vector2d(2, 0) * scale, Eigen::Vector2d(1, 0) * scale, Eigen::Vector2d(3, 0) * scale});
+  }
+  cases.push_back({Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 0), Eigen::Vector2d(1, -1)});   // through the origin
+  cases.push_back({Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(3, 1)});    // parallel
+  cases.push_back({Eigen::Vector2d(1, 0), Eigen::Vector2d(0.5, 0), Eigen::Vector2d(0.5, 0)});  // zero length
+  cases.push_back({Eigen::Vector2d(1, 0), Eigen::Vector2d(0.5, -0.0), Eigen::Vector2d(0.5, 0.0)});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  cases.push_back({Eigen::Vector2d(nan, 1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1)});
+  cases.push_back({Eigen::Vector2d(2, 0), Eigen::Vector2d(1, nan), Eigen::Vector2d(1, 1)});
+  int hits = 0;
+  for (const auto& c : cases) {
+    const bool expected = ray_segment_hit(Eigen::Vector2d(0, 0), c[0], c[1], c[2]) < t_max;
+    ASSERT_EQ(ray_from_origin_hits_before(c[0], c[1], c[2], t_max), expected)
+        << "d = " << c[0].transpose() << ", a = " << c[1].transpose() << ", b = " << c[2].transpose();
+    hits += expected;
+  }
+  EXPECT_GT(hits, 1000);  // both answers are exercised
 }
 
 TEST(SonarRayCast, CircleHitsTheNearSide) {
