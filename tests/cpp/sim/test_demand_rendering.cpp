@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <new>
@@ -14,6 +15,7 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
 #include "afnav/sim/sonar/cell_demand.hpp"
+#include "afnav/sim/sonar/fast_path.hpp"
 #include "test_sonar_common.hpp"
 
 #include "../counting_new.hpp"  // this file is the executable's one includer
@@ -151,10 +153,9 @@ TEST(CellDemand, ColumnsMeetingHoldsEveryColumnWithADemandedCellInTheRange) {
   EXPECT_LT(set, 300u * g.n_azimuths);  // a filter, not every column
 }
 
-// The compact orders the fast path's demand render relies on, against the cells themselves: the
-// bin-major order is the sorted flat indices (range * n_azimuths + azimuth); the column order
-// walks the intervals column by column and names each cell's bin-major position.
-TEST(CellDemand, BinMajorAndColumnOrdersListEveryCellOnce) {
+// The compact order the fast path's demand render relies on, against the cells themselves: the
+// bin-major order is the sorted flat indices (range * n_azimuths + azimuth).
+TEST(CellDemand, BinMajorOrderIsTheSortedCells) {
   const PolarGrid g;
   const LayeredController ctrl(layout2(), g);
   std::vector<CellDemand> demands;
@@ -172,20 +173,34 @@ TEST(CellDemand, BinMajorAndColumnOrdersListEveryCellOnce) {
         bin_major.push_back(static_cast<std::uint32_t>(g.index(i, static_cast<int>(d.bin_cell_columns()[c]))));
     }
     EXPECT_EQ(bin_major, sorted);
-    std::vector<int> seen(sorted.size(), 0);
-    std::size_t p = 0;
-    for (int k = 0; k < g.n_azimuths; ++k)
-      for (const RangeInterval* iv = d.intervals_begin(k); iv != d.intervals_end(k); ++iv) {
-        EXPECT_EQ(d.interval_first_cell(iv), p);
-        for (int i = iv->begin; i < iv->end; ++i, ++p) {
-          const std::uint32_t c = d.column_order_cells()[p];
-          ASSERT_LT(c, sorted.size());
-          EXPECT_EQ(sorted[c], g.index(i, k)) << "column " << k << ", bin " << i;
-          ++seen[c];
-        }
-      }
-    EXPECT_EQ(p, sorted.size());
-    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  }
+}
+
+// The demand render's noise kernel (AVX2 gathers where the CPU has them) against the scalar
+// definition, bit for bit: 0..40 cells of random columns (repeats, the row's ends), 12 decades.
+TEST(DemandRendering, NoiseCellsKernelEqualsItsDefinition) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> v(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> e(-6, 6);
+  const int na = 181;
+  std::vector<float> x(2 * na), y(2 * na);
+  for (int n = 0; n <= 40; ++n) {
+    for (float& f : x) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    for (float& f : y) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    std::vector<std::uint32_t> col(static_cast<std::size_t>(n) + 3);
+    std::uniform_int_distribution<std::uint32_t> k(0, na - 1);
+    for (auto& c : col) c = k(rng);
+    if (n > 1) col[1] = 0, col[2] = na - 1;
+    const float a1r = v(rng), a1i = v(rng), a2r = v(rng) * 1e-3f, a2i = v(rng);
+    std::vector<float> got(2 * col.size(), 7.0f), want(got);
+    fast_path_noise_cells(col.data(), 3, static_cast<std::uint32_t>(col.size()), x.data(), y.data(), a1r, a1i, a2r,
+                          a2i, got.data());
+    for (std::size_t c = 3; c < col.size(); ++c) {
+      const float xr = x[2 * col[c]], xi = x[2 * col[c] + 1], yr = y[2 * col[c]], yi = y[2 * col[c] + 1];
+      want[2 * c] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+      want[2 * c + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+    }
+    for (std::size_t t = 0; t < got.size(); ++t) ASSERT_EQ(got[t], want[t]) << n << " cells, float " << t;
   }
 }
 

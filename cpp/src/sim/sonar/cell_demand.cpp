@@ -72,19 +72,11 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
     for (int i = iv.begin; i < iv.end; ++i) ++bin_cell_at_[static_cast<std::size_t>(i) + 1];
   for (int i = 0; i < n_ranges_; ++i) bin_cell_at_[static_cast<std::size_t>(i) + 1] += bin_cell_at_[static_cast<std::size_t>(i)];
   bin_cell_column_.assign(cell_count_, 0u);
-  column_order_cell_.assign(cell_count_, 0u);
   std::vector<std::uint32_t> next(bin_cell_at_.begin(), bin_cell_at_.end() - 1);
-  interval_cell_at_.assign(intervals_.size(), 0u);
-  std::size_t p = 0;
   for (int k = 0; k < n_azimuths_; ++k)
-    for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv) {
-      interval_cell_at_[static_cast<std::size_t>(iv - intervals_.data())] = static_cast<std::uint32_t>(p);
-      for (int i = iv->begin; i < iv->end; ++i) {
-        const std::uint32_t c = next[static_cast<std::size_t>(i)]++;
-        bin_cell_column_[c] = static_cast<std::uint32_t>(k);
-        column_order_cell_[p++] = c;
-      }
-    }
+    for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
+      for (int i = iv->begin; i < iv->end; ++i)
+        bin_cell_column_[next[static_cast<std::size_t>(i)]++] = static_cast<std::uint32_t>(k);
 }
 
 void CellDemand::columns_meeting(int i0, int i1, std::uint64_t* mask) const {

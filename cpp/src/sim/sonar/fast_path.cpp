@@ -65,6 +65,56 @@ void column_rows(const double* u, double u_k, double du, double offset, int* q, 
 }
 #endif
 
+// acc[2 c], acc[2 c + 1] = a1 x[k] + a2 y[k] (complex, written out) for the cells c in [c0, c1) of
+// one range bin, k = col[c] their columns, x and y the bin's rows of the two noise tiles.
+void noise_cells_baseline(const std::uint32_t* __restrict col, std::uint32_t c0, std::uint32_t c1,
+                          const float* __restrict x, const float* __restrict y, float a1r, float a1i, float a2r,
+                          float a2i, float* __restrict acc) {
+  for (std::uint32_t c = c0; c < c1; ++c) {
+    const std::size_t k = col[c];
+    const float xr = x[2 * k], xi = x[2 * k + 1], yr = y[2 * k], yi = y[2 * k + 1];
+    acc[2 * c] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+    acc[2 * c + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+  }
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same IEEE operations eight cells at a time (gathers of the tiles, separate multiplies and
+// adds in the scalar order; no fused multiply-add).
+__attribute__((target("avx2"))) void noise_cells_avx2(const std::uint32_t* __restrict col, std::uint32_t c0,
+                                                      std::uint32_t c1, const float* __restrict x,
+                                                      const float* __restrict y, float a1r, float a1i, float a2r,
+                                                      float a2i, float* __restrict acc) {
+  const __m256 A1R = _mm256_set1_ps(a1r), A1I = _mm256_set1_ps(a1i), A2R = _mm256_set1_ps(a2r),
+               A2I = _mm256_set1_ps(a2i);
+  std::uint32_t c = c0;
+  for (; c + 8 <= c1; c += 8) {
+    const __m256i k2 = _mm256_slli_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(col + c)), 1);
+    const __m256 xr = _mm256_i32gather_ps(x, k2, 4), xi = _mm256_i32gather_ps(x + 1, k2, 4);
+    const __m256 yr = _mm256_i32gather_ps(y, k2, 4), yi = _mm256_i32gather_ps(y + 1, k2, 4);
+    const __m256 re = _mm256_sub_ps(
+        _mm256_add_ps(_mm256_sub_ps(_mm256_mul_ps(A1R, xr), _mm256_mul_ps(A1I, xi)), _mm256_mul_ps(A2R, yr)),
+        _mm256_mul_ps(A2I, yi));
+    const __m256 im = _mm256_add_ps(
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(A1R, xi), _mm256_mul_ps(A1I, xr)), _mm256_mul_ps(A2R, yi)),
+        _mm256_mul_ps(A2I, yr));
+    const __m256 lo = _mm256_unpacklo_ps(re, im), hi = _mm256_unpackhi_ps(re, im);  // cells 0 1 4 5, 2 3 6 7
+    _mm256_storeu_ps(acc + 2 * c, _mm256_permute2f128_ps(lo, hi, 0x20));
+    _mm256_storeu_ps(acc + 2 * c + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+  }
+  noise_cells_baseline(col, c, c1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+void noise_cells_impl(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x, const float* y,
+                      float a1r, float a1i, float a2r, float a2i, float* acc) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? noise_cells_avx2 : noise_cells_baseline)(col, c0, c1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+#else
+void noise_cells_impl(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x, const float* y,
+                      float a1r, float a1i, float a2r, float a2i, float* acc) {
+  noise_cells_baseline(col, c0, c1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+#endif
+
 // m[t] = scale |a[t]| for n interleaved complex values.
 void magnitudes_baseline(const float* a, float* m, int n, float scale) {
   for (int t = 0; t < n; ++t) m[t] = scale * std::sqrt(a[2 * t] * a[2 * t] + a[2 * t + 1] * a[2 * t + 1]);
@@ -93,6 +143,10 @@ void magnitudes_impl(const float* a, float* m, int n, float scale) { magnitudes_
 }  // namespace
 
 void fast_path_magnitudes(const float* a, float* m, int n, float scale) { magnitudes_impl(a, m, n, scale); }
+void fast_path_noise_cells(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x,
+                           const float* y, float a1r, float a1i, float a2r, float a2i, float* acc) {
+  noise_cells_impl(col, c0, c1, x, y, a1r, a1i, a2r, a2i, acc);
+}
 
 FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const NoiseBank* noise, double carrier_hz)
     : array_(params.array),
@@ -184,7 +238,6 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
   for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
   col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
   col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
-  col_cursor_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0u);
   acc_.assign(grid_.size(), {0.0f, 0.0f});
   mag_.assign(grid_.size(), 0.0f);
   order_.reserve(params.processing.max_reflectors);
@@ -208,9 +261,9 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
       bf.run_complex(img.data());
       for (int j = 0; j < per_image; ++j) {
         std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
-        for (int k = 0; k < na; ++k)
-          for (int ii = 0; ii < block_; ++ii)
-            tile[static_cast<std::size_t>(k) * block_ + ii] = img[grid_.index(j * block_ + ii, k)];
+        for (int ii = 0; ii < block_; ++ii)
+          for (int k = 0; k < na; ++k)
+            tile[static_cast<std::size_t>(ii) * na + k] = img[grid_.index(j * block_ + ii, k)];
       }
     }
   }
@@ -332,13 +385,14 @@ void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std
     for (int i0 = 0; i0 < nr; i0 += block_) {
       const int len = std::min(block_, nr - i0);
       const NoiseMix mix = next_noise_mix(state, noise_std);
-      for (int k = 0; k < na; ++k) {
-        float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr + i0);
-        const float* x = mix.s1 + 2 * static_cast<std::size_t>(k) * block_;
-        const float* y = mix.s2 + 2 * static_cast<std::size_t>(k) * block_;
-        for (int ii = 0; ii < len; ++ii) {
-          d[2 * ii] = mix.a1r * x[2 * ii] - mix.a1i * x[2 * ii + 1] + mix.a2r * y[2 * ii] - mix.a2i * y[2 * ii + 1];
-          d[2 * ii + 1] = mix.a1r * x[2 * ii + 1] + mix.a1i * x[2 * ii] + mix.a2r * y[2 * ii + 1] + mix.a2i * y[2 * ii];
+      for (int ii = 0; ii < len; ++ii) {
+        float* d = reinterpret_cast<float*>(acc_.data() + i0 + ii);  // d[2 k nr]: bin i0 + ii of column k
+        const float* x = mix.s1 + 2 * static_cast<std::size_t>(ii) * na;  // the tiles' row ii
+        const float* y = mix.s2 + 2 * static_cast<std::size_t>(ii) * na;
+        const std::size_t col = 2 * static_cast<std::size_t>(nr);
+        for (int k = 0; k < na; ++k) {
+          d[col * k] = mix.a1r * x[2 * k] - mix.a1i * x[2 * k + 1] + mix.a2r * y[2 * k] - mix.a2i * y[2 * k + 1];
+          d[col * k + 1] = mix.a1r * x[2 * k + 1] + mix.a1i * x[2 * k] + mix.a2r * y[2 * k + 1] + mix.a2i * y[2 * k];
         }
       }
     }

@@ -18,31 +18,15 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
   float* acc = reinterpret_cast<float*>(acc_.data());  // [cell][re, im], n_cells <= the grid's size
   if (noise_std > 0.0f && n_tiles_ > 0) {
     // Block by block (the tiles and weights drawn for every block, in order, as in the whole
-    // render), column by column within a block, so each tile is read in memory order; a cursor
-    // per column over its intervals, and each cell's bin-major position from the column order.
+    // render), then the block's range bins: each bin's cells from the two tiles' row of that bin.
     std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
-    const std::uint32_t* cell = demand.column_order_cells();
-    std::fill(col_cursor_.begin(), col_cursor_.end(), 0u);
     for (int i0 = 0; i0 < nr; i0 += block_) {
-      const int i1 = std::min(nr, i0 + block_);
+      const int len = std::min(block_, nr - i0);
       const NoiseMix mix = next_noise_mix(state, noise_std);
-      for (int k = 0; k < na; ++k) {
-        const RangeInterval* iv = demand.intervals_begin(k) + col_cursor_[static_cast<std::size_t>(k)];
-        const RangeInterval* const end = demand.intervals_end(k);
-        const float* x = mix.s1 + 2 * static_cast<std::size_t>(k) * block_;  // x[2 ii]: bin i0 + ii
-        const float* y = mix.s2 + 2 * static_cast<std::size_t>(k) * block_;
-        for (; iv < end && iv->begin < i1; ++iv) {
-          const int lo = std::max(iv->begin, i0), hi = std::min(iv->end, i1);
-          const std::uint32_t* c = cell + demand.interval_first_cell(iv) + (lo - iv->begin);
-          for (int ii = lo - i0; ii < hi - i0; ++ii, ++c) {
-            float* d = acc + 2 * static_cast<std::size_t>(*c);
-            d[0] = mix.a1r * x[2 * ii] - mix.a1i * x[2 * ii + 1] + mix.a2r * y[2 * ii] - mix.a2i * y[2 * ii + 1];
-            d[1] = mix.a1r * x[2 * ii + 1] + mix.a1i * x[2 * ii] + mix.a2r * y[2 * ii + 1] + mix.a2i * y[2 * ii];
-          }
-          if (iv->end > i1) break;  // continues in the next block
-        }
-        col_cursor_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(iv - demand.intervals_begin(k));
-      }
+      for (int ii = 0; ii < len; ++ii)
+        fast_path_noise_cells(column, demand.bin_cells_begin(i0 + ii), demand.bin_cells_begin(i0 + ii + 1),
+                              mix.s1 + 2 * static_cast<std::size_t>(ii) * na, mix.s2 + 2 * static_cast<std::size_t>(ii) * na,
+                              mix.a1r, mix.a1i, mix.a2r, mix.a2i, acc);
     }
   } else {
     std::fill(acc, acc + 2 * static_cast<std::size_t>(n_cells), 0.0f);

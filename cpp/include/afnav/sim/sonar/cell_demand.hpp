@@ -64,13 +64,6 @@ class CellDemand {
   // cell c's azimuth column. bin_cells_begin(n_ranges()) == cell_count().
   std::uint32_t bin_cells_begin(int range_index) const { return bin_cell_at_[static_cast<std::size_t>(range_index)]; }
   const std::uint32_t* bin_cell_columns() const { return bin_cell_column_.data(); }
-  // For each cell in column order (column after column, the intervals' bins ascending), its
-  // position in the bin-major order: a renderer can fill the compact cells column by column.
-  const std::uint32_t* column_order_cells() const { return column_order_cell_.data(); }
-  // Position in column order of interval iv's first cell (iv: an entry of intervals_begin(k)..).
-  std::uint32_t interval_first_cell(const RangeInterval* iv) const {
-    return interval_cell_at_[static_cast<std::size_t>(iv - intervals_.data())];
-  }
 
   bool contains(int range_index, int azimuth_index) const;
   std::vector<std::uint32_t> cells() const;  // flat indices, sorted
@@ -84,8 +77,6 @@ class CellDemand {
   std::vector<std::uint64_t> column_masks_;  // [range block][word]: columns with a demanded cell in the block
   std::vector<std::uint32_t> bin_cell_at_{0};     // per range bin + 1: first cell in bin-major order
   std::vector<std::uint32_t> bin_cell_column_;    // per cell in bin-major order: its azimuth column
-  std::vector<std::uint32_t> column_order_cell_;  // per cell in column order: its bin-major position
-  std::vector<std::uint32_t> interval_cell_at_;   // per interval: column-order position of its first cell
 };
 
 }  // namespace afnav::sim

@@ -37,6 +37,11 @@ class NoiseBank;
 // m[t] = scale |a[t]| for n interleaved complex values (AVX2 where the CPU has it; the same IEEE
 // results either way).
 void fast_path_magnitudes(const float* a, float* m, int n, float scale);
+// acc[2 c], acc[2 c + 1] = a1 x[col[c]] + a2 y[col[c]] (complex, the fast path's noise mix) for c in
+// [c0, c1); x, y: rows of interleaved complex values (AVX2 gathers where the CPU has it, the same
+// IEEE results either way).
+void fast_path_noise_cells(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x,
+                           const float* y, float a1r, float a1i, float a2r, float a2i, float* acc);
 
 class FastPath {
  public:
@@ -108,11 +113,10 @@ class FastPath {
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
   std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
-  std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
   int block_ = 32, n_tiles_ = 0;
-  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> tiles_;  // [tile][azimuth][block_], empty without noise
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> tiles_;  // [tile][block_][azimuth] (rows of a noise image), empty without noise
 };
 
 }  // namespace afnav::sim
