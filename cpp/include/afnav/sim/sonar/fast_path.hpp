@@ -25,6 +25,7 @@
 #include "afnav/sim/sonar/beamformer.hpp"
 #include "afnav/sim/sonar/cell_demand.hpp"
 #include "afnav/sim/sonar/ertis_params.hpp"
+#include "afnav/sim/sonar/huge_pages.hpp"
 #include "afnav/sim/sonar/medium.hpp"
 #include "afnav/sim/sonar/pulse_table.hpp"
 #include "afnav/sim/sonar/reflector.hpp"
@@ -32,6 +33,15 @@
 namespace afnav::sim {
 
 class NoiseBank;
+
+// m[t] = scale |a[t]| for n interleaved complex values (AVX2 where the CPU has it; the same IEEE
+// results either way).
+void fast_path_magnitudes(const float* a, float* m, int n, float scale);
+// acc[2 c], acc[2 c + 1] = a1 x[col[c]] + a2 y[col[c]] (complex, the fast path's noise mix) for c in
+// [c0, c1); x, y: rows of interleaved complex values (AVX2 gathers where the CPU has it, the same
+// IEEE results either way).
+void fast_path_noise_cells(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x,
+                           const float* y, float a1r, float a1i, float a2r, float a2i, float* acc);
 
 class FastPath {
  public:
@@ -57,9 +67,35 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
-  template <bool kDemand>
-  void render_impl(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
-                   float scale, float* out, const CellDemand* demand, bool clear_outside);
+  // One echo's share of the image (echo_taps): its PSF slice, the range bins within +-H samples
+  // of it (ascending), their taps and carrier phases x level; contiguous: bins one apart with taps
+  // D samples apart (one run per column, only phases[0] is set).
+  struct EchoTaps {
+    static constexpr int kMaxBins = 512;
+    int s = 0, nb = 0;
+    bool contiguous = true;
+    int bins[kMaxBins], jt[kMaxBins], taps[kMaxBins];
+    std::complex<float> phases[kMaxBins];
+    double frac[kMaxBins];
+  };
+  // Fills e for the reflector and col_q_ / col_w1_ with every column's PSF rows; false: the echo
+  // adds nothing (level 0 or no bin within +-H samples).
+  bool echo_taps(const PointReflector& reflector, EchoTaps& e);
+  // order_ = the reflectors with r > 0 by arrival time at the array origin.
+  void sort_by_arrival(const PointReflector* reflectors, std::size_t n);
+  // The next range block's two noise tiles and their complex weights (x noise_std), drawn from state.
+  struct NoiseMix {
+    const float *s1, *s2;
+    float a1r, a1i, a2r, a2i;
+  };
+  NoiseMix next_noise_mix(std::uint64_t& state, float noise_std) const;
+  void render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+                    float scale, float* out);
+  // With a demand (fast_path_cells.cpp): one compact accumulator per demanded cell, in the
+  // demand's bin-major order (acc_'s first cell_count() entries); each cell gets the same float
+  // operations in the same order as in render_whole.
+  void render_cells(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
+                    float scale, float* out, const CellDemand& demand, bool clear_outside);
   // Index of tap (0..2H) of du row q in slice s: [slice][tap phase (tap % D)][du][tap / D], so one
   // echo (whose bins are D samples apart, one phase) reads one compact sub-table that stays in L2.
   std::size_t psf_at(int s, int q, int tap) const {
@@ -69,20 +105,18 @@ class FastPath {
   int dec_ = 1, n_sub_ = 1, row_len_ = 1;  // polyphase layout of a PSF row
   double slice_log_r_[6];
   double ref_peak_[6];
-  std::vector<std::complex<float>> psf_;     // psf_at(slice, du, tap), passband, normalised
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> psf_;     // psf_at(slice, du, tap), passband, normalised
   std::vector<double> bin_samples_;          // n_i (rounded, as the full chain) per range bin
   std::vector<double> u_;                    // sin(azimuth) per grid azimuth
-  std::vector<std::complex<float>> acc_;     // [azimuth][range]
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> acc_;     // [azimuth][range]
   std::vector<float> mag_;                   // [azimuth][range] magnitudes (scratch)
   std::vector<std::pair<double, int>> order_;  // visiting order (sort key, reflector)
   std::vector<std::int16_t> row_lo_, row_hi_;  // [slice][du]: significant tap window (j + H), lo > hi: skip
   std::vector<std::int16_t> pair_t_lo_, pair_t_hi_;  // [slice][tap phase][du]: the same for rows du, du + 1, as sub-table taps
   std::vector<int> col_q_;                     // per azimuth: PSF row of the current echo (scratch)
   std::vector<float> col_w1_;                  // per azimuth: weight of row q + 1 (scratch)
-  std::vector<std::uint64_t> col_mask_;        // columns an echo visits with a demand (scratch, CellDemand::columns_meeting)
-  std::vector<std::uint32_t> col_cursor_;      // per azimuth: first demanded interval not yet passed (scratch)
   int block_ = 32, n_tiles_ = 0;
-  std::vector<std::complex<float>> tiles_;  // [tile][azimuth][block_], empty without noise
+  std::vector<std::complex<float>, HugePageAllocator<std::complex<float>>> tiles_;  // [tile][block_][azimuth] (rows of a noise image), empty without noise
 };
 
 }  // namespace afnav::sim
