@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "afnav/control/controller/echo_memory.hpp"
@@ -52,6 +53,28 @@ EchoMemoryParams on(double horizon_s = 5.0) {
   EchoMemoryParams m;
   m.horizon_s = horizon_s;
   return m;
+}
+
+// A post 0.85 m ahead of Table I layout 1's forward sonar, recorded in one tick; then the robot is
+// 0.3 m on (the post inside the 0.5 m blind range) for 1 + hold_ticks ticks at input (0.3, 0).
+// Returns the last tick's output and what the memory holds then.
+std::pair<ControllerOutput, std::size_t> post_into_the_blind_range(const ControllerParams& params, int hold_ticks) {
+  LayeredController c(table1_layout(1), PolarGrid{}, params);
+  double post_x_m = 0.85;
+  auto tick = [&] {
+    const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, 0.3}}, 1e-3);
+    return c.step(scene.data(), 0.3, 0.0);
+  };
+  tick();
+  EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
+  c.set_odometry(3.0, 0.0);
+  post_x_m -= 0.3;
+  ControllerOutput out = tick();
+  for (int k = 0; k < hold_ticks; ++k) {
+    c.set_odometry(0.0, 0.0);
+    out = tick();
+  }
+  return {out, c.memory().size()};
 }
 }  // namespace
 
@@ -368,22 +391,7 @@ TEST(EchoMemory, TheNearHorizonKeepsAPostInTheBlindRangeGuardedPastTheHorizon) {
     params.memory.near_horizon_s = near_horizon_s;
     params.memory.record_peak_m = record_peak_m;
     params.memory.approach_gain_exponent = 0.0;  // the amplitudes as recorded (the gain has its own test)
-    LayeredController c(table1_layout(1), PolarGrid{}, params);
-    double post_x_m = 0.85;
-    auto tick = [&] {
-      const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, 0.3}}, 1e-3);
-      return c.step(scene.data(), 0.3, 0.0);
-    };
-    tick();
-    EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
-    c.set_odometry(3.0, 0.0);
-    post_x_m -= 0.3;
-    ControllerOutput out = tick();
-    for (int k = 0; k < ticks; ++k) {
-      c.set_odometry(0.0, 0.0);
-      out = tick();
-    }
-    return std::make_pair(out, c.memory().size());
+    return post_into_the_blind_range(params, ticks);
   };
   const auto [peak, peak_held] = run(10.0, 0.02, 35);
   EXPECT_GT(peak_held, 0u);
@@ -440,17 +448,7 @@ TEST(EchoMemory, TheApproachGainLiftsABlindPostToCollisionAvoidance) {
   auto run = [](double exponent) {
     ControllerParams params;
     params.memory.approach_gain_exponent = exponent;
-    LayeredController c(table1_layout(1), PolarGrid{}, params);
-    double post_x_m = 0.85;
-    auto tick = [&] {
-      const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, 0.3}}, 1e-3);
-      return c.step(scene.data(), 0.3, 0.0);
-    };
-    tick();
-    EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
-    c.set_odometry(3.0, 0.0);  // 0.3 m on: the post inside the sonar's 0.5 m blind range
-    post_x_m -= 0.3;
-    return tick();
+    return post_into_the_blind_range(params, 0).first;
   };
   const ControllerOutput edge = run(0.0);
   EXPECT_EQ(edge.layer, ActiveLayer::obstacle_avoidance);
