@@ -58,7 +58,7 @@ def heat_map(records, scenario, out_dir: Path, path: Path) -> Path:
     n_coll = sum(r["collisions"] > 0 for r in records)
     ax.set_title(f"Heat map of {len(records)} trajectories ({len(layouts)} layouts x "
                  f"{len(records) // max(len(layouts), 1)} runs): {n_coll} runs with a collision, "
-                 f"{sum(bool(r['deadlock']) for r in records)} deadlocks", fontsize=10)
+                 f"{sum(bool(r['deadlock']) for r in records)} with a deadlock", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)

@@ -12,6 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib import patheffects  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
@@ -46,7 +47,9 @@ def draw_map(ax, scenario, agents: bool = True, waypoints: bool = True, start_zo
         acc = scenario.guidance_params().acceptance_radius_m
         for i, (x, y) in enumerate(scenario.waypoints_m):
             ax.add_patch(Circle((x, y), acc, fill=False, ec="tab:red", lw=0.8, ls="-", zorder=4))
-            ax.text(x, y, str(i + 1), color="tab:red", ha="center", va="center", fontsize=9, weight="bold", zorder=5)
+            # A white halo keeps the number readable over a dark path or heat-map cell.
+            ax.text(x, y, str(i + 1), color="tab:red", ha="center", va="center", fontsize=9, weight="bold", zorder=5,
+                    path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")])
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_xlabel("x [m]")
