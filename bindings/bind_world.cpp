@@ -105,6 +105,9 @@ py::dict result_dict(const RunResult& r) {
   py::array_t<std::int32_t> slide(static_cast<py::ssize_t>(r.slide_side.size()));
   std::copy(r.slide_side.begin(), r.slide_side.end(), slide.mutable_data());
   d["slide_side"] = slide;
+  py::array_t<std::int32_t> stalled(static_cast<py::ssize_t>(r.stalled_turn.size()));
+  std::copy(r.stalled_turn.begin(), r.stalled_turn.end(), stalled.mutable_data());
+  d["stalled_turn"] = stalled;
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
@@ -233,6 +236,11 @@ void bind_world(py::module_& parent) {
       .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
       .def_readwrite("slide_side_hold_s", &GuidanceParams::slide_side_hold_s)
       .def_readwrite("slide_switch_margin_rad", &GuidanceParams::slide_switch_margin_rad)
+      .def_readwrite("turn_stall_s", &GuidanceParams::turn_stall_s)
+      .def_readwrite("turn_stall_rate_rad_s", &GuidanceParams::turn_stall_rate_rad_s)
+      .def_readwrite("turn_stall_speed_m_s", &GuidanceParams::turn_stall_speed_m_s)
+      .def_readwrite("turn_stall_exit_rad", &GuidanceParams::turn_stall_exit_rad)
+      .def_readwrite("turn_stall_max_s", &GuidanceParams::turn_stall_max_s)
       .def("validate", &GuidanceParams::validate);
 
   py::class_<WaypointGuidance>(m, "WaypointGuidance")

@@ -164,7 +164,8 @@ _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_a
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
                     "detour_angle_rad", "detour_max_s", "detour_side_window_s",
                     "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad", "slide_side_hold_s",
-                    "slide_switch_margin_rad",
+                    "slide_switch_margin_rad", "turn_stall_s", "turn_stall_rate_rad_s", "turn_stall_speed_m_s",
+                    "turn_stall_exit_rad", "turn_stall_max_s",
                     "turn_in_place_rad")
 _GUIDANCE_FLAGS = ("detour_follows_slide",)
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
@@ -555,7 +556,7 @@ class RunResult:
         """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
         keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
                 "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "slide_side",
-                "clearance_m")
+                "stalled_turn", "clearance_m")
         out = {k: np.asarray(self.raw[k]) for k in keys}
         out["layer"] = self.layer
         return out

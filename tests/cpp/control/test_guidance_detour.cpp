@@ -157,6 +157,7 @@ TEST(GuidanceTurnInPlace, ScalesTheSpeedDownToZeroAboveTheThreshold) {
   auto speed = [](double a0, double alpha) {
     GuidanceParams p;
     p.detour_after_s = 0.0;
+    p.turn_stall_s = 0.0;  // the robot is held still: this is the ramp alone (test_guidance_stalled_turn.cpp)
     p.turn_in_place_rad = a0;
     WaypointGuidance g({{100.0, 0.0}}, p);
     return hold(g, 0.0, 0.0, -alpha, 30).v_m_s;

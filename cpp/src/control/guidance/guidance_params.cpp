@@ -32,6 +32,12 @@ void GuidanceParams::validate() const {
   require_non_negative("GuidanceParams", "slide_switch_margin_rad", slide_switch_margin_rad);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);
   require_at_most("slide_step_rad", slide_step_rad, kPiRad / 2, "must be <= pi/2");
+  require_non_negative("GuidanceParams", "turn_stall_s", turn_stall_s);
+  require_positive("GuidanceParams", "turn_stall_rate_rad_s", turn_stall_rate_rad_s);
+  require_positive("GuidanceParams", "turn_stall_speed_m_s", turn_stall_speed_m_s);
+  require_non_negative("GuidanceParams", "turn_stall_exit_rad", turn_stall_exit_rad);
+  require_at_most("turn_stall_exit_rad", turn_stall_exit_rad, kPiRad, "must be <= pi");
+  require_positive("GuidanceParams", "turn_stall_max_s", turn_stall_max_s);
 }
 
 }  // namespace afnav

@@ -41,6 +41,8 @@ void WaypointGuidance::reset() {
   held_side_ = 0;
   last_slide_side_ = 0;
   held_until_s_ = -1.0;
+  stalled_turn_.reset();
+  stalled_turn_index_ = -1;
 }
 
 // heading_error_rad = bearing of the waypoint - heading (wrapped).
@@ -126,8 +128,19 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     } else {
       slide_side_ = 0;
     }
+    if (stalled_turn_index_ != index_) {  // a new waypoint: a turn held for the last one is not this one's
+      stalled_turn_.reset();
+      stalled_turn_index_ = index_;
+    }
+    StalledTurnParams st;
+    st.stall_s = p.turn_stall_s;
+    st.stall_rate_rad_s = p.turn_stall_rate_rad_s;
+    st.stall_speed_m_s = p.turn_stall_speed_m_s;
+    st.exit_rad = p.turn_stall_exit_rad;
+    st.max_s = p.turn_stall_max_s;
+    const bool on_the_spot = stalled_turn_.update(pos, heading_rad, dt, alpha, omega_rad_s_, p.omega_max_rad_s, st);
     const double s = e + rest_length_m_[index_];
-    v_target = std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
+    v_target = on_the_spot ? 0.0 : std::clamp(p.gamma_1_s * s * std::cos(alpha), 0.0, p.v_max_m_s);
     if (p.turn_in_place_rad > 0.0)
       v_target *= std::clamp((p.turn_in_place_rad - std::abs(alpha)) / (0.5 * p.turn_in_place_rad), 0.0, 1.0);
     const double sin_abs = std::abs(std::sin(alpha));
@@ -147,6 +160,7 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
   if (out.finished) detour_side_ = slide_side_ = 0;  // no waypoint left to detour or slide round
   out.detour_side = detour_side_;
   out.slide_side = slide_side_;
+  out.stalled_turn = !out.finished && stalled_turn_.turning();
   return out;
 }
 

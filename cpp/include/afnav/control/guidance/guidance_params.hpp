@@ -53,6 +53,16 @@ struct GuidanceParams {
   // 45 deg: measured in docs/experiment.md (16, 9 and 21 failing runs in three samples of 150
   // fast-path runs, against 17 and 22 without).
   double slide_switch_margin_rad = 0.785398163397448310;
+  // Stalled turns (stalled_turn.hpp; docs/world.md): when the guidance has asked for at least half
+  // its turn rate for turn_stall_s while the heading turned slower than turn_stall_rate_rad_s that way
+  // and the robot moved slower than turn_stall_speed_m_s, it turns on the spot (V = 0, so the
+  // reactive layers' speed-scaled corrections vanish) until the bearing error is within
+  // turn_stall_exit_rad, the error changes sign, or turn_stall_max_s has passed.
+  double turn_stall_s = 1.5;             // [s], >= 0; 0: off
+  double turn_stall_rate_rad_s = 0.1;    // [rad/s], > 0
+  double turn_stall_speed_m_s = 0.05;    // [m/s], > 0
+  double turn_stall_exit_rad = 0.6;      // [rad], in [0, pi] (turn_in_place_rad / 2: where V is at full speed again)
+  double turn_stall_max_s = 8.0;         // [s], > 0
   // Throws afnav::InvalidArgument naming the field and value.
   void validate() const;
 };

@@ -24,7 +24,8 @@
 // afnav additions before the law (docs/world.md): given the controller's obstacle points, alpha is
 // replaced by the nearest free heading when the waypoint's (or the detour's) heading is blocked
 // (sliding, free_heading.hpp); and V is scaled down to 0 as |alpha| rises from turn_in_place_rad / 2
-// to turn_in_place_rad (turn on the spot before driving).
+// to turn_in_place_rad (turn on the spot before driving); and V is 0 while a turn the reactive
+// layers held still is carried through on the spot (stalled_turn.hpp).
 //
 // afnav::control: Eigen and the standard library only; step() allocates nothing and never throws.
 #include <vector>
@@ -33,6 +34,7 @@
 
 #include "afnav/control/guidance/free_heading.hpp"
 #include "afnav/control/guidance/guidance_params.hpp"
+#include "afnav/control/guidance/stalled_turn.hpp"
 
 namespace afnav {
 
@@ -44,6 +46,7 @@ struct GuidanceOutput {
   bool finished = false;     // the last waypoint has been reached
   int detour_side = 0;       // 0: steering at the waypoint; +1 / -1: detouring left / right of it
   int slide_side = 0;        // 0: the (detour's) heading was free or not checked; +1 / -1: sliding left / right of it
+  bool stalled_turn = false;  // turning on the spot through a turn the reactive layers held still
 };
 
 class WaypointGuidance {
@@ -89,6 +92,8 @@ class WaypointGuidance {
   int held_side_ = 0;             // the side last chosen, kept for slide_side_hold_s
   int last_slide_side_ = 0;       // the side the slide last steered to for this waypoint (0: never)
   double held_until_s_ = -1.0;
+  StalledTurn stalled_turn_;
+  int stalled_turn_index_ = -1;   // the waypoint stalled_turn_'s state belongs to
   void update_detour(double e_m, double heading_error_rad, double dt_s);
 };
 
