@@ -77,6 +77,19 @@ CellDemand::CellDemand(const PolarGrid& grid, const std::uint32_t* cells, std::s
     for (const RangeInterval* iv = intervals_begin(k); iv != intervals_end(k); ++iv)
       for (int i = iv->begin; i < iv->end; ++i)
         bin_cell_column_[next[static_cast<std::size_t>(i)]++] = static_cast<std::uint32_t>(k);
+  // The bin-major cells as runs of consecutive columns.
+  bin_run_at_.assign(static_cast<std::size_t>(n_ranges_) + 1, 0u);
+  bin_runs_.clear();
+  for (int i = 0; i < n_ranges_; ++i) {
+    const std::uint32_t c1 = bin_cell_at_[static_cast<std::size_t>(i) + 1];
+    for (std::uint32_t c = bin_cell_at_[static_cast<std::size_t>(i)]; c < c1;) {
+      CellRun run{c, bin_cell_column_[c], 1};
+      while (c + run.length < c1 && bin_cell_column_[c + run.length] == run.column + run.length) ++run.length;
+      bin_runs_.push_back(run);
+      c += run.length;
+    }
+    bin_run_at_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(bin_runs_.size());
+  }
 }
 
 void CellDemand::columns_meeting(int i0, int i1, std::uint64_t* mask) const {

@@ -115,6 +115,62 @@ void noise_cells_impl(const std::uint32_t* col, std::uint32_t c0, std::uint32_t 
 }
 #endif
 
+// The noise of runs of cells in consecutive columns: cell c = run.cell + t is column run.column + t,
+// so its tile values are x[2 (run.column + t)] (contiguous) and its accumulator acc[2 c].
+void noise_runs_baseline(const CellRun* r0, const CellRun* r1, const float* __restrict x, const float* __restrict y,
+                         float a1r, float a1i, float a2r, float a2i, float* __restrict acc) {
+  for (const CellRun* r = r0; r != r1; ++r) {
+    const float* xr0 = x + 2 * static_cast<std::size_t>(r->column);
+    const float* yr0 = y + 2 * static_cast<std::size_t>(r->column);
+    float* d = acc + 2 * static_cast<std::size_t>(r->cell);
+    for (std::uint32_t t = 0; t < r->length; ++t) {
+      const float xr = xr0[2 * t], xi = xr0[2 * t + 1], yr = yr0[2 * t], yi = yr0[2 * t + 1];
+      d[2 * t] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+      d[2 * t + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+    }
+  }
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+// Four interleaved complex values per vector: addsub of (a1r x, a1i swap(x)) gives
+// (a1r xr - a1i xi, a1r xi + a1i xr), then + a2r y, then addsub with a2i swap(y): the scalar
+// expressions, left to right, as separate multiplies and adds (no fused multiply-add).
+__attribute__((target("avx2"))) void noise_runs_avx2(const CellRun* r0, const CellRun* r1, const float* __restrict x,
+                                                     const float* __restrict y, float a1r, float a1i, float a2r,
+                                                     float a2i, float* __restrict acc) {
+  const __m256 A1R = _mm256_set1_ps(a1r), A1I = _mm256_set1_ps(a1i), A2R = _mm256_set1_ps(a2r),
+               A2I = _mm256_set1_ps(a2i);
+  for (const CellRun* r = r0; r != r1; ++r) {
+    const float* xr0 = x + 2 * static_cast<std::size_t>(r->column);
+    const float* yr0 = y + 2 * static_cast<std::size_t>(r->column);
+    float* d = acc + 2 * static_cast<std::size_t>(r->cell);
+    const std::uint32_t n = r->length;
+    std::uint32_t t = 0;
+    for (; t + 4 <= n; t += 4) {
+      const __m256 X = _mm256_loadu_ps(xr0 + 2 * t), Y = _mm256_loadu_ps(yr0 + 2 * t);
+      __m256 v = _mm256_addsub_ps(_mm256_mul_ps(A1R, X), _mm256_mul_ps(A1I, _mm256_permute_ps(X, 0xB1)));
+      v = _mm256_add_ps(v, _mm256_mul_ps(A2R, Y));
+      v = _mm256_addsub_ps(v, _mm256_mul_ps(A2I, _mm256_permute_ps(Y, 0xB1)));
+      _mm256_storeu_ps(d + 2 * t, v);
+    }
+    for (; t < n; ++t) {
+      const float xr = xr0[2 * t], xi = xr0[2 * t + 1], yr = yr0[2 * t], yi = yr0[2 * t + 1];
+      d[2 * t] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+      d[2 * t + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+    }
+  }
+}
+void noise_runs_impl(const CellRun* r0, const CellRun* r1, const float* x, const float* y, float a1r, float a1i,
+                     float a2r, float a2i, float* acc) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? noise_runs_avx2 : noise_runs_baseline)(r0, r1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+#else
+void noise_runs_impl(const CellRun* r0, const CellRun* r1, const float* x, const float* y, float a1r, float a1i,
+                     float a2r, float a2i, float* acc) {
+  noise_runs_baseline(r0, r1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+#endif
+
 // m[t] = scale |a[t]| for n interleaved complex values.
 void magnitudes_baseline(const float* a, float* m, int n, float scale) {
   for (int t = 0; t < n; ++t) m[t] = scale * std::sqrt(a[2 * t] * a[2 * t] + a[2 * t + 1] * a[2 * t + 1]);
@@ -137,10 +193,38 @@ void magnitudes_impl(const float* a, float* m, int n, float scale) {
   static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   (avx2 ? magnitudes_avx2 : magnitudes_baseline)(a, m, n, scale);
 }
+void magnitude_runs_baseline(const CellRun* r0, const CellRun* r1, const float* acc, float scale, float* out_row) {
+  for (const CellRun* r = r0; r != r1; ++r)
+    magnitudes_baseline(acc + 2 * static_cast<std::size_t>(r->cell), out_row + r->column, static_cast<int>(r->length),
+                        scale);
+}
+__attribute__((target("avx2"))) void magnitude_runs_avx2(const CellRun* r0, const CellRun* r1, const float* acc,
+                                                         float scale, float* out_row) {
+  for (const CellRun* r = r0; r != r1; ++r)
+    magnitudes_avx2(acc + 2 * static_cast<std::size_t>(r->cell), out_row + r->column, static_cast<int>(r->length),
+                    scale);
+}
+void magnitude_runs_impl(const CellRun* r0, const CellRun* r1, const float* acc, float scale, float* out_row) {
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  (avx2 ? magnitude_runs_avx2 : magnitude_runs_baseline)(r0, r1, acc, scale, out_row);
+}
 #else
 void magnitudes_impl(const float* a, float* m, int n, float scale) { magnitudes_baseline(a, m, n, scale); }
+void magnitude_runs_impl(const CellRun* r0, const CellRun* r1, const float* acc, float scale, float* out_row) {
+  for (const CellRun* r = r0; r != r1; ++r)
+    magnitudes_baseline(acc + 2 * static_cast<std::size_t>(r->cell), out_row + r->column, static_cast<int>(r->length),
+                        scale);
+}
 #endif
 }  // namespace
+
+void fast_path_noise_runs(const CellRun* r0, const CellRun* r1, const float* x, const float* y, float a1r, float a1i,
+                          float a2r, float a2i, float* acc) {
+  noise_runs_impl(r0, r1, x, y, a1r, a1i, a2r, a2i, acc);
+}
+void fast_path_magnitude_runs(const CellRun* r0, const CellRun* r1, const float* acc, float scale, float* out_row) {
+  magnitude_runs_impl(r0, r1, acc, scale, out_row);
+}
 
 void fast_path_magnitudes(const float* a, float* m, int n, float scale) { magnitudes_impl(a, m, n, scale); }
 void fast_path_noise_cells(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x,

@@ -15,6 +15,7 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   const std::uint32_t* column = demand.bin_cell_columns();
   const std::uint32_t n_cells = demand.bin_cells_begin(nr);
+  const CellRun* runs = demand.bin_runs();
   float* acc = reinterpret_cast<float*>(acc_.data());  // [cell][re, im], n_cells <= the grid's size
   if (noise_std > 0.0f && n_tiles_ > 0) {
     // Block by block (the tiles and weights drawn for every block, in order, as in the whole
@@ -23,10 +24,10 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
     for (int i0 = 0; i0 < nr; i0 += block_) {
       const int len = std::min(block_, nr - i0);
       const NoiseMix mix = next_noise_mix(state, noise_std);
-      for (int ii = 0; ii < len; ++ii)
-        fast_path_noise_cells(column, demand.bin_cells_begin(i0 + ii), demand.bin_cells_begin(i0 + ii + 1),
-                              mix.s1 + 2 * static_cast<std::size_t>(ii) * na, mix.s2 + 2 * static_cast<std::size_t>(ii) * na,
-                              mix.a1r, mix.a1i, mix.a2r, mix.a2i, acc);
+      for (int ii = 0; ii < len; ++ii)  // the bin's runs of consecutive columns: contiguous tile rows
+        fast_path_noise_runs(runs + demand.bin_runs_begin(i0 + ii), runs + demand.bin_runs_begin(i0 + ii + 1),
+                             mix.s1 + 2 * static_cast<std::size_t>(ii) * na, mix.s2 + 2 * static_cast<std::size_t>(ii) * na,
+                             mix.a1r, mix.a1i, mix.a2r, mix.a2i, acc);
     }
   } else {
     std::fill(acc, acc + 2 * static_cast<std::size_t>(n_cells), 0.0f);
@@ -85,14 +86,11 @@ void FastPath::render_cells(const PointReflector* reflectors, std::size_t n, std
       }
     }
   }
-  // The same magnitudes as the whole render's (the same function), then into out.
-  fast_path_magnitudes(acc, mag_.data(), static_cast<int>(n_cells), scale);
+  // The same magnitudes as the whole render's (the same arithmetic), run by run into out.
   if (clear_outside) std::fill(out, out + static_cast<std::size_t>(nr) * na, 0.0f);
-  for (int i = 0; i < nr; ++i) {
-    float* o = out + static_cast<std::size_t>(i) * na;
-    const std::uint32_t c1 = demand.bin_cells_begin(i + 1);
-    for (std::uint32_t c = demand.bin_cells_begin(i); c < c1; ++c) o[column[c]] = mag_[c];
-  }
+  for (int i = 0; i < nr; ++i)
+    fast_path_magnitude_runs(runs + demand.bin_runs_begin(i), runs + demand.bin_runs_begin(i + 1), acc, scale,
+                             out + static_cast<std::size_t>(i) * na);
 }
 
 }  // namespace afnav::sim

@@ -21,6 +21,14 @@ struct RangeInterval {
   std::int32_t end = 0;    // one past the last range bin
 };
 
+// Demanded cells of one range bin in consecutive columns: the bin-major positions
+// [cell, cell + length) are the columns [column, column + length).
+struct CellRun {
+  std::uint32_t cell = 0;
+  std::uint32_t column = 0;
+  std::uint32_t length = 0;
+};
+
 class CellDemand {
  public:
   static constexpr int kSpanChunkBins = 4;
@@ -64,6 +72,12 @@ class CellDemand {
   // cell c's azimuth column. bin_cells_begin(n_ranges()) == cell_count().
   std::uint32_t bin_cells_begin(int range_index) const { return bin_cell_at_[static_cast<std::size_t>(range_index)]; }
   const std::uint32_t* bin_cell_columns() const { return bin_cell_column_.data(); }
+  // The same order as maximal runs of consecutive columns: range bin i's runs are
+  // [bin_runs() + bin_runs_begin(i), bin_runs() + bin_runs_begin(i + 1)), ascending; for renderers
+  // that read or write a bin's cells as contiguous rows (noise tiles, the output image).
+  std::uint32_t bin_runs_begin(int range_index) const { return bin_run_at_[static_cast<std::size_t>(range_index)]; }
+  const CellRun* bin_runs() const { return bin_runs_.data(); }
+  std::size_t run_count() const { return bin_runs_.size(); }
 
   bool contains(int range_index, int azimuth_index) const;
   std::vector<std::uint32_t> cells() const;  // flat indices, sorted
@@ -77,6 +91,8 @@ class CellDemand {
   std::vector<std::uint64_t> column_masks_;  // [range block][word]: columns with a demanded cell in the block
   std::vector<std::uint32_t> bin_cell_at_{0};     // per range bin + 1: first cell in bin-major order
   std::vector<std::uint32_t> bin_cell_column_;    // per cell in bin-major order: its azimuth column
+  std::vector<std::uint32_t> bin_run_at_{0};      // per range bin + 1: first run
+  std::vector<CellRun> bin_runs_;                 // runs of consecutive columns, bin after bin
 };
 
 }  // namespace afnav::sim

@@ -43,6 +43,13 @@ void fast_path_magnitudes(const float* a, float* m, int n, float scale);
 void fast_path_noise_cells(const std::uint32_t* col, std::uint32_t c0, std::uint32_t c1, const float* x,
                            const float* y, float a1r, float a1i, float a2r, float a2i, float* acc);
 
+// The same two for a range bin's runs of consecutive columns [r0, r1) (CellDemand::bin_runs): the
+// noise with contiguous rows instead of gathers, and the magnitudes straight into the image row
+// out_row[column] (x, y: the bin's rows of the two tiles; acc: the compact accumulator).
+void fast_path_noise_runs(const CellRun* r0, const CellRun* r1, const float* x, const float* y, float a1r, float a1i,
+                          float a2r, float a2i, float* acc);
+void fast_path_magnitude_runs(const CellRun* r0, const CellRun* r1, const float* acc, float scale, float* out_row);
+
 class FastPath {
  public:
   // noise: if not null, the noise tile bank is made from it through the full chain.
