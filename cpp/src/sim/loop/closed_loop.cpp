@@ -10,6 +10,7 @@
 #include "afnav/sim/loop/odometry.hpp"
 #include "afnav/sim/loop/seeding.hpp"
 #include "afnav/sim/loop/sensor_demands.hpp"
+#include "afnav/sim/sonar/huge_pages.hpp"
 #include "afnav/sim/world/clearance.hpp"
 #include "afnav/sim/world/world.hpp"
 
@@ -52,14 +53,14 @@ Pose2D sensor_pose_world(const Pose2D& robot_pose, const SensorMount& mount) {
 }
 
 namespace {
-void record_frame(RunResult& r, int tick, const std::vector<std::vector<float>>& images, const PolarGrid& grid,
+void record_frame(RunResult& r, int tick, const std::vector<const float*>& images, const PolarGrid& grid,
                   int pool) {
   const int n_r = (grid.n_ranges + pool - 1) / pool, n_a = grid.n_azimuths;
   r.frame_sensors = static_cast<int>(images.size());
   r.frame_ranges = n_r;
   r.frame_azimuths = n_a;
   r.frame_ticks.push_back(tick);
-  for (const auto& img : images) {
+  for (const float* img : images) {
     for (int i = 0; i < n_r; ++i) {
       for (int k = 0; k < n_a; ++k) {
         float best = 0.0f;
@@ -89,9 +90,13 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   policy.reset();
 
   const PolarGrid grid = source ? source->grid() : PolarGrid{};
-  std::vector<std::vector<float>> images(static_cast<std::size_t>(n_sensors), std::vector<float>(grid.size(), 0.0f));
+  // The sensors' images one after the other in one block on huge pages: the demand renders write
+  // and the policy reads a few per cent of their cells, scattered over 2.6 MB (3 sonars) per tick.
+  std::vector<float, HugePageAllocator<float>> image_block(static_cast<std::size_t>(n_sensors) * grid.size(), 0.0f);
+  std::vector<float*> images(static_cast<std::size_t>(n_sensors));
   std::vector<const float*> image_ptrs(static_cast<std::size_t>(n_sensors));
-  for (int j = 0; j < n_sensors; ++j) image_ptrs[j] = images[j].data();
+  for (int j = 0; j < n_sensors; ++j)
+    image_ptrs[j] = images[j] = image_block.data() + static_cast<std::size_t>(j) * grid.size();
   const SensorDemands demands(policy, n_sensors, grid, lp.render_only_read_cells);  // what the policy reads
   Scene scene;
   r.n_agents = static_cast<int>(setup.world.agents.size());
@@ -122,8 +127,8 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
       const bool record = lp.record_every_ticks > 0 && tick % lp.record_every_ticks == 0;  // in full
       for (int j = 0; j < n_sensors; ++j)
         demands.render(*source, j, record, scene, sensor_pose_world(pose, setup.sensors[j]),
-                       derive_seed(seed, tick, j), images[j].data());
-      if (record) record_frame(r, static_cast<int>(tick), images, grid, lp.record_range_pool);
+                       derive_seed(seed, tick, j), images[j]);
+      if (record) record_frame(r, static_cast<int>(tick), image_ptrs, grid, lp.record_range_pool);
     }
     if (tick > 0 && lp.odometry) {
       const Odometry odo = arc_odometry(previous_pose, pose, lp.tick_s);

@@ -6,6 +6,7 @@
 #include "afnav/control/error.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
 #include "afnav/sim/sonar/ray_cast.hpp"
+#include "afnav/sim/sonar/segment_occlusion.hpp"
 
 namespace afnav::sim {
 
@@ -76,12 +77,12 @@ bool SceneReflectors::visible(const Eigen::Vector2d& p, int skip_a, int skip_b, 
   if (last_blocker_ >= 0 && last_blocker_ < ns && last_blocker_ != skip_a && last_blocker_ != skip_b &&
       ray_from_origin_hits_before(p, a_[last_blocker_], b_[last_blocker_], t_max))
     return false;
-  for (int i = 0; i < ns; ++i) {
-    if (i == skip_a || i == skip_b || i == last_blocker_) continue;
-    if (ray_from_origin_hits_before(p, a_[i], b_[i], t_max)) {
-      last_blocker_ = i;
-      return false;
-    }
+  // Then all of them, several at a time (last_blocker_ again: it does not block, as just seen).
+  const int i = first_blocking_segment(seg_ax_.data(), seg_ay_.data(), seg_ex_.data(), seg_ey_.data(), ns, p.x(),
+                                       p.y(), skip_a, skip_b, t_max);
+  if (i >= 0) {
+    last_blocker_ = i;
+    return false;
   }
   for (int i = 0; i < static_cast<int>(centers_.size()); ++i) {
     if (i == skip_circle) continue;
@@ -103,9 +104,18 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
   b_.resize(ns);
   joint_a_.assign(ns, -1);
   joint_b_.assign(ns, -1);
+  const std::size_t padded = static_cast<std::size_t>((ns + kSegmentLanes - 1) / kSegmentLanes * kSegmentLanes);
+  seg_ax_.assign(padded, 0.0);
+  seg_ay_.assign(padded, 0.0);
+  seg_ex_.assign(padded, 0.0);
+  seg_ey_.assign(padded, 0.0);
   for (int i = 0; i < ns; ++i) {
     a_[i] = to_sensor(scene.segments[i].a_m);
     b_[i] = to_sensor(scene.segments[i].b_m);
+    seg_ax_[i] = a_[i].x();
+    seg_ay_[i] = a_[i].y();
+    seg_ex_[i] = b_[i].x() - a_[i].x();  // as ray_from_origin_hits_before computes e
+    seg_ey_[i] = b_[i].y() - a_[i].y();
   }
   centers_.resize(nc);
   radii_.resize(nc);

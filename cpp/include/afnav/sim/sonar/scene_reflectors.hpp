@@ -61,6 +61,8 @@ class SceneReflectors {
   // Scratch, in the sensor frame: segment endpoints, circle centres, joint partners.
   std::vector<Eigen::Vector2d> a_, b_, centers_;
   std::vector<double> radii_;
+  // The same segments as arrays (a's coordinates, e = b - a), zero-padded to whole lanes.
+  std::vector<double> seg_ax_, seg_ay_, seg_ex_, seg_ey_;
   std::vector<int> joint_a_, joint_b_;  // index of the segment sharing endpoint a / b, or -1
   mutable int last_blocker_ = -1;       // the segment that hid the last hidden point (a hint only)
 };
