@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <new>
 #include <random>
@@ -173,6 +174,82 @@ TEST(CellDemand, BinMajorOrderIsTheSortedCells) {
         bin_major.push_back(static_cast<std::uint32_t>(g.index(i, static_cast<int>(d.bin_cell_columns()[c]))));
     }
     EXPECT_EQ(bin_major, sorted);
+  }
+}
+
+// The runs of consecutive columns (fastpath6: noise and magnitudes by runs) against the bin-major
+// order: every cell once, in order, each run maximal and inside one range bin.
+TEST(CellDemand, BinRunsAreTheBinMajorCellsInMaximalRuns) {
+  const PolarGrid g;
+  const LayeredController ctrl(layout2(), g);
+  std::vector<CellDemand> demands;
+  for (int j = 0; j < 3; ++j) demands.emplace_back(g, ctrl.cells_read(j));
+  demands.emplace_back(g, edge_cells(g, 11));
+  demands.emplace_back(g, std::vector<std::uint32_t>{});
+  std::vector<std::uint32_t> every(g.size());
+  for (std::size_t c = 0; c < every.size(); ++c) every[c] = static_cast<std::uint32_t>(c);
+  demands.emplace_back(g, every);
+  for (const CellDemand& d : demands) {
+    ASSERT_EQ(d.bin_runs_begin(0), 0u);
+    ASSERT_EQ(d.bin_runs_begin(g.n_ranges), d.run_count());
+    std::uint32_t next = 0;
+    for (int i = 0; i < g.n_ranges; ++i) {
+      ASSERT_LE(d.bin_runs_begin(i), d.bin_runs_begin(i + 1));
+      for (std::uint32_t r = d.bin_runs_begin(i); r < d.bin_runs_begin(i + 1); ++r) {
+        const CellRun& run = d.bin_runs()[r];
+        ASSERT_EQ(run.cell, next);
+        ASSERT_GE(run.length, 1u);
+        ASSERT_LE(run.cell + run.length, d.bin_cells_begin(i + 1));
+        for (std::uint32_t t = 0; t < run.length; ++t) ASSERT_EQ(d.bin_cell_columns()[run.cell + t], run.column + t);
+        if (r > d.bin_runs_begin(i)) {  // maximal: the previous run of the bin does not continue into it
+          const CellRun& prev = d.bin_runs()[r - 1];
+          ASSERT_NE(prev.column + prev.length, run.column);
+        }
+        next += run.length;
+      }
+      ASSERT_EQ(next, d.bin_cells_begin(i + 1));
+    }
+    ASSERT_EQ(next, d.cell_count());
+  }
+  EXPECT_EQ(demands.back().run_count(), static_cast<std::size_t>(g.n_ranges));  // every cell: one run per bin
+}
+
+// The run kernels (AVX2 where the CPU has it) against the scalar definitions, bit for bit: runs of
+// 0..40 columns at every start in a row of 181, values over 12 decades.
+TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> v(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> e(-6, 6);
+  const int na = 181;
+  std::vector<float> x(2 * na), y(2 * na);
+  for (int n = 0; n <= 40; ++n) {
+    for (float& f : x) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    for (float& f : y) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    std::vector<CellRun> runs;
+    std::uint32_t cells = 5;  // the first run starts at cell 5
+    for (int k0 = 0; k0 + n <= na; k0 += n + 1 + (n % 3)) {
+      runs.push_back(CellRun{cells, static_cast<std::uint32_t>(k0), static_cast<std::uint32_t>(n)});
+      cells += static_cast<std::uint32_t>(n);
+    }
+    const float a1r = v(rng), a1i = v(rng), a2r = v(rng) * 1e-3f, a2i = v(rng), scale = 3.7f;
+    std::vector<float> got(2 * cells + 8, 7.0f), want(got);
+    fast_path_noise_runs(runs.data(), runs.data() + runs.size(), x.data(), y.data(), a1r, a1i, a2r, a2i, got.data());
+    for (const CellRun& r : runs)
+      for (std::uint32_t t = 0; t < r.length; ++t) {
+        const std::size_t c = r.cell + t, k = r.column + t;
+        const float xr = x[2 * k], xi = x[2 * k + 1], yr = y[2 * k], yi = y[2 * k + 1];
+        want[2 * c] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+        want[2 * c + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+      }
+    ASSERT_EQ(0, std::memcmp(got.data(), want.data(), got.size() * sizeof(float))) << n << " columns per run";
+    std::vector<float> row(na, -1.0f), row_want(na, -1.0f);
+    fast_path_magnitude_runs(runs.data(), runs.data() + runs.size(), want.data(), scale, row.data());
+    for (const CellRun& r : runs)
+      for (std::uint32_t t = 0; t < r.length; ++t) {
+        const std::size_t c = r.cell + t;
+        row_want[r.column + t] = scale * std::sqrt(want[2 * c] * want[2 * c] + want[2 * c + 1] * want[2 * c + 1]);
+      }
+    ASSERT_EQ(0, std::memcmp(row.data(), row_want.data(), row.size() * sizeof(float))) << n << " columns per run";
   }
 }
 
