@@ -28,6 +28,13 @@ using testing::wall;
 using testing::at_polar;
 using testing::kDeg;
 
+// Random values of either sign over 12 decades (1e-6 .. 1e6): a noise tile row for the kernel tests.
+void fill_twelve_decades(std::mt19937& rng, std::vector<float>& values) {
+  std::uniform_real_distribution<float> v(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> e(-6, 6);
+  for (float& f : values) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+}
+
 ErtisSimulator& noisy_sim() {
   static std::unique_ptr<ErtisSimulator> sim = std::make_unique<ErtisSimulator>(testing::default_params(0.01));
   return *sim;
@@ -219,12 +226,11 @@ TEST(CellDemand, BinRunsAreTheBinMajorCellsInMaximalRuns) {
 TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<float> v(-1.0f, 1.0f);
-  std::uniform_int_distribution<int> e(-6, 6);
   const int na = 181;
   std::vector<float> x(2 * na), y(2 * na);
   for (int n = 0; n <= 40; ++n) {
-    for (float& f : x) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
-    for (float& f : y) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    fill_twelve_decades(rng, x);
+    fill_twelve_decades(rng, y);
     std::vector<CellRun> runs;
     std::uint32_t cells = 5;  // the first run starts at cell 5
     for (int k0 = 0; k0 + n <= na; k0 += n + 1 + (n % 3)) {
@@ -258,12 +264,11 @@ TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
 TEST(DemandRendering, NoiseCellsKernelEqualsItsDefinition) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> v(-1.0f, 1.0f);
-  std::uniform_int_distribution<int> e(-6, 6);
   const int na = 181;
   std::vector<float> x(2 * na), y(2 * na);
   for (int n = 0; n <= 40; ++n) {
-    for (float& f : x) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
-    for (float& f : y) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
+    fill_twelve_decades(rng, x);
+    fill_twelve_decades(rng, y);
     std::vector<std::uint32_t> col(static_cast<std::size_t>(n) + 3);
     std::uniform_int_distribution<std::uint32_t> k(0, na - 1);
     for (auto& c : col) c = k(rng);
