@@ -54,10 +54,10 @@ struct GuidanceParams {
   // fast-path runs, against 17 and 22 without).
   double slide_switch_margin_rad = 0.785398163397448310;
   // Stalled turns (stalled_turn.hpp; docs/world.md): when the guidance has asked for at least half
-  // its turn rate for turn_stall_s while the heading turned slower than turn_stall_rate_rad_s that way
-  // and the robot moved slower than turn_stall_speed_m_s, it turns on the spot (V = 0, so the
-  // reactive layers' speed-scaled corrections vanish) until the bearing error is within
-  // turn_stall_exit_rad, the error changes sign, or turn_stall_max_s has passed.
+  // its turn rate for turn_stall_s while, net over that window, the heading turned slower than
+  // turn_stall_rate_rad_s that way and the robot moved slower than turn_stall_speed_m_s, it turns
+  // on the spot (V = 0, so the reactive layers' speed-scaled corrections vanish) until the bearing
+  // error is within turn_stall_exit_rad, the error changes sign, or turn_stall_max_s has passed.
   double turn_stall_s = 1.5;             // [s], >= 0; 0: off
   double turn_stall_rate_rad_s = 0.1;    // [rad/s], > 0
   double turn_stall_speed_m_s = 0.05;    // [m/s], > 0

@@ -14,8 +14,9 @@
 // StalledTurn watches the pose: when the guidance has asked for at least half its turn-rate limit,
 // towards the bearing error, for stall_s, and over that window the heading turned less than
 // stall_rate_rad_s x stall_s that way and the robot moved less than stall_speed_m_s x stall_s (net
-// changes over the window: the reactive layers' corrections flip from tick to tick), it commits to turning on the spot (V_i = 0, so the corrections
-// vanish) until the bearing error is within exit_rad, or the error changes sign, or max_s has passed.
+// changes over the window: the reactive layers' corrections flip from tick to tick), it commits to
+// turning on the spot (V_i = 0, so the corrections vanish) until the bearing error is within
+// exit_rad, or the error changes sign, or max_s has passed.
 //
 // afnav::control: the standard library and Eigen only; no allocation; never throws.
 #include <Eigen/Core>
