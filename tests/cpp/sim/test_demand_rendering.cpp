@@ -35,6 +35,27 @@ void fill_twelve_decades(std::mt19937& rng, std::vector<float>& values) {
   for (float& f : values) f = v(rng) * std::pow(10.0f, static_cast<float>(e(rng)));
 }
 
+// The kernel tests' inputs: two noise tile rows of 181 complex values, for n = 0..40 fresh ones.
+constexpr int kTileColumns = 181;
+template <typename Body>
+void for_random_tile_rows(unsigned seed, Body body) {
+  std::mt19937 rng(seed);
+  std::vector<float> x(2 * kTileColumns), y(2 * kTileColumns);
+  for (int n = 0; n <= 40; ++n) {
+    fill_twelve_decades(rng, x);
+    fill_twelve_decades(rng, y);
+    body(n, x, y, rng);
+  }
+}
+
+// The definition of a cell's noise from column k of the two tile rows (x, y), into out[0], out[1].
+void noise_definition(const std::vector<float>& x, const std::vector<float>& y, std::size_t k, float a1r, float a1i,
+                      float a2r, float a2i, float* out) {
+  const float xr = x[2 * k], xi = x[2 * k + 1], yr = y[2 * k], yi = y[2 * k + 1];
+  out[0] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
+  out[1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
+}
+
 ErtisSimulator& noisy_sim() {
   static std::unique_ptr<ErtisSimulator> sim = std::make_unique<ErtisSimulator>(testing::default_params(0.01));
   return *sim;
@@ -224,13 +245,9 @@ TEST(CellDemand, BinRunsAreTheBinMajorCellsInMaximalRuns) {
 // The run kernels (AVX2 where the CPU has it) against the scalar definitions, bit for bit: runs of
 // 0..40 columns at every start in a row of 181, values over 12 decades.
 TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<float> v(-1.0f, 1.0f);
-  const int na = 181;
-  std::vector<float> x(2 * na), y(2 * na);
-  for (int n = 0; n <= 40; ++n) {
-    fill_twelve_decades(rng, x);
-    fill_twelve_decades(rng, y);
+  const int na = kTileColumns;
+  for_random_tile_rows(9, [&](int n, const std::vector<float>& x, const std::vector<float>& y, std::mt19937& rng) {
+    std::uniform_real_distribution<float> v(-1.0f, 1.0f);
     std::vector<CellRun> runs;
     std::uint32_t cells = 5;  // the first run starts at cell 5
     for (int k0 = 0; k0 + n <= na; k0 += n + 1 + (n % 3)) {
@@ -241,12 +258,8 @@ TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
     std::vector<float> got(2 * cells + 8, 7.0f), want(got);
     fast_path_noise_runs(runs.data(), runs.data() + runs.size(), x.data(), y.data(), a1r, a1i, a2r, a2i, got.data());
     for (const CellRun& r : runs)
-      for (std::uint32_t t = 0; t < r.length; ++t) {
-        const std::size_t c = r.cell + t, k = r.column + t;
-        const float xr = x[2 * k], xi = x[2 * k + 1], yr = y[2 * k], yi = y[2 * k + 1];
-        want[2 * c] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
-        want[2 * c + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
-      }
+      for (std::uint32_t t = 0; t < r.length; ++t)
+        noise_definition(x, y, r.column + t, a1r, a1i, a2r, a2i, &want[2 * (r.cell + t)]);
     ASSERT_EQ(0, std::memcmp(got.data(), want.data(), got.size() * sizeof(float))) << n << " columns per run";
     std::vector<float> row(na, -1.0f), row_want(na, -1.0f);
     fast_path_magnitude_runs(runs.data(), runs.data() + runs.size(), want.data(), scale, row.data());
@@ -256,19 +269,15 @@ TEST(DemandRendering, NoiseAndMagnitudeRunKernelsEqualTheirDefinitions) {
         row_want[r.column + t] = scale * std::sqrt(want[2 * c] * want[2 * c] + want[2 * c + 1] * want[2 * c + 1]);
       }
     ASSERT_EQ(0, std::memcmp(row.data(), row_want.data(), row.size() * sizeof(float))) << n << " columns per run";
-  }
+  });
 }
 
 // The demand render's noise kernel (AVX2 gathers where the CPU has them) against the scalar
 // definition, bit for bit: 0..40 cells of random columns (repeats, the row's ends), 12 decades.
 TEST(DemandRendering, NoiseCellsKernelEqualsItsDefinition) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> v(-1.0f, 1.0f);
-  const int na = 181;
-  std::vector<float> x(2 * na), y(2 * na);
-  for (int n = 0; n <= 40; ++n) {
-    fill_twelve_decades(rng, x);
-    fill_twelve_decades(rng, y);
+  const int na = kTileColumns;
+  for_random_tile_rows(3, [&](int n, const std::vector<float>& x, const std::vector<float>& y, std::mt19937& rng) {
+    std::uniform_real_distribution<float> v(-1.0f, 1.0f);
     std::vector<std::uint32_t> col(static_cast<std::size_t>(n) + 3);
     std::uniform_int_distribution<std::uint32_t> k(0, na - 1);
     for (auto& c : col) c = k(rng);
@@ -277,13 +286,9 @@ TEST(DemandRendering, NoiseCellsKernelEqualsItsDefinition) {
     std::vector<float> got(2 * col.size(), 7.0f), want(got);
     fast_path_noise_cells(col.data(), 3, static_cast<std::uint32_t>(col.size()), x.data(), y.data(), a1r, a1i, a2r,
                           a2i, got.data());
-    for (std::size_t c = 3; c < col.size(); ++c) {
-      const float xr = x[2 * col[c]], xi = x[2 * col[c] + 1], yr = y[2 * col[c]], yi = y[2 * col[c] + 1];
-      want[2 * c] = a1r * xr - a1i * xi + a2r * yr - a2i * yi;
-      want[2 * c + 1] = a1r * xi + a1i * xr + a2r * yi + a2i * yr;
-    }
+    for (std::size_t c = 3; c < col.size(); ++c) noise_definition(x, y, col[c], a1r, a1i, a2r, a2i, &want[2 * c]);
     for (std::size_t t = 0; t < got.size(); ++t) ASSERT_EQ(got[t], want[t]) << n << " cells, float " << t;
-  }
+  });
 }
 
 TEST(CellDemand, CellOutsideTheGridAndWrongShapeThrowNamingThem) {
