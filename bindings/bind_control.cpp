@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
 #include "bind.hpp"
@@ -144,6 +145,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
       .def_readwrite("visible_margin_m", &EchoMemoryParams::visible_margin_m, "observable from the first range + this [m]")
       .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
+      .def_readwrite("edge_band_m", &EchoMemoryParams::edge_band_m, "within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off")
+      .def_readwrite("edge_tolerance_m", &EchoMemoryParams::edge_tolerance_m, "that live echo no farther than the remembered echo's range + this [m]")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
                      "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")
@@ -202,6 +205,20 @@ void bind_control(py::module_& parent) {
   m.def("default_regions", &default_regions, py::arg("geometry") = RegionGeometry{},
         "The default control regions built from a RegionGeometry.");
 
+  params_class<ArcGuardParams>(m, "ArcGuardParams",
+                               "Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.")
+      .def_readwrite("horizon_s", &ArcGuardParams::horizon_s, "V <= free arc length / this [s]; 0: off")
+      .def_readwrite("margin_m", &ArcGuardParams::margin_m, "clearance added to the robot's radius [m]")
+      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V");
+  m.def(
+      "free_arc_length",
+      [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {
+        return free_arc_length_m(Eigen::Vector2d(x_m, y_m), curvature_per_m, radius_m, max_m);
+      },
+      py::arg("x_m"), py::arg("y_m"), py::arg("curvature_per_m"), py::arg("radius_m"), py::arg("max_m"),
+      "How far [m] a disc of radius_m starting at the origin heading +x travels along the arc of this curvature "
+      "(+ left, 1/m) before it touches the point (x_m, y_m) (robot frame), at most max_m.");
+
   py::class_<ControllerParams>(m, "ControllerParams", "All parameters of the layered controller.")
       .def(py::init<>())
       .def_readwrite("limits", &ControllerParams::limits)
@@ -210,6 +227,7 @@ void bind_control(py::module_& parent) {
       .def_readwrite("rcf", &ControllerParams::rcf)
       .def_readwrite("aff", &ControllerParams::aff)
       .def_readwrite("memory", &ControllerParams::memory)
+      .def_readwrite("guard", &ControllerParams::guard)
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
       .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
@@ -289,7 +307,9 @@ void bind_control(py::module_& parent) {
       .def_readonly("n_sensors_used", &ControllerOutput::n_sensors_used)
       .def_readonly("n_sensors_missing", &ControllerOutput::n_sensors_missing)
       .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells)
-      .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds");
+      .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds")
+      .def_readonly("arc_guarded", &ControllerOutput::arc_guarded, "the arc guard lowered V")
+      .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]");
 
   py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
       .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),

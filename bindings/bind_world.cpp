@@ -108,6 +108,9 @@ py::dict result_dict(const RunResult& r) {
   py::array_t<std::int32_t> stalled(static_cast<py::ssize_t>(r.stalled_turn.size()));
   std::copy(r.stalled_turn.begin(), r.stalled_turn.end(), stalled.mutable_data());
   d["stalled_turn"] = stalled;
+  py::array_t<std::int32_t> guarded(static_cast<py::ssize_t>(r.arc_guarded.size()));
+  std::copy(r.arc_guarded.begin(), r.arc_guarded.end(), guarded.mutable_data());
+  d["arc_guarded"] = guarded;
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {

@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -215,6 +215,22 @@ class EchoMemoryParams:
         """
     @capacity.setter
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_band_m(self) -> float:
+        """
+        within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off
+        """
+    @edge_band_m.setter
+    def edge_band_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def edge_tolerance_m(self) -> float:
+        """
+        that live echo no farther than the remembered echo's range + this [m]
+        """
+    @edge_tolerance_m.setter
+    def edge_tolerance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ghost_margin(self) -> float:
@@ -531,6 +547,44 @@ class ControllerRegions:
         ...
     def validate(self) -> None:
         ...
+class ArcGuardParams:
+    """
+    Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def horizon_s(self) -> float:
+        """
+        V <= free arc length / this [s]; 0: off
+        """
+    @horizon_s.setter
+    def horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def margin_m(self) -> float:
+        """
+        clearance added to the robot's radius [m]
+        """
+    @margin_m.setter
+    def margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_steps(self) -> int:
+        """
+        V tried at k / speed_steps of the layers' V
+        """
+    @speed_steps.setter
+    def speed_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class ControllerParams:
     """
     All parameters of the layered controller.
@@ -538,6 +592,7 @@ class ControllerParams:
     aff: FlowFollowingParams
     ca: CollisionAvoidanceParams
     geometry: RegionGeometry
+    guard: ArcGuardParams
     limits: RobotLimits
     memory: EchoMemoryParams
     oa: ObstacleAvoidanceParams
@@ -771,6 +826,11 @@ class ControllerOutput:
     One tick's command and diagnostics.
     """
     @property
+    def arc_guarded(self) -> bool:
+        """
+        the arc guard lowered V
+        """
+    @property
     def ca(self) -> LayerReport:
         ...
     @property
@@ -867,6 +927,11 @@ class ControllerOutput:
     @property
     def v_m_s(self) -> float:
         ...
+    @property
+    def v_unguarded_m_s(self) -> float:
+        """
+        V before the arc guard [m/s]
+        """
 class LayeredController:
     """
     The paper's layered controller over a sensor layout.
@@ -930,6 +995,10 @@ class LayeredController:
 def default_regions(geometry: RegionGeometry = ...) -> ControllerRegions:
     """
     The default control regions built from a RegionGeometry.
+    """
+def free_arc_length(x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, curvature_per_m: typing.SupportsFloat | typing.SupportsIndex, radius_m: typing.SupportsFloat | typing.SupportsIndex, max_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    How far [m] a disc of radius_m starting at the origin heading +x travels along the arc of this curvature (+ left, 1/m) before it touches the point (x_m, y_m) (robot frame), at most max_m.
     """
 MAX_LATERAL_DISTANCES: int = 128
 MAX_SENSORS: int = 8

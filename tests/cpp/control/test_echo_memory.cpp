@@ -23,6 +23,7 @@ namespace {
 using test::Reflector;
 using test::render_scene;
 using test::table1_layout;
+using test::deg;
 
 struct Pose {
   double x = 0.0, y = 0.0, heading = 0.0;
@@ -165,11 +166,101 @@ TEST(EchoMemory, ForgetsOnlyWhatAUsedSensorCanObserve) {
   mem.add({0.5, 0.1}, 1.f);     // 0.33 m from the sensor: inside its 0.5 m blind range
   mem.add({0.1, 0.6}, 1.f);     // 97 deg off boresight: outside the field of view
   mem.add({-1.0, 0.0}, 1.f);    // behind
+  mem.predict(0.0, 0.0, 0.1);   // older than this tick (echoes of age 0 are this tick's, never forgotten)
   mem.forget_observable(layout, unused, grid);
   EXPECT_EQ(mem.size(), 4u) << "a sensor that is not used observes nothing";
   mem.forget_observable(layout, used, grid);
   ASSERT_EQ(mem.size(), 3u);
   for (const RememberedEcho& e : mem.echoes()) EXPECT_NE(e.position_m.x(), 1.18);
+}
+
+// The blind range's edge band (EchoMemoryParams::edge_band_m, 0.12 m; edge_tolerance_m, 0.05 m): one
+// forward sonar 0.18 m ahead, first range 0.5 m + visible_margin_m 0.02, so the band is sensor ranges
+// [0.52, 0.64) m. There an observable echo goes only when its column (+-1 bin) shows a live echo no
+// farther than its range + 0.05 m; beyond the band it goes whatever the image shows.
+TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) {
+  const std::vector<SensorMount> layout = table1_layout(1);
+  const SensorMount& sonar = layout[0];
+  const PolarGrid grid;
+  auto at = [&](double range_m, double azimuth_deg) { return sonar.to_robot(range_m, deg(azimuth_deg)); };
+  auto row_of = [&](double range_m) { return grid.nearest_range_index(range_m); };
+  auto column_of = [&](double azimuth_deg) { return grid.nearest_azimuth_index(deg(azimuth_deg)); };
+  auto count_near = [](const EchoMemory& m, const Eigen::Vector2d& p) {
+    return std::count_if(m.echoes().begin(), m.echoes().end(),
+                         [&](const RememberedEcho& e) { return (e.position_m - p).norm() < 1e-9; });
+  };
+  const Eigen::Vector2d ahead = at(0.58, 0.0), aside = at(0.58, 30.0), far = at(0.80, 0.0);
+  auto fresh = [&](const EchoMemoryParams& params) {
+    EchoMemory m(params);
+    for (const Eigen::Vector2d* p : {&ahead, &aside, &far}) m.add(*p, 1.f);
+    m.predict(0.0, 0.0, 0.1);  // older than this tick
+    return m;
+  };
+  std::vector<int> first_row(static_cast<std::size_t>(grid.n_azimuths), -1);
+
+  EchoMemory mem = fresh(on());
+  mem.forget_observable_by(sonar, grid, first_row.data());  // an empty image
+  EXPECT_EQ(count_near(mem, far), 0) << "beyond the band: observable, forgotten";
+  EXPECT_EQ(count_near(mem, ahead), 1) << "in the band, nothing in its column: kept";
+  EXPECT_EQ(count_near(mem, aside), 1);
+
+  first_row[static_cast<std::size_t>(column_of(0.0))] = row_of(0.60);  // within 0.58 + 0.05
+  first_row[static_cast<std::size_t>(column_of(30.0))] = row_of(0.90);  // farther than 0.63
+  mem.forget_observable_by(sonar, grid, first_row.data());
+  EXPECT_EQ(count_near(mem, ahead), 0) << "its column shows an echo at 0.60 m: the image speaks";
+  EXPECT_EQ(count_near(mem, aside), 1) << "its column's echo is 0.32 m beyond it: no evidence";
+  first_row[static_cast<std::size_t>(column_of(31.0))] = row_of(0.55);  // the next bin
+  mem.forget_observable_by(sonar, grid, first_row.data());
+  EXPECT_EQ(count_near(mem, aside), 0) << "an echo one bin over counts";
+
+  EchoMemory none = fresh(on());
+  none.forget_observable_by(sonar, grid, nullptr);  // no image at all: the band is kept
+  EXPECT_EQ(none.size(), 2u);
+
+  EchoMemoryParams off = on();
+  off.edge_band_m = 0.0;
+  EchoMemory plain = fresh(off);
+  std::fill(first_row.begin(), first_row.end(), -1);
+  plain.forget_observable_by(sonar, grid, first_row.data());
+  EXPECT_EQ(plain.size(), 0u) << "band off: every observable echo goes";
+
+  EchoMemory now(on());
+  now.add(far, 1.f);  // seen this tick (age 0): never forgotten by the tick that saw it
+  now.forget_observable_by(sonar, grid, first_row.data());
+  EXPECT_EQ(now.size(), 1u);
+}
+
+// In the controller: a person 0.56 m ahead of layout 1's sonar is seen once, then walks 0.12 m
+// towards the robot, which stands still (odometry 0), into the sonar's 0.5 m blind range. Its
+// remembered echoes, 0.56 m from the sonar, are in the edge band and their columns are empty: kept,
+// and they hold the robot in OA or CA. Without the band they are "observable", forgotten, and the
+// robot drives on at the input's 0.3 m/s into the person.
+TEST(EchoMemory, TheEdgeBandKeepsAPersonWhoWalkedIntoTheBlindRange) {
+  auto run = [](double edge_band_m) {
+    ControllerParams params;
+    params.memory.edge_band_m = edge_band_m;
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    double person_x_m = 0.18 + 0.56;
+    auto tick = [&] {
+      const auto scene = render_scene(c.layout(), c.grid(), {{person_x_m, 0.0, 0.3}}, 1e-3);
+      return c.step(scene.data(), 0.3, 0.0);
+    };
+    const ControllerOutput seen = tick();
+    EXPECT_NE(seen.layer, ActiveLayer::input) << "the person is seen";
+    c.set_odometry(0.0, 0.0);
+    person_x_m -= 0.12;  // 0.44 m from the sonar
+    const ControllerOutput out = tick();
+    return std::make_pair(out, c.memory().size());
+  };
+  const auto [kept, kept_size] = run(0.12);
+  EXPECT_GT(kept_size, 0u);
+  EXPECT_GT(kept.ca.sums.remembered + kept.oa.sums.remembered, 0);
+  EXPECT_TRUE(kept.layer == ActiveLayer::collision_avoidance || kept.layer == ActiveLayer::obstacle_avoidance);
+  EXPECT_LT(kept.v_m_s, 0.3);
+  const auto [gone, gone_size] = run(0.0);
+  EXPECT_EQ(gone_size, 0u);
+  EXPECT_EQ(gone.layer, ActiveLayer::input);
+  EXPECT_NEAR(gone.v_m_s, 0.3, 1e-9);
 }
 
 TEST(EchoMemory, AddsOnlyEchoesOlderThanThisTickToARegion) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/layer_laws.hpp"
 #include "afnav/control/controller/row_floor.hpp"
 #include "afnav/control/controller/wall_peaks.hpp"
@@ -154,13 +155,12 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   for (int j = 0; j < n_sensors; ++j)
     use[static_cast<std::size_t>(j)] =
         energyscapes != nullptr && energyscapes[j] != nullptr && !stale_[static_cast<std::size_t>(j)];
-  // Echo memory (echo_memory.hpp): move what it holds by the last command and keep only what no
-  // used sensor can observe now; this tick's activating echoes are added below.
+  // Echo memory (echo_memory.hpp): move what it holds by the last command; below, each used sensor
+  // adds this tick's echoes and drops the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
   if (remember) {
     const Command& moved = has_odometry_ ? odometry_ : last_command_;
     memory_.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
-    memory_.forget_observable(layout_, use.data(), grid_);
   }
   for (int j = 0; j < n_sensors; ++j) {
     if (!use[static_cast<std::size_t>(j)]) {
@@ -181,6 +181,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
                              layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
                              memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
                              record_peak_rows_, &ghosts_);
+    // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
+    if (remember) memory_.forget_observable_by(layout_[static_cast<std::size_t>(j)], grid_, first_row_.data());
   }
   const auto t1 = Clock::now();
 
@@ -287,7 +289,16 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   else has_d_p_ = true;
   out.ca_consecutive = ca_consecutive_;
 
-  const LimitedCommand limited = limit_command(command, p.limits);
+  LimitedCommand limited = limit_command(command, p.limits);
+  out.v_unguarded_m_s = limited.command.v_m_s;
+  if (remember && out.n_sensors_used > 0) {
+    // The arc guard: V no larger than leaves guard.horizon_s of the commanded arc free of every
+    // obstacle point the memory holds (this tick's echoes included); omega is kept.
+    const GuardedSpeed g = guard_speed(memory_.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
+                                       p.geometry.robot_radius_m, p.guard);
+    out.arc_guarded = g.limited;
+    limited.command.v_m_s = g.v_m_s;
+  }
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;
   last_command_ = limited.command;

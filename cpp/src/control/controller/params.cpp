@@ -85,6 +85,8 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "visible_margin_m", visible_margin_m);
   require_non_negative(where, "visible_margin_rad", visible_margin_rad);
   if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
+  require_non_negative(where, "edge_band_m", edge_band_m);
+  require_non_negative(where, "edge_tolerance_m", edge_tolerance_m);
   if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
     fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
   if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))
@@ -107,6 +109,13 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "ghost_margin", ghost_margin);
 }
 
+void ArcGuardParams::validate() const {
+  const char* where = "ArcGuardParams";
+  require_non_negative(where, "horizon_s", horizon_s);
+  require_non_negative(where, "margin_m", margin_m);
+  if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
+}
+
 void ControllerParams::validate() const {
   limits.validate();
   ca.validate();
@@ -114,6 +123,7 @@ void ControllerParams::validate() const {
   rcf.validate();
   aff.validate();
   memory.validate();
+  guard.validate();
   geometry.validate();
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";

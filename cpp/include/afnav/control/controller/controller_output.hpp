@@ -45,6 +45,8 @@ struct ControllerOutput {
   bool input_sanitised = false;   // v_in or omega_in was not finite
   bool v_limited = false;         // the layer's V was outside [v_min, v_max]
   bool omega_limited = false;     // the layer's |omega| exceeded omega_max
+  bool arc_guarded = false;       // the arc guard lowered V (arc_guard.hpp)
+  double v_unguarded_m_s = 0.0;   // V before the arc guard (within the limits) [m/s]
 
   LayerReport ca, ca_rear, oa, rcf;
   int ca_consecutive = 0;         // consecutive ticks CA has acted, this one included

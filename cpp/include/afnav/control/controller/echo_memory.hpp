@@ -8,7 +8,8 @@
 // record_radius_m of the robot's centre and above T_OA, moves it with the robot's own motion as the
 // acoustic-flow model moves a stationary reflector, and hands it to the CA and OA regions while no
 // used sensor can observe its place. An echo is forgotten as soon
-// as a sensor can observe its place again (the live image is then the truth), when it is older
+// as a sensor can observe its place again (the live image is then the truth; at the blind range's
+// edge only if the image shows an echo there, as a reflector that moved may be just inside), when it is older
 // than the horizon (near_horizon_s within near_radius_m of the centre, inside every sensor's blind
 // range, where nothing can be seen to leave), or when it is farther from the robot's centre than
 // max_distance_m.
@@ -42,8 +43,14 @@ class EchoMemory {
   // (exact unicycle arc) and ages by dt; echoes past the horizon (the near horizon within
   // near_radius_m) or beyond max_distance_m are dropped.
   void predict(double v_m_s, double omega_rad_s, double dt_s);
-  // Drops the echoes that some sensor flagged in `used` can observe (range in the grid and azimuth
-  // within it, both with the params' margins): the live image speaks for those places.
+  // Drops the echoes older than this tick (age > 0) that the sensor at `mount` can observe: range
+  // in the grid and azimuth within it, both with the params' margins; the live image speaks for
+  // those places. Within edge_band_m of the blind range's edge an echo is dropped only if the
+  // sensor's image shows an echo in its column (+-1 azimuth bin) no farther than its range +
+  // edge_tolerance_m: first_row[k] is the first row of column k with an echo this tick (-1: none;
+  // remember_region_echoes fills it). first_row == nullptr: no image, the band's echoes are kept.
+  void forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row);
+  // forget_observable_by() for every sensor flagged in `used`, without their images.
   void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
   // Remembers an echo seen now, at seen_range_m from a sensor at sensor_m (robot frame; 0: unknown,
   // no approach gain); when full, it replaces the oldest.

@@ -101,6 +101,14 @@ struct EchoMemoryParams {
   double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
   double visible_margin_m = 0.02;   // observable needs range >= the grid's first range + this [m]
   double visible_margin_rad = 0.035;  // and azimuth this far inside the grid's edges [rad] (2 deg)
+  // The blind range's edge band: an echo observable at a range below the grid's first range +
+  // visible_margin_m + edge_band_m is forgotten only if the live image shows an echo in its column
+  // (+-1 azimuth bin) no farther than its range + edge_tolerance_m. An echo's place at the edge of
+  // the blind range is empty in the image also when its reflector moved (a person walking up to
+  // the robot) or the memory lagged it by up to a tick into the blind range, where no echo can
+  // show it (docs/controller.md "The blind range's edge"). 0: off (observable = forgotten).
+  double edge_band_m = 0.12;        // [m], >= 0: closing speeds up to 1.2 m/s over one 0.1 s tick
+  double edge_tolerance_m = 0.05;   // [m], >= 0
   int capacity = 4096;              // most echoes held (the oldest is replaced)
   // > 0: a column's echo is recorded only if it reaches this fraction of the largest amplitude
   // in its range rows (+-2) within the sensor's record region. The array's far azimuth sidelobes
@@ -132,6 +140,14 @@ struct EchoMemoryParams {
   void validate() const;
 };
 
+// The arc guard on the final command (arc_guard.hpp, docs/controller.md "The arc guard").
+struct ArcGuardParams {
+  double horizon_s = 1.0;  // V may be at most (free arc length) / this [s]; 0: the guard is off
+  double margin_m = 0.03;  // clearance added to the robot's radius [m], >= 0
+  int speed_steps = 10;    // V is tried at k / speed_steps of the layers' V, k = speed_steps .. 1; >= 1
+  void validate() const;
+};
+
 struct ControllerParams {
   RobotLimits limits;
   CollisionAvoidanceParams ca;
@@ -139,6 +155,7 @@ struct ControllerParams {
   ReactiveCorridorParams rcf;
   FlowFollowingParams aff;
   EchoMemoryParams memory;
+  ArcGuardParams guard;  // the arc guard on the final command (arc_guard.hpp); horizon_s = 0: off
   RegionGeometry geometry;                         // builds the default regions
   std::optional<ControllerRegions> custom_regions;  // replaces them when set
   double energy_cap = 1000.0;  // cells above this (and +inf) count as this amplitude

@@ -12,6 +12,7 @@ struct PolicyCommand {
   double v_m_s = 0.0;
   double omega_rad_s = 0.0;
   int layer = 0;  // which layer acted (afnav::ActiveLayer as an integer; 0 = the input)
+  bool arc_guarded = false;  // the controller's arc guard lowered V
 };
 
 class CommandPolicy {
@@ -36,7 +37,7 @@ class CommandPolicy {
 class InputPolicy final : public CommandPolicy {
  public:
   PolicyCommand step(const float* const*, int, double v_in_m_s, double omega_in_rad_s) override {
-    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0};
+    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0, false};
   }
 };
 
