@@ -217,6 +217,14 @@ class EchoMemoryParams:
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def edge_approach_m_s(self) -> float:
+        """
+        > 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off
+        """
+    @edge_approach_m_s.setter
+    def edge_approach_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def edge_band_m(self) -> float:
         """
         within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off

@@ -230,6 +230,36 @@ TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) 
   EXPECT_EQ(now.size(), 1u);
 }
 
+// edge_approach_m_s: an echo the band keeps (its column empty) also moves towards its sensor by
+// speed x tick_period_s, along its own azimuth, once per tick however often it is tested.
+TEST(EchoMemory, TheEdgeApproachMovesAKeptEchoTowardsItsSensorOncePerTick) {
+  const std::vector<SensorMount> layout = table1_layout(1);
+  const SensorMount& sonar = layout[0];
+  const PolarGrid grid;
+  EchoMemoryParams p = on();
+  p.edge_approach_m_s = 1.2;  // x 0.1 s: 0.12 m per tick
+  EchoMemory mem(p);
+  mem.add(sonar.to_robot(0.60, deg(20.0)), 1.f);
+  mem.predict(0.0, 0.0, 0.1);
+  const std::vector<int> empty(static_cast<std::size_t>(grid.n_azimuths), -1);
+  mem.forget_observable_by(sonar, grid, empty.data());
+  mem.forget_observable_by(sonar, grid, empty.data());  // a second sensor's pass in the same tick
+  ASSERT_EQ(mem.size(), 1u);
+  const Eigen::Vector2d q = sonar.to_sensor(mem.echoes()[0].position_m);
+  EXPECT_NEAR(q.norm(), 0.48, 1e-9) << "moved once, 0.12 m";
+  EXPECT_NEAR(std::atan2(q.y(), q.x()), deg(20.0), 1e-9) << "along its azimuth";
+  mem.predict(0.0, 0.0, 0.1);
+  mem.forget_observable_by(sonar, grid, empty.data());
+  EXPECT_NEAR(sonar.to_sensor(mem.echoes()[0].position_m).norm(), 0.48, 1e-9)
+      << "inside the blind range it is no longer observable: left where it is";
+  EchoMemoryParams off = on();
+  EchoMemory still(off);
+  still.add(sonar.to_robot(0.60, deg(20.0)), 1.f);
+  still.predict(0.0, 0.0, 0.1);
+  still.forget_observable_by(sonar, grid, empty.data());
+  EXPECT_NEAR(sonar.to_sensor(still.echoes()[0].position_m).norm(), 0.60, 1e-9) << "off: kept where it was";
+}
+
 // In the controller: a person 0.56 m ahead of layout 1's sonar is seen once, then walks 0.12 m
 // towards the robot, which stands still (odometry 0), into the sonar's 0.5 m blind range. Its
 // remembered echoes, 0.56 m from the sonar, are in the edge band and their columns are empty: kept,

@@ -64,7 +64,9 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
       if (first_row[c] >= 0 && grid.range_m(first_row[c]) <= r_m + params_.edge_tolerance_m) return true;
     return false;
   };
-  auto observable = [&](const RememberedEcho& e) {
+  // With edge_approach_m_s > 0, an echo the band keeps moves towards the sensor (once per tick).
+  const double approach_m = params_.edge_approach_m_s * params_.tick_period_s;
+  auto observable = [&](RememberedEcho& e) {
     if (e.age_s <= 0.f) return false;  // seen this tick
     const Eigen::Vector2d q = mount.to_sensor(e.position_m);
     const double r2 = q.squaredNorm();
@@ -73,9 +75,20 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
         narrow ? (lo.x() * q.y() - lo.y() * q.x() >= 0.0 && q.x() * hi.y() - q.y() * hi.x() >= 0.0)
                : [&] { const double az = std::atan2(q.y(), q.x()); return az >= az_lo && az <= az_hi; }();
     if (!in_view) return false;
-    return r2 >= r2_band || column_shows_echo(q, std::sqrt(r2));
+    if (r2 >= r2_band) return true;
+    const double r = std::sqrt(r2);
+    if (column_shows_echo(q, r)) return true;
+    if (approach_m > 0.0 && e.approached_at_age_s != e.age_s) {
+      const double r_new = std::max(r - approach_m, 0.0);
+      e.position_m = mount.to_robot(r_new, std::atan2(q.y(), q.x()));
+      e.approached_at_age_s = e.age_s;
+    }
+    return false;
   };
-  echoes_.erase(std::remove_if(echoes_.begin(), echoes_.end(), observable), echoes_.end());
+  auto keep = echoes_.begin();
+  for (RememberedEcho& e : echoes_)
+    if (!observable(e)) *keep++ = e;
+  echoes_.erase(keep, echoes_.end());
 }
 
 void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m,

@@ -87,6 +87,7 @@ void EchoMemoryParams::validate() const {
   if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
   require_non_negative(where, "edge_band_m", edge_band_m);
   require_non_negative(where, "edge_tolerance_m", edge_tolerance_m);
+  require_non_negative(where, "edge_approach_m_s", edge_approach_m_s);
   if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
     fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
   if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))

@@ -33,6 +33,7 @@ struct RememberedEcho {
   float age_s = 0.f;                     // time since it was last seen [s]
   float seen_range_m = 0.f;              // its range from the sensor that saw it, then [m]; 0: unknown
   Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
+  float approached_at_age_s = -1.f;      // its age when the edge band last moved it (edge_approach_m_s)
 };
 
 class EchoMemory {

@@ -109,6 +109,10 @@ struct EchoMemoryParams {
   // show it (docs/controller.md "The blind range's edge"). 0: off (observable = forgotten).
   double edge_band_m = 0.12;        // [m], >= 0: closing speeds up to 1.2 m/s over one 0.1 s tick
   double edge_tolerance_m = 0.05;   // [m], >= 0
+  // > 0: an echo the band keeps (its column empty) is also moved towards the sensor by this x
+  // tick_period_s per tick: where its reflector would be if it came at this speed (a person
+  // walking up to the robot, whose echoes lag it). 0: off (kept where it was).
+  double edge_approach_m_s = 0.0;   // [m/s], >= 0
   int capacity = 4096;              // most echoes held (the oldest is replaced)
   // > 0: a column's echo is recorded only if it reaches this fraction of the largest amplitude
   // in its range rows (+-2) within the sensor's record region. The array's far azimuth sidelobes
