@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace afnav {
 
 double free_arc_length_m(const Eigen::Vector2d& p, double curvature_per_m, double radius_m, double max_m) {

@@ -1,9 +1,9 @@
 #pragma once
 // The arc guard (an afnav addition; docs/controller.md "The arc guard"): the last check on the
 // layers' command. The paper's CA, OA and RCF regions are straight boxes ahead of the robot, so a
-// command that turns while it drives sweeps the robot's side through places none of them reads: a
-// person standing beside the robot, remembered by the echo memory but outside the regions, was
-// driven into at 0.3 m/s while the guidance turned towards it (office, layout 9, seed 11). The guard
+// command that turns while it drives sweeps the robot's side through places none of them reads (on
+// the office floor, layout 9 seed 11, the guidance turned at 0.3 m/s into a person standing beside
+// the robot, remembered by the echo memory but outside the regions). The guard
 // follows the commanded arc (v, omega) and keeps V only as large as leaves horizon_s of travel free
 // of every obstacle point (the echo memory's points, this tick's echoes included); omega is kept, so
 // a turn on the spot, safe for a round robot, stays possible.
