@@ -89,13 +89,17 @@ TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
   ErtisSource source(sim, SonarMode::fast_path);
   LoopSetup setup = corridor(layout4);
   setup.loop.timeout_s = 15.0;
-  afnav::LayeredController plain_controller(layout4, sim.grid());
+  // The blind range's edge band off: it keeps points in its band whose columns the filter leaves
+  // empty (a filtered ghost is "no echo"), which is not what this test measures.
+  afnav::ControllerParams unfiltered_params;
+  unfiltered_params.memory.edge_band_m = 0.0;
+  afnav::LayeredController plain_controller(layout4, sim.grid(), unfiltered_params);
   LayeredPolicy plain_policy(plain_controller);
   const RunResult plain = run_closed_loop(setup, 2, &source, plain_policy);
   EXPECT_TRUE(plain.obstacle_point_offsets.empty());
 
   setup.loop.record_obstacle_points = true;
-  afnav::LayeredController controller(layout4, sim.grid());
+  afnav::LayeredController controller(layout4, sim.grid(), unfiltered_params);
   LayeredPolicy policy(controller);
   const RunResult r = run_closed_loop(setup, 2, &source, policy);
   EXPECT_EQ(r.x_m, plain.x_m);
@@ -108,7 +112,7 @@ TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
   const double unfiltered = off_wall_share(r);
   EXPECT_GT(unfiltered, 0.3);
 
-  afnav::ControllerParams filtered;
+  afnav::ControllerParams filtered = unfiltered_params;
   filtered.memory.record_row_fraction = 0.5;
   afnav::LayeredController filtered_controller(layout4, sim.grid(), filtered);
   LayeredPolicy filtered_policy(filtered_controller);
