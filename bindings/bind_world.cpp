@@ -42,6 +42,12 @@ DoubleArray to_array(const std::vector<T>& v) {
   return a;
 }
 
+py::array_t<std::int32_t> to_int_array(const std::vector<int>& v) {
+  py::array_t<std::int32_t> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
 py::dict event_dict(const CollisionEvent& e) {
   py::dict d;
   d["t_s"] = e.t_s;
@@ -93,24 +99,12 @@ py::dict result_dict(const RunResult& r) {
   d["omega_cmd_rad_s"] = to_array(r.omega_cmd_rad_s);
   d["v_in_m_s"] = to_array(r.v_in_m_s);
   d["omega_in_rad_s"] = to_array(r.omega_in_rad_s);
-  py::array_t<std::int32_t> layer(static_cast<py::ssize_t>(r.layer.size()));
-  std::copy(r.layer.begin(), r.layer.end(), layer.mutable_data());
-  d["layer_id"] = layer;
-  py::array_t<std::int32_t> wpi(static_cast<py::ssize_t>(r.waypoint_index.size()));
-  std::copy(r.waypoint_index.begin(), r.waypoint_index.end(), wpi.mutable_data());
-  d["waypoint_index"] = wpi;
-  py::array_t<std::int32_t> detour(static_cast<py::ssize_t>(r.detour_side.size()));
-  std::copy(r.detour_side.begin(), r.detour_side.end(), detour.mutable_data());
-  d["detour_side"] = detour;
-  py::array_t<std::int32_t> slide(static_cast<py::ssize_t>(r.slide_side.size()));
-  std::copy(r.slide_side.begin(), r.slide_side.end(), slide.mutable_data());
-  d["slide_side"] = slide;
-  py::array_t<std::int32_t> stalled(static_cast<py::ssize_t>(r.stalled_turn.size()));
-  std::copy(r.stalled_turn.begin(), r.stalled_turn.end(), stalled.mutable_data());
-  d["stalled_turn"] = stalled;
-  py::array_t<std::int32_t> guarded(static_cast<py::ssize_t>(r.arc_guarded.size()));
-  std::copy(r.arc_guarded.begin(), r.arc_guarded.end(), guarded.mutable_data());
-  d["arc_guarded"] = guarded;
+  d["layer_id"] = to_int_array(r.layer);
+  d["waypoint_index"] = to_int_array(r.waypoint_index);
+  d["detour_side"] = to_int_array(r.detour_side);
+  d["slide_side"] = to_int_array(r.slide_side);
+  d["stalled_turn"] = to_int_array(r.stalled_turn);
+  d["arc_guarded"] = to_int_array(r.arc_guarded);
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
@@ -153,9 +147,7 @@ py::dict result_dict(const RunResult& r) {
                              py::ssize_t{r.frame_ranges}, py::ssize_t{r.frame_azimuths}});
   std::copy(r.frames.begin(), r.frames.end(), frames.mutable_data());
   d["frames"] = frames;
-  py::array_t<std::int32_t> ft(static_cast<py::ssize_t>(r.frame_ticks.size()));
-  std::copy(r.frame_ticks.begin(), r.frame_ticks.end(), ft.mutable_data());
-  d["frame_ticks"] = ft;
+  d["frame_ticks"] = to_int_array(r.frame_ticks);
   return d;
 }
 // The sonar simulator, controller, and their closed-loop adapters of one run. Bound objects of the
