@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 
 from ..plots.trajectory import draw_map  # noqa: E402
@@ -105,6 +106,11 @@ def metrics_comparison(summary: dict, path: Path) -> Path:
         ax.set_xticks(xs, names, rotation=45, fontsize=8)
         ax.set_title(label, fontsize=10)
         ax.grid(axis="y", alpha=0.3)
+        if key in ("runs_with_collision", "deadlocks", "timeouts"):  # counts: from 0, whole numbers
+            ax.set_ylim(0, max(1.0, 1.1 * max(vals, default=0)))
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        else:
+            ax.set_ylim(bottom=0)
     ax = axes.flat[7]
     bottom = np.zeros(len(groups))
     for key, colour in (("CA", "tab:red"), ("OA", "tab:orange"), ("RCF", "tab:green"), ("AFF", "tab:blue"),
