@@ -210,7 +210,12 @@ void bind_control(py::module_& parent) {
                                "Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.")
       .def_readwrite("horizon_s", &ArcGuardParams::horizon_s, "V <= free arc length / this [s]; 0: off")
       .def_readwrite("margin_m", &ArcGuardParams::margin_m, "clearance added to the robot's radius [m]")
-      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V");
+      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V")
+      .def_readwrite("age_speed_m_s", &ArcGuardParams::age_speed_m_s,
+                     "an echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther off [m/s]; 0: off")
+      .def_readwrite("age_margin_max_m", &ArcGuardParams::age_margin_max_m, "the largest such margin [m]")
+      .def_readwrite("age_band_kept_only", &ArcGuardParams::age_band_kept_only,
+                     "the age margin only for echoes the memory's edge band kept");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {

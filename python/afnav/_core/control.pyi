@@ -570,6 +570,30 @@ class ArcGuardParams:
         Throws ValueError naming the field and value.
         """
     @property
+    def age_band_kept_only(self) -> bool:
+        """
+        the age margin only for echoes the memory's edge band kept
+        """
+    @age_band_kept_only.setter
+    def age_band_kept_only(self, arg0: bool) -> None:
+        ...
+    @property
+    def age_margin_max_m(self) -> float:
+        """
+        the largest such margin [m]
+        """
+    @age_margin_max_m.setter
+    def age_margin_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def age_speed_m_s(self) -> float:
+        """
+        an echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther off [m/s]; 0: off
+        """
+    @age_speed_m_s.setter
+    def age_speed_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def horizon_s(self) -> float:
         """
         V <= free arc length / this [s]; 0: off

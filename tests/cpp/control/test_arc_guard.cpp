@@ -98,6 +98,44 @@ TEST(ArcGuard, GuardedSpeedKeepsTheHorizonsTravelFree) {
   EXPECT_DOUBLE_EQ(guard_speed({echo_at(0.45, 0.0)}, 0.3, 0.0, r, off).v_m_s, 0.3);
 }
 
+TEST(ArcGuard, AnOldEchoKeepsTheRobotFartherOffByItsAge) {
+  // A point 0.8 m ahead: with the 0.23 m disc 0.57 m free, so 0.3 m/s passes. Seen 0.4 s ago with
+  // age_speed 0.5 m/s it counts 0.2 m nearer: 0.37 m free, still >= 0.3. Seen 1 s ago the margin
+  // is capped at 0.3 m: 0.27 m free, and of 0.3, 0.27, ... the first with V x 1 s <= 0.27 is 0.27.
+  ArcGuardParams p;
+  p.age_speed_m_s = 0.5;
+  p.age_margin_max_m = 0.3;
+  p.age_band_kept_only = false;
+  const double r = 0.2;
+  RememberedEcho e = echo_at(0.8, 0.0);
+  e.age_s = 0.4f;
+  EXPECT_DOUBLE_EQ(guard_speed({e}, 0.3, 0.0, r, p).v_m_s, 0.3);
+  e.age_s = 1.0f;
+  GuardedSpeed g = guard_speed({e}, 0.3, 0.0, r, p);
+  EXPECT_NEAR(g.v_m_s, 0.27, 1e-12);
+  EXPECT_TRUE(g.limited);
+  // 0.6 m ahead, 2 s old: 0.6 - 0.23 - 0.3 = 0.07 m free: 0.06 m/s. Fresh (age 0): 0.37 m free.
+  e = echo_at(0.6, 0.0);
+  e.age_s = 2.0f;
+  EXPECT_NEAR(guard_speed({e}, 0.3, 0.0, r, p).v_m_s, 0.06, 1e-12);
+  // By default only an echo the edge band kept counts its age.
+  ArcGuardParams band = p;
+  band.age_band_kept_only = true;
+  EXPECT_DOUBLE_EQ(guard_speed({e}, 0.3, 0.0, r, band).v_m_s, 0.3);
+  e.band_kept = true;
+  EXPECT_NEAR(guard_speed({e}, 0.3, 0.0, r, band).v_m_s, 0.06, 1e-12);
+  e.age_s = 0.0f;
+  EXPECT_DOUBLE_EQ(guard_speed({e}, 0.3, 0.0, r, p).v_m_s, 0.3);
+  e.band_kept = false;
+  // The margin widens the swept band too: 0.4 m to the side, 2 s old, blocks a straight drive
+  // (0.4 < 0.23 + 0.3) that a fresh echo there leaves clear; with age_speed 0 the age is ignored.
+  e = echo_at(0.5, 0.4);
+  e.age_s = 2.0f;
+  EXPECT_LT(guard_speed({e}, 0.3, 0.0, r, p).v_m_s, 0.3);
+  p.age_speed_m_s = 0.0;
+  EXPECT_DOUBLE_EQ(guard_speed({e}, 0.3, 0.0, r, p).v_m_s, 0.3);
+}
+
 TEST(ArcGuard, ParamsValidateNameTheField) {
   ArcGuardParams p;
   p.speed_steps = 0;
@@ -112,6 +150,12 @@ TEST(ArcGuard, ParamsValidateNameTheField) {
   EXPECT_THROW(p.validate(), InvalidArgument);
   p = ArcGuardParams{};
   p.horizon_s = std::nan("");
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p = ArcGuardParams{};
+  p.age_speed_m_s = -0.5;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p = ArcGuardParams{};
+  p.age_margin_max_m = std::nan("");
   EXPECT_THROW(p.validate(), InvalidArgument);
   ControllerParams c;
   c.guard.speed_steps = -3;

@@ -203,6 +203,7 @@ TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) 
   EXPECT_EQ(count_near(mem, far), 0) << "beyond the band: observable, forgotten";
   EXPECT_EQ(count_near(mem, ahead), 1) << "in the band, nothing in its column: kept";
   EXPECT_EQ(count_near(mem, aside), 1);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_TRUE(e.band_kept) << "the band kept it: flagged";
 
   first_row[static_cast<std::size_t>(column_of(0.0))] = row_of(0.60);  // within 0.58 + 0.05
   first_row[static_cast<std::size_t>(column_of(30.0))] = row_of(0.90);  // farther than 0.63
@@ -216,6 +217,9 @@ TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) 
   EchoMemory none = fresh(on());
   none.forget_observable_by(sonar, grid, nullptr);  // no image at all: the band is kept
   EXPECT_EQ(none.size(), 2u);
+  for (const RememberedEcho& e : none.echoes()) EXPECT_FALSE(e.band_kept) << "no image: no empty column either";
+  EchoMemory unseen = fresh(on());
+  for (const RememberedEcho& e : unseen.echoes()) EXPECT_FALSE(e.band_kept) << "not yet tested by a sensor";
 
   EchoMemoryParams off = on();
   off.edge_band_m = 0.0;

@@ -78,6 +78,7 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
     if (r2 >= r2_band) return true;
     const double r = std::sqrt(r2);
     if (column_shows_echo(q, r)) return true;
+    if (first_row != nullptr) e.band_kept = true;  // an image, and its column was empty
     if (approach_m > 0.0 && e.approached_at_age_s != e.age_s) {
       const double r_new = std::max(r - approach_m, 0.0);
       e.position_m = mount.to_robot(r_new, std::atan2(q.y(), q.x()));

@@ -114,6 +114,8 @@ void ArcGuardParams::validate() const {
   const char* where = "ArcGuardParams";
   require_non_negative(where, "horizon_s", horizon_s);
   require_non_negative(where, "margin_m", margin_m);
+  require_non_negative(where, "age_speed_m_s", age_speed_m_s);
+  require_non_negative(where, "age_margin_max_m", age_margin_max_m);
   if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
 }
 

@@ -34,6 +34,7 @@ struct RememberedEcho {
   float seen_range_m = 0.f;              // its range from the sensor that saw it, then [m]; 0: unknown
   Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
   float approached_at_age_s = -1.f;      // its age when the edge band last moved it (edge_approach_m_s)
+  bool band_kept = false;                // the edge band kept it once: its column was empty there
 };
 
 class EchoMemory {

@@ -149,6 +149,14 @@ struct ArcGuardParams {
   double horizon_s = 1.0;  // V may be at most (free arc length) / this [s]; 0: the guard is off
   double margin_m = 0.03;  // clearance added to the robot's radius [m], >= 0
   int speed_steps = 10;    // V is tried at k / speed_steps of the layers' V, k = speed_steps .. 1; >= 1
+  // > 0: a remembered echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther
+  // off: its reflector may have walked that far towards the robot since (a person walking up to a
+  // robot whose sonar is blind within 0.5 m; docs/controller.md "The arc guard"). 0: off.
+  double age_speed_m_s = 0.0;     // [m/s], >= 0
+  double age_margin_max_m = 0.3;  // [m], >= 0
+  // true: only for the echoes the memory's edge band kept (RememberedEcho::band_kept: at the blind
+  // range's edge with no echo in their column, where a reflector coming closer goes out of sight).
+  bool age_band_kept_only = true;
   void validate() const;
 };
 
