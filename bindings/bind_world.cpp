@@ -115,6 +115,9 @@ py::dict result_dict(const RunResult& r) {
   d["agent_x_m"] = agents(r.agent_x_m);
   d["agent_y_m"] = agents(r.agent_y_m);
   d["agent_heading_rad"] = agents(r.agent_heading_rad);
+  d["agent_memory_gap_m"] = agents(r.agent_memory_gap_m);  // outline to the nearest obstacle point [m]; inf: none
+  d["agent_seen_gap_m"] = agents(r.agent_seen_gap_m);      // to the nearest seen this tick [m]; inf: none
+  d["agent_memory_clearance_m"] = agents(r.agent_memory_clearance_m);  // robot body to the nearest point on it [m]
   // Obstacle points the guidance got at tick k: rows offsets[k]..offsets[k + 1] of (n, 2), robot frame
   // of tick k - 1 [m]; empty when not recorded.
   py::array_t<std::int64_t> offsets(static_cast<py::ssize_t>(r.obstacle_point_offsets.size()));

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from afnav.experiment.failures import (contact_details, deadlock_details, explain, failures_markdown, missed_leg,
-                                       mover)
+                                       mover, perception, perception_sentence)
 
 DT = 0.1
 
@@ -91,3 +91,47 @@ def test_missed_leg_and_markdown():
     assert "paper/layout-1/seed-0001" in md and "on the way to waypoint 2 since 0 s" in md
     ok = {**rec, "waypoints_reached": 3}
     assert explain(ok) == [] and "No run failed." in failures_markdown([ok])
+
+
+def test_perception_tells_held_lost_and_never_from_the_gaps():
+    t = np.arange(50) * DT  # 0 .. 4.9 s
+    inf = np.inf
+    # Seen on the agent until 2.0 s, held (older points) until 3.0 s, then nothing near it.
+    seen = np.where(t <= 2.0 + 1e-9, 0.02, inf)
+    mem = np.where(t <= 3.0 + 1e-9, 0.03, 0.6)
+    clear = np.where(t <= 3.0 + 1e-9, 0.4, inf)
+    p = perception(t, mem, seen, 49, clear)
+    assert p["perceived"] == "lost"
+    assert p["held_s_before"] == pytest.approx(4.9 - 3.0)
+    assert p["seen_s_before"] == pytest.approx(4.9 - 2.0)
+    assert p["memory_gap_m"] == pytest.approx(0.6)
+    assert p["memory_clearance_m"] is None  # no point on it at the contact
+    assert "lost: last held 1.9 s before (last seen 2.9 s before" in perception_sentence(p)
+    p = perception(t, mem, seen, 25, clear)  # at 2.5 s: held, not seen this tick
+    assert p["perceived"] == "held" and p["held_s_before"] == 0.0
+    assert p["seen_s_before"] == pytest.approx(0.5)
+    assert p["memory_clearance_m"] == pytest.approx(0.4)
+    assert "0.40 m from the robot's body" in perception_sentence(p)
+    p = perception(t, np.full(50, inf), np.full(50, inf), 49)
+    assert p["perceived"] == "never" and p["memory_gap_m"] is None and p["seen_s_before"] is None
+    # Held only longer ago than the window: never, within it.
+    p = perception(t, mem, seen, 49, window_s=1.0)
+    assert p["perceived"] == "never"
+
+
+def test_contact_details_carry_the_perception_of_the_agent_hit():
+    n = 20
+    x = 0.3 * np.arange(n) * DT
+    s = _series(x, np.zeros(n), 0.0, ["input"] * n)
+    gap = np.full((n, 1), np.inf)
+    gap[:10] = 0.01  # on it until tick 9, nothing after
+    agents = {"agent_x_m": np.full((n, 1), x[-1] + 0.45), "agent_y_m": np.zeros((n, 1)), "agent_memory_gap_m": gap,
+              "agent_seen_gap_m": gap, "agent_memory_clearance_m": np.where(np.isfinite(gap), 0.3, np.inf)}
+    event = {"t_s": s["t_s"][-1], "x_m": x[-1] + 0.2, "y_m": 0.0, "robot_x_m": x[-1], "robot_y_m": 0.0,
+             "kind": "agent", "index": 0, "what": "person 1"}
+    (c,) = contact_details(s, agents, [event])
+    assert c["perception"]["perceived"] == "lost"
+    assert c["perception"]["held_s_before"] == pytest.approx((n - 1 - 9) * DT)
+    assert "lost: last held 1.0 s before" in explain({"contact_details": [c]})[0]
+    (c,) = contact_details(s, {"agent_x_m": agents["agent_x_m"], "agent_y_m": agents["agent_y_m"]}, [event])
+    assert c["perception"] is None  # no gaps recorded: not judged

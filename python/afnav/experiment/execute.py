@@ -32,14 +32,19 @@ def _atomic_write(path: Path, write) -> None:
             os.unlink(tmp)
 
 
+# Per agent and tick: its pose, and what the controller knew of it (failures.perception).
+AGENT_SERIES = ("agent_x_m", "agent_y_m", "agent_heading_rad", "agent_memory_gap_m", "agent_seen_gap_m",
+                "agent_memory_clearance_m")
+
+
 def simulate(spec: RunSpec, scenario):
     """One closed-loop run of ``scenario`` for ``spec``: returns (series dict, summary dict, agents
-    dict of agent_x_m / agent_y_m / agent_heading_rad as (ticks, agents) arrays)."""
+    dict of AGENT_SERIES as (ticks, agents) arrays)."""
     from ..scenario import run_scenario
 
     result = run_scenario(scenario, seed=spec.seed, layout=None if spec.variant == GUIDANCE_ONLY else spec.layout,
                           fast=spec.fast, reactive=spec.variant != GUIDANCE_ONLY)
-    agents = {k: result.raw[k] for k in ("agent_x_m", "agent_y_m", "agent_heading_rad")}
+    agents = {k: result.raw[k] for k in AGENT_SERIES}
     return result.series(), result.summary(), agents
 
 

@@ -7,6 +7,7 @@
 
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
+#include "afnav/sim/loop/agent_perception.hpp"
 #include "afnav/sim/loop/odometry.hpp"
 #include "afnav/sim/loop/seeding.hpp"
 #include "afnav/sim/loop/sensor_demands.hpp"
@@ -108,6 +109,11 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   int reached = 0;
   std::vector<Eigen::Vector2d> obstacles;
   obstacles.reserve(4096);
+  std::vector<Eigen::Vector2d> known;  // the policy's points after its step, for agent_gaps
+  std::vector<float> known_age_s;
+  known.reserve(4096);
+  known_age_s.reserve(4096);
+  std::vector<AgentGaps> gaps(static_cast<std::size_t>(r.n_agents));
   Pose2D previous_pose = world.robot_pose();
   r.outcome = Outcome::kTimeout;
   for (long tick = 0; tick < max_ticks; ++tick) {
@@ -166,6 +172,17 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
       r.agent_x_m.push_back(a.x_m);
       r.agent_y_m.push_back(a.y_m);
       r.agent_heading_rad.push_back(a.heading_rad);
+    }
+    if (r.n_agents > 0) {  // the policy's points are in the robot frame at `pose` after its step
+      policy.obstacle_points(known);
+      policy.obstacle_point_ages(known_age_s);
+      agent_gaps(setup.world.agents, world.agent_poses(), pose, world.robot().radius_m, known, known_age_s,
+                 gaps.data());
+      for (const AgentGaps& g : gaps) {
+        r.agent_memory_gap_m.push_back(g.memory_gap_m);
+        r.agent_seen_gap_m.push_back(g.seen_gap_m);
+        r.agent_memory_clearance_m.push_back(g.memory_clearance_m);
+      }
     }
 
     double tick_min = std::numeric_limits<double>::infinity();

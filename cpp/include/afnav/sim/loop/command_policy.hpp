@@ -29,6 +29,9 @@ class CommandPolicy {
   // The obstacle points the policy knows after its last step (robot frame [m]) into `points`, for
   // the guidance to slide round (GuidanceParams::slide_look_ahead_m); the default knows none.
   virtual void obstacle_points(std::vector<Eigen::Vector2d>& points) const { points.clear(); }
+  // The same points' ages [s] (0: seen in the last step), one per point, into `ages_s`; empty (the
+  // default): ages unknown.
+  virtual void obstacle_point_ages(std::vector<float>& ages_s) const { ages_s.clear(); }
   // The robot's measured motion over the last tick (odometry), before step(); ignored by default.
   virtual void set_odometry(double /*v_m_s*/, double /*omega_rad_s*/) {}
 };

@@ -26,6 +26,10 @@ class LayeredPolicy final : public CommandPolicy {
     points.clear();
     for (const RememberedEcho& e : ctrl_.memory().echoes()) points.push_back(e.position_m);
   }
+  void obstacle_point_ages(std::vector<float>& ages_s) const override {
+    ages_s.clear();
+    for (const RememberedEcho& e : ctrl_.memory().echoes()) ages_s.push_back(e.age_s);
+  }
 
  private:
   LayeredController& ctrl_;

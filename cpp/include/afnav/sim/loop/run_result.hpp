@@ -31,6 +31,11 @@ struct RunResult {
   std::vector<int> arc_guarded;                      // the controller's arc guard lowered V: 1, else 0
   std::vector<double> clearance_m;                   // smallest over the tick's physics steps
   std::vector<double> agent_x_m, agent_y_m, agent_heading_rad;  // [tick * n_agents + i]
+  // What the policy knew of agent i after its step (AgentGaps, agent_perception.hpp): the distance
+  // [m] from the agent's outline to the nearest of its obstacle points, to the nearest seen this
+  // tick, and from the robot's body to the nearest point on the agent; +infinity: none.
+  // [tick * n_agents + i]
+  std::vector<double> agent_memory_gap_m, agent_seen_gap_m, agent_memory_clearance_m;
   int n_agents = 0;
 
   std::vector<CollisionEvent> collisions;
