@@ -138,6 +138,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept this long [s]; 0: off")
       .def_readwrite("near_radius_m", &EchoMemoryParams::near_radius_m,
                      "unobservable echoes this close to the robot's centre are kept near_horizon_s [m]")
+      .def_readwrite("guard_near_horizon_s", &EchoMemoryParams::guard_near_horizon_s,
+                     "unobservable echoes within near_radius_m are kept this long for the arc guard alone [s]; 0: off")
       .def_readwrite("near_horizon_s", &EchoMemoryParams::near_horizon_s,
                      "how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)")
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")

@@ -257,6 +257,14 @@ class EchoMemoryParams:
     def ghost_window_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def guard_near_horizon_s(self) -> float:
+        """
+        unobservable echoes within near_radius_m are kept this long for the arc guard alone [s]; 0: off
+        """
+    @guard_near_horizon_s.setter
+    def guard_near_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def horizon_s(self) -> float:
         """
         an unobservable echo is kept this long [s]; 0: off

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/echo_memory.hpp"
 #include "afnav/control/controller/layer_regions.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
@@ -315,6 +316,44 @@ TEST(EchoMemory, AddsOnlyEchoesOlderThanThisTickToARegion) {
   EXPECT_EQ(rcf.remembered, 0u);
 }
 
+// guard_near_horizon_s: a near echo outlives both horizons for the arc guard alone; CA and OA (and,
+// through guard_only(), the guidance's slide) stop reading it at the horizon.
+TEST(EchoMemory, TheGuardsNearHorizonKeepsANearEchoForTheGuardAlone) {
+  const ControllerRegions regions = default_regions(RegionGeometry{});
+  EchoMemoryParams p = on(3.0);
+  p.near_radius_m = 0.7;
+  p.guard_near_horizon_s = 6.0;
+  EchoMemory mem(p);
+  mem.add({0.5, -0.1}, 0.4f);  // 0.51 m from the centre, in CA: near
+  mem.add({0.8, 0.0}, 0.4f);   // 0.8 m: not near
+  for (int tick = 0; tick < 29; ++tick) mem.predict(0.0, 0.0, 0.1);  // 2.9 s
+  ASSERT_EQ(mem.size(), 2u);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_FALSE(mem.guard_only(e));
+  RegionSums ca;
+  mem.add_to(regions.ca, ca);
+  EXPECT_EQ(ca.remembered, 1u);
+  for (int tick = 0; tick < 2; ++tick) mem.predict(0.0, 0.0, 0.1);  // 3.1 s
+  ASSERT_EQ(mem.size(), 1u) << "the far echo went at the 3 s horizon";
+  EXPECT_TRUE(mem.guard_only(mem.echoes()[0]));
+  RegionSums late;
+  mem.add_to(regions.ca, late);
+  EXPECT_EQ(late.remembered, 0u) << "past the horizon CA no longer reads it";
+  // The guard still does: V drops for a straight drive into it (0.5 m ahead: 0.27 m free of the
+  // 0.23 m disc, so of 0.3, 0.27, ... 0.27 m/s).
+  EXPECT_NEAR(guard_speed(mem.echoes(), 0.3, 0.0, 0.2, ArcGuardParams{}).v_m_s, 0.27, 1e-12);
+  for (int tick = 0; tick < 28; ++tick) mem.predict(0.0, 0.0, 0.1);  // 5.9 s
+  EXPECT_EQ(mem.size(), 1u);
+  for (int tick = 0; tick < 2; ++tick) mem.predict(0.0, 0.0, 0.1);  // 6.1 s
+  EXPECT_EQ(mem.size(), 0u);
+  // With the (shared) near horizon longer, the echo is no one's alone until that horizon.
+  p.near_horizon_s = 8.0;
+  EchoMemory both(p);
+  both.add({0.5, -0.1}, 0.4f);
+  both.predict(0.0, 0.0, 7.0);
+  ASSERT_EQ(both.size(), 1u);
+  EXPECT_FALSE(both.guard_only(both.echoes()[0]));
+}
+
 TEST(EchoMemory, ParamsValidateNameTheField) {
   EchoMemoryParams p;
   p.horizon_s = -1.0;
@@ -329,6 +368,9 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   }
   p = EchoMemoryParams{};
   p.near_horizon_s = -0.5;
+  EXPECT_THROW(p.validate(), InvalidArgument);
+  p = EchoMemoryParams{};
+  p.guard_near_horizon_s = std::nan("");
   EXPECT_THROW(p.validate(), InvalidArgument);
   p = EchoMemoryParams{};
   p.near_radius_m = std::nan("");

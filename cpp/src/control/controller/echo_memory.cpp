@@ -24,7 +24,8 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
   const double max_d2 = params_.max_distance_m * params_.max_distance_m;
   const float dt = static_cast<float>(dt_s);
   const float horizon = static_cast<float>(params_.horizon_s);
-  const float near_horizon = static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+  const float near_horizon =
+      static_cast<float>(std::max({params_.horizon_s, params_.near_horizon_s, params_.guard_near_horizon_s}));
   const double near_r2 = params_.near_radius_m * params_.near_radius_m;
   auto keep = echoes_.begin();
   for (RememberedEcho& e : echoes_) {
@@ -116,9 +117,13 @@ double EchoMemory::approach_gain(const RememberedEcho& e) const {
   return std::min(std::pow(static_cast<double>(e.seen_range_m) / range_now_m, n), params_.approach_gain_max);
 }
 
+bool EchoMemory::guard_only(const RememberedEcho& e) const {
+  return e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+}
+
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
   for (const RememberedEcho& e : echoes_) {
-    if (e.age_s <= 0.f || !region.contains(e.position_m)) continue;  // age 0: in this tick's image
+    if (e.age_s <= 0.f || guard_only(e) || !region.contains(e.position_m)) continue;  // age 0: in this tick's image
     const double a = e.amplitude * approach_gain(e);
     const double r = std::max(e.position_m.norm(), 0.1);
     const int side = side_of(e.position_m);

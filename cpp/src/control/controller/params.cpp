@@ -77,6 +77,7 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "horizon_s", horizon_s);
   require_non_negative(where, "near_radius_m", near_radius_m);
   require_non_negative(where, "near_horizon_s", near_horizon_s);
+  require_non_negative(where, "guard_near_horizon_s", guard_near_horizon_s);
   require_positive(where, "tick_period_s", tick_period_s);
   require_positive(where, "record_radius_m", record_radius_m);
   require_positive(where, "max_distance_m", max_distance_m);

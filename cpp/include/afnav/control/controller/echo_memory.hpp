@@ -65,6 +65,9 @@ class EchoMemory {
   // y, 1/r^2 by the distance from the robot's centre, at least 0.1 m), and counts them in
   // sums.remembered. Echoes added since the last predict() (age 0, so in the live image) are left out.
   void add_to(const Region& region, RegionSums& sums) const;
+  // Kept only for the arc guard (EchoMemoryParams::guard_near_horizon_s): older than both horizons.
+  // add_to() leaves it out, and so should every other reader but the guard.
+  bool guard_only(const RememberedEcho& e) const;
 
   void clear() { echoes_.clear(); }
   std::size_t size() const { return echoes_.size(); }

@@ -96,6 +96,12 @@ struct EchoMemoryParams {
   // robot, and deadlocks rose more (docs/controller.md, "The near horizon").
   double near_radius_m = 0.7;       // robot radius 0.2 + the sonar's 0.5 m blind range [m]
   double near_horizon_s = 0.0;      // [s], >= 0; <= horizon_s: no effect (the default)
+  // An unobservable echo within near_radius_m is kept up to guard_near_horizon_s (if longer than
+  // both horizons) for the arc guard alone: past max(horizon_s, near_horizon_s) CA, OA and the
+  // guidance's slide no longer read it (EchoMemory::guard_only), so it can only keep the robot from
+  // driving into its place, not turn or hold it (a person standing in the blind range beside the
+  // robot, whose points age out while the robot turns on the spot; docs/controller.md).
+  double guard_near_horizon_s = 0.0;  // [s], >= 0; 0: off
   double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
   double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
   double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
