@@ -5,9 +5,10 @@ robot's centre to the contact point, over the last ``lookback_s``), where on the
 touched (bearing from its heading), which layer acted at the contact and when a reactive layer (CA,
 OA, RCF) last acted before it. For a contact with an agent, also what the controller knew of it
 (:func:`perception`): whether its echo memory held a point on the agent's outline at the contact,
-and when one was last held and last seen there. For every deadlock episode: where it began, on which leg, which layers
-acted during it, and how near the nearest agent came. For a run that missed waypoints: the leg it was
-on at the end and how long it had been on it. ``failures.md`` lists them run by run.
+and when one was last held and last seen there. For every deadlock episode: where it began, on which
+leg, which layers acted during it, and how near the nearest agent came. For a run that missed
+waypoints: the leg it was on at the end and how long it had been on it. ``failures.md`` lists them
+run by run.
 """
 
 from __future__ import annotations
@@ -46,7 +47,8 @@ def mover(robot_closing_m_s: float, agent_closing_m_s: float) -> str:
 
 
 # A point this near an agent's outline counts as a point on it [m] (a tick's travel at 0.3 m/s is
-# 0.03 m, a range bin 4 mm, an azimuth bin 1 deg: 1.7 cm at 1 m).
+# 0.03 m, a range bin 4 mm, an azimuth bin 1 deg: 1.7 cm at 1 m). The closed loop's
+# agent_memory_clearance_m uses the same bound (kOnAgentM, cpp/include/afnav/sim/loop/agent_perception.hpp).
 ON_OUTLINE_M = 0.1
 # How far back perception() looks [s].
 PERCEPTION_WINDOW_S = 10.0
@@ -97,8 +99,8 @@ def perception_sentence(p: dict) -> str:
 def contact_details(series: dict, agents: dict | None, events: list[dict], lookback_s: float = 0.5) -> list[dict]:
     """One dict per collision event (keys below). ``series``: t_s, x_m, y_m, heading_rad, layer;
     ``agents``: agent_x_m, agent_y_m and optionally agent_memory_gap_m, agent_seen_gap_m,
-    agent_memory_clearance_m as (ticks, agents) arrays, or None. A contact with an agent gets ``perception`` (perception())
-    when the gaps are there, else None."""
+    agent_memory_clearance_m as (ticks, agents) arrays, or None. A contact with an agent gets
+    ``perception`` (perception()) when the gaps are there, else None."""
     t = np.asarray(series["t_s"], dtype=float)
     x, y, h = (np.asarray(series[k], dtype=float) for k in ("x_m", "y_m", "heading_rad"))
     layer = np.asarray(series["layer"]).astype(str)

@@ -47,7 +47,8 @@ void agent_gaps(const std::vector<AgentSpec>& agents, const std::vector<Pose2D>&
       const double d = outline.distance_m(w);
       g.memory_gap_m = std::min(g.memory_gap_m, d);
       if (aged && ages_s[k] <= 0.f) g.seen_gap_m = std::min(g.seen_gap_m, d);
-      if (d <= kOnAgentM) g.memory_clearance_m = std::min(g.memory_clearance_m, std::max(q.norm() - robot_radius_m, 0.0));
+      if (d <= kOnAgentM)  // a point on the agent: how far from the robot's body
+        g.memory_clearance_m = std::min(g.memory_clearance_m, std::max(q.norm() - robot_radius_m, 0.0));
     }
     out[i] = g;
   }
