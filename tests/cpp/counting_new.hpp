@@ -17,19 +17,23 @@ void* counted_alloc(std::size_t size) {
 }
 }  // namespace
 
-void* operator new(std::size_t size) {
+// Not inlined: GCC 12 would otherwise see malloc() or free() of the other operator's pointer at a
+// call site (-Wmismatched-new-delete), although new = malloc, delete = free by construction.
+#define AFNAV_COUNTING_NOINLINE __attribute__((noinline))
+
+AFNAV_COUNTING_NOINLINE void* operator new(std::size_t size) {
   if (void* p = counted_alloc(size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) {
+AFNAV_COUNTING_NOINLINE void* operator new[](std::size_t size) {
   if (void* p = counted_alloc(size)) return p;
   throw std::bad_alloc();
 }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+AFNAV_COUNTING_NOINLINE void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+AFNAV_COUNTING_NOINLINE void operator delete(void* p) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void operator delete[](void* p) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+AFNAV_COUNTING_NOINLINE void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }

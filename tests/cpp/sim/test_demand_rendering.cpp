@@ -171,7 +171,9 @@ TEST(CellDemand, ColumnsMeetingHoldsEveryColumnWithADemandedCellInTheRange) {
       const bool bit = (mask[static_cast<std::size_t>(k / 64)] >> (k % 64)) & 1u;
       bool has = false;  // truth: a demanded cell of column k in [i0, i1)
       for (int i = std::max(i0, 0); i < std::min(i1, g.n_ranges) && !has; ++i) has = d.contains(i, k);
-      if (has) ASSERT_TRUE(bit) << "column " << k << " bins [" << i0 << ", " << i1 << ")";
+      if (has) {
+        ASSERT_TRUE(bit) << "column " << k << " bins [" << i0 << ", " << i1 << ")";
+      }
       set += bit;
       needed += has;
     }
