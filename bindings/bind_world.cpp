@@ -228,6 +228,8 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
       .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
       .def_readwrite("detour_follows_slide", &GuidanceParams::detour_follows_slide)
+      .def_readwrite("detour_leaves_when_free", &GuidanceParams::detour_leaves_when_free)
+      .def_readwrite("detour_leave_slack_m", &GuidanceParams::detour_leave_slack_m)
       .def_readwrite("turn_in_place_rad", &GuidanceParams::turn_in_place_rad)
       .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)

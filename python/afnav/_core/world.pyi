@@ -63,6 +63,7 @@ class GuidanceParams:
     Waypoint guidance (Aicardi et al. 1995, h = 0) and its limits.
     """
     detour_follows_slide: bool
+    detour_leaves_when_free: bool
     def __init__(self) -> None:
         ...
     def validate(self) -> None:
@@ -96,6 +97,12 @@ class GuidanceParams:
         ...
     @detour_angle_rad.setter
     def detour_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detour_leave_slack_m(self) -> float:
+        ...
+    @detour_leave_slack_m.setter
+    def detour_leave_slack_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def detour_max_s(self) -> float:

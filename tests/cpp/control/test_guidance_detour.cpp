@@ -151,6 +151,36 @@ TEST(GuidanceDetour, AFirstDetourFollowsTheSlidesSide) {
   EXPECT_EQ(hold(g, 0.0, 0.0, heading_rad, 105).detour_side, 1);
 }
 
+// Bug2's leave rule (detour_leaves_when_free): a robot held still by an obstacle across its way (a
+// passing agent: 0.6 m ahead, 0.5 m to each side of the line) detours after detour_after_s; once the
+// obstacle has gone, the waypoint's heading is free and the detour ends on that tick, with the
+// option, while the robot is at most detour_leave_slack_m farther than where the detour began;
+// without it, or farther off, or with the way still blocked, the detour goes on.
+TEST(GuidanceDetour, TheLeaveRuleEndsADetourOnceTheWaypointsHeadingIsFree) {
+  std::vector<Eigen::Vector2d> agent_m;
+  for (double y = -0.5; y <= 0.5 + 1e-9; y += 0.05) agent_m.emplace_back(0.6, y);
+  const std::vector<Eigen::Vector2d> nothing = {{-3.0, 0.0}};  // one point far behind: the way is free
+  auto detour_after_the_agent_left = [&](bool leaves, double x_after_m, bool still_blocked) {
+    GuidanceParams p;
+    p.detour_leaves_when_free = leaves;
+    WaypointGuidance g({{5.0, 0.0}}, p);
+    GuidanceOutput o;
+    const int ticks = static_cast<int>(std::lround(p.detour_after_s / kDt)) + 5;
+    for (int k = 0; k < ticks; ++k) o = g.step(0.0, 0.0, 0.0, kDt, agent_m.data(), agent_m.size());
+    EXPECT_NE(o.detour_side, 0) << "held still for detour_after_s: a detour";
+    const auto& pts = still_blocked ? agent_m : nothing;
+    return g.step(x_after_m, 0.0, 0.0, kDt, pts.data(), pts.size()).detour_side;
+  };
+  EXPECT_EQ(detour_after_the_agent_left(true, 0.0, false), 0);
+  EXPECT_EQ(detour_after_the_agent_left(true, -0.45, false), 0);  // 0.45 m farther: within the slack
+  EXPECT_NE(detour_after_the_agent_left(true, -0.55, false), 0);  // 0.55 m farther: beyond it
+  EXPECT_NE(detour_after_the_agent_left(true, 0.0, true), 0);     // the way still blocked
+  EXPECT_NE(detour_after_the_agent_left(false, 0.0, false), 0);   // the option off (the default)
+  GuidanceParams bad;
+  bad.detour_leave_slack_m = -0.1;
+  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+}
+
 TEST(GuidanceTurnInPlace, ScalesTheSpeedDownToZeroAboveTheThreshold) {
   // Waypoint far ahead on +x (long path: the Aicardi law alone would drive at full speed); the robot
   // held at headings alpha off the bearing, long enough for the rate limits to settle.

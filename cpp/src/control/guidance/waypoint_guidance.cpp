@@ -109,13 +109,20 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     const double bearing = std::atan2(to_wp.y(), to_wp.x());
     // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
     update_detour(e, wrap_angle_rad(bearing - heading_rad), dt);
+    const bool sliding = p.slide_look_ahead_m > 0.0 && points_m != nullptr;
+    FreeHeadingParams fp;
+    fp.look_ahead_m = p.slide_look_ahead_m;
+    fp.half_width_m = p.slide_half_width_m;
+    fp.step_rad = p.slide_step_rad;
+    if (p.slide_switch_margin_rad > 0.0) fp.switch_margin_rad = p.slide_switch_margin_rad;
+    if (p.detour_leaves_when_free && detour_side_ != 0 && sliding && e <= detour_start_m_ + p.detour_leave_slack_m &&
+        heading_free(points_m, n_points, wrap_angle_rad(bearing - heading_rad), fp)) {
+      detour_side_ = 0;  // the way to the waypoint is open: back to it, with a fresh progress clock
+      ref_distance_m_ = e;
+      ref_t_s_ = t_s_;
+    }
     double alpha = wrap_angle_rad(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
-    if (p.slide_look_ahead_m > 0.0 && points_m != nullptr) {
-      FreeHeadingParams fp;
-      fp.look_ahead_m = p.slide_look_ahead_m;
-      fp.half_width_m = p.slide_half_width_m;
-      fp.step_rad = p.slide_step_rad;
-      if (p.slide_switch_margin_rad > 0.0) fp.switch_margin_rad = p.slide_switch_margin_rad;
+    if (sliding) {
       const int prefer = slide_side_ != 0 ? slide_side_ : (t_s_ <= held_until_s_ ? held_side_ : 0);
       const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, prefer, fp);
       slide_side_ = free.found ? free.side : 0;

@@ -40,6 +40,13 @@ struct GuidanceParams {
   // (office floor: a robot sliding west along the single wall towards its end was detoured east).
   // Falls back to detour_side_window_s's rule when the slide never steered. false: that rule alone.
   bool detour_follows_slide = true;
+  // Bug2's leave rule for a detour (default off): the detour ends as soon as the waypoint's own
+  // heading is free (its slide strip holds no obstacle point) while the robot is at most
+  // detour_leave_slack_m farther from the waypoint than where the detour began. Made for a robot at
+  // a corridor's mouth whom a passing agent held still for detour_after_s: the detour took it away
+  // from the mouth after the agent had gone (office floor, layout 7 seed 1, docs/experiment.md).
+  bool detour_leaves_when_free = false;
+  double detour_leave_slack_m = 0.5;  // [m], >= 0
   // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
   // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
   double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
