@@ -127,6 +127,8 @@ void bind_flow(py::module_& m) {
           }, "Azimuth of every bin [rad], ascending.")
       .def("nearest_range_index", &PolarGrid::nearest_range_index, py::arg("r_m"))
       .def("nearest_azimuth_index", &PolarGrid::nearest_azimuth_index, py::arg("theta_rad"))
+      .def("__eq__", [](const PolarGrid& a, const PolarGrid& b) { return a == b; }, py::is_operator())
+      .def("__ne__", [](const PolarGrid& a, const PolarGrid& b) { return a != b; }, py::is_operator())
       .def("__repr__", [](const PolarGrid& g) {
         return "PolarGrid(r_min_m=" + std::to_string(g.r_min_m) + ", r_max_m=" + std::to_string(g.r_max_m) +
                ", n_ranges=" + std::to_string(g.n_ranges) + ", az_min_rad=" + std::to_string(g.az_min_rad) +

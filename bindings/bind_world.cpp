@@ -188,6 +188,10 @@ ReactiveParts make_parts(bool reactive, const std::vector<SensorMount>& sensors,
     if (ctrl->sensor_count() != static_cast<int>(sensors.size()))
       throw InvalidArgument("run_closed_loop: controller has " + std::to_string(ctrl->sensor_count()) +
                             " sensors, the run " + std::to_string(sensors.size()));
+    // Its masks index cells of its grid: over another grid they would read the wrong cells.
+    if (ctrl->grid() != sim->grid())
+      throw InvalidArgument("run_closed_loop: the controller's grid (" + ctrl->grid().text() +
+                            ") is not the sonar's (" + sim->grid().text() + ")");
   } else {
     parts.own_ctrl = std::make_unique<LayeredController>(sensors, sim->grid(), ControllerParams{});
     ctrl = parts.own_ctrl.get();

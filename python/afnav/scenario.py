@@ -447,7 +447,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     sc.sensors()
     for k in ("sonar", "controller"):
         rd.table(data, k, k)
-    rd.no_unknown(data.get("sonar", {}), set(_SONAR_KEYS), "sonar")
+    _sonar_settings(rd, data.get("sonar", {}))
     rd.no_unknown(data.get("run", {}), _RUN_KEYS, "run")
     from . import control as _control
 
@@ -599,7 +599,22 @@ def _mic_csv() -> str:
 
 
 _SONAR_KEYS = ("noise_std", "fs_hz", "f_start_hz", "f_end_hz", "duration_s", "taper_fraction", "speed_of_sound_m_s",
-               "emitter_directivity_p", "mic_directivity_p")
+               "emitter_directivity_p", "mic_directivity_p", "blind_range_m")
+
+
+def _sonar_settings(rd: "_Reader", table: dict) -> tuple:
+    """The [sonar] table as sorted (key, number) pairs, every value checked; blind_range_m (the
+    energyscape's first range, afnav.sonar.blind_range_grid) also against the grid."""
+    from . import sonar as _sonar
+
+    rd.no_unknown(table, set(_SONAR_KEYS), "sonar")
+    settings = tuple(sorted((k, rd.number(table, k, f"sonar.{k}", required=True)) for k in table))
+    if "blind_range_m" in table:
+        try:
+            _sonar.blind_range_grid(table["blind_range_m"])
+        except ValueError as e:
+            rd.fail("sonar.blind_range_m", table["blind_range_m"], str(e).split(": ", 1)[-1])
+    return settings
 
 
 @functools.lru_cache(maxsize=4)
@@ -608,7 +623,10 @@ def _simulator(settings: tuple):
     tables; energyscape() is stateless given its noise seed, so runs can share it."""
     from . import sonar as _sonar
 
-    return _sonar.ErtisSimulator(microphones_csv=_mic_csv(), **dict(settings))
+    kwargs = dict(settings)
+    blind = kwargs.pop("blind_range_m", None)
+    grid = _sonar.blind_range_grid(blind) if blind is not None else None
+    return _sonar.ErtisSimulator(microphones_csv=_mic_csv(), grid=grid, **kwargs)
 
 
 def _reactive_parts(sc: Scenario, sensors: list):
@@ -618,8 +636,7 @@ def _reactive_parts(sc: Scenario, sensors: list):
 
     rd = _Reader(sc.source)
     table = sc.data.get("sonar", {})
-    rd.no_unknown(table, set(_SONAR_KEYS), "sonar")
-    settings = tuple(sorted((k, rd.number(table, k, f"sonar.{k}", required=True)) for k in table))
+    settings = _sonar_settings(rd, table)
     try:
         sim = _simulator(settings)
     except ValueError as e:
@@ -630,11 +647,12 @@ def _reactive_parts(sc: Scenario, sensors: list):
         key = json.dumps(table, sort_keys=True)
     except (TypeError, ValueError):
         key = None  # not JSON-able: no cache, params_from_dict reports what is wrong
+    grid = tuple(sim.grid.__getstate__())  # the controller's masks must be over the sonar's grid
     try:
         if key is None:
-            controller = _new_controller(mounts, table)
+            controller = _new_controller(mounts, table, grid)
         else:
-            controller = copy.copy(_controller_prototype(mounts, key))
+            controller = copy.copy(_controller_prototype(mounts, key, grid))
     except ValueError as e:
         raise ScenarioError(f"{sc.source}: {e}") from None
     return sim, controller
@@ -665,22 +683,23 @@ def _with_sidelobe_envelope(table, settings: tuple):
     return out
 
 
-def _new_controller(mounts: tuple, table: dict):
+def _new_controller(mounts: tuple, table: dict, grid: tuple):
     """A layered controller for these sensor mounts ((alpha_rad, beta_rad, l_m) each) from a
-    [controller] table, built afresh (its region and flow-line masks: ~40 ms for 3 sensors)."""
+    [controller] table, over the sonar's grid (PolarGrid's fields as a tuple), built afresh (its
+    region and flow-line masks: ~40 ms for 3 sensors)."""
     from . import control as _control
 
     params = _control.params_from_dict(table, where="controller")
     layout = [_core.SensorMount(*m) for m in mounts]
-    return _core.control.LayeredController(layout=layout, grid=_core.PolarGrid(), params=params)
+    return _core.control.LayeredController(layout=layout, grid=_core.PolarGrid(*grid), params=params)
 
 
 @functools.lru_cache(maxsize=16)
-def _controller_prototype(mounts: tuple, table_json: str):
+def _controller_prototype(mounts: tuple, table_json: str, grid: tuple):
     """A never-stepped controller per distinct (mounts, [controller] table as sorted JSON) and
     process. Runs get copies of it (LayeredController.__copy__), so each starts from exactly the
     state a new one has; the prototype itself is never run."""
-    return _new_controller(mounts, json.loads(table_json))
+    return _new_controller(mounts, json.loads(table_json), grid)
 
 
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,

@@ -25,6 +25,25 @@ CellDemand = _k.CellDemand  # CellDemand(grid, cells): the cells to render, buil
 KIND_NAMES = {0: "point", 1: "specular", 2: "diffuse", 3: "edge", 4: "corner", 5: "circle"}
 
 
+def blind_range_grid(blind_range_m: float, base: _core.PolarGrid | None = None) -> _core.PolarGrid:
+    """``base`` (default: the standard eRTIS grid, 0.5..5 m in ~3.8 mm steps) with its first range
+    moved to ``blind_range_m`` [m]: the same range step and last range, so the range bins beyond the
+    old first range are the same bins; the first range is rounded to a whole number of steps (at
+    most half a step, ~1.9 mm, off). A sonar with another blind range (a shorter call, a faster
+    emitter ring-down) sees from there on; the published eRTIS is blind within 0.5 m."""
+    g = base if base is not None else _core.PolarGrid()
+    b = blind_range_m
+    if isinstance(b, bool) or not isinstance(b, (int, float, np.floating, np.integer)) or not np.isfinite(b):
+        raise ValueError(f"blind_range_m = {b!r}: must be a finite number")
+    step = g.range_step_m
+    if not (0.0 < b <= g.r_max_m - step):
+        raise ValueError(f"blind_range_m = {b!r}: must be in (0, {g.r_max_m - step:.4f}] m (the grid's last range "
+                         f"{g.r_max_m} m less one {step * 1000:.2f} mm step)")
+    steps = max(1, int(round((g.r_max_m - float(b)) / step)))
+    return _core.PolarGrid(r_min_m=g.r_max_m - steps * step, r_max_m=g.r_max_m, n_ranges=steps + 1,
+                           az_min_rad=g.az_min_rad, az_max_rad=g.az_max_rad, n_azimuths=g.n_azimuths)
+
+
 def default_microphones_csv() -> str:
     """Path of the shipped eRTIS v3D1 microphone layout (32 microphones, metres, sensor frame)."""
     return str(resources.files("afnav.data").joinpath("ertis_v3d1_microphones_m.csv"))

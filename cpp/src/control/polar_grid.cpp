@@ -32,4 +32,10 @@ int PolarGrid::nearest_azimuth_index(double theta_rad) const {
   return (k < 0.0 || k > n_azimuths - 1) ? -1 : static_cast<int>(k);
 }
 
+std::string PolarGrid::text() const {
+  return "r_min_m=" + detail::to_text(r_min_m) + ", r_max_m=" + detail::to_text(r_max_m) +
+         ", n_ranges=" + std::to_string(n_ranges) + ", az_min_rad=" + detail::to_text(az_min_rad) +
+         ", az_max_rad=" + detail::to_text(az_max_rad) + ", n_azimuths=" + std::to_string(n_azimuths);
+}
+
 }  // namespace afnav

@@ -2,6 +2,7 @@
 // The (range x azimuth) grid of an energyscape. Arrays over it are row-major [range, azimuth],
 // ranges ascending, azimuths ascending (azimuth = theta, from boresight, positive to the left).
 #include <cstddef>
+#include <string>
 
 namespace afnav {
 
@@ -29,6 +30,15 @@ struct PolarGrid {
   // Nearest bin, or -1 outside the grid (half a bin of slack at each end).
   int nearest_range_index(double r_m) const;
   int nearest_azimuth_index(double theta_rad) const;
+
+  // Every field equal (exactly: a grid and its copy, not two grids that merely look alike).
+  bool operator==(const PolarGrid& o) const {
+    return r_min_m == o.r_min_m && r_max_m == o.r_max_m && n_ranges == o.n_ranges && az_min_rad == o.az_min_rad &&
+           az_max_rad == o.az_max_rad && n_azimuths == o.n_azimuths;
+  }
+  bool operator!=(const PolarGrid& o) const { return !(*this == o); }
+  // "r_min_m=0.5, r_max_m=5, n_ranges=1181, az_min_rad=..., az_max_rad=..., n_azimuths=181" (for messages).
+  std::string text() const;
 };
 
 }  // namespace afnav
