@@ -40,3 +40,43 @@ def test_echo_memory_scene_hits_the_post_without_the_memory_and_not_with_it(tmp_
     assert main(["plot", "memory", "--out", str(tmp_path)]) == 0
     img = mpimg.imread(tmp_path / "echo_memory_layout1.png")
     assert img.shape[1] > 800
+
+
+def _summary(folder, overrides, runs, collided, deadlocks, timeouts, failing_keys):
+    import json
+
+    folder.mkdir(parents=True)
+    (folder / "summary.json").write_text(json.dumps({
+        "scenario": "office", "overrides": overrides, "sonar": "full chain", "runs": runs,
+        "runs_with_collision": collided, "deadlocks": deadlocks, "timeouts": timeouts,
+        "failing_runs": [{"key": k} for k in failing_keys]}))
+
+
+def test_sweep_adds_the_folders_of_one_setting_and_keeps_settings_apart(tmp_path):
+    from afnav.plots import sweep
+
+    _summary(tmp_path / "a", [], 150, 7, 0, 2, ["paper/layout-1/seed-0004", "paper/layout-3/seed-0001",
+                                                  "single-sensor/layout-1/seed-0002"])  # a baseline: not counted
+    _summary(tmp_path / "b", [], 150, 7, 4, 2, ["paper/layout-7/seed-0029"])
+    _summary(tmp_path / "c", ["sonar.blind_range_m=0.25"], 150, 0, 10, 1, ["paper/layout-8/seed-0002"] * 10)
+    groups = sweep.read_groups([tmp_path / "a", tmp_path / "c", tmp_path / "b"])
+    assert [g["label"] for g in groups] == ["defaults\n(full chain)", "sonar.blind_range_m=0.25\n(full chain)"]
+    assert [(g["runs"], g["runs_with_collision"], g["deadlocks"], g["timeouts"], g["failing"]) for g in groups] == [
+        (300, 14, 4, 4, 3), (150, 0, 10, 1, 10)]
+    out = tmp_path / "fig"
+    assert main(["plot", "sweep", str(tmp_path / "a"), str(tmp_path / "b"), str(tmp_path / "c"), "--out", str(out)]) == 0
+    table = (out / "sweep.md").read_text().splitlines()
+    assert table[2].startswith("| defaults (full chain) | 300 | 14 | 4 | 4 | 3 |")
+    assert table[3].startswith("| sonar.blind_range_m=0.25 (full chain) | 150 | 0 | 10 | 1 | 10 |")
+    img = mpimg.imread(out / "sweep.png")
+    assert img.shape[1] > 600 and np.mean(img[..., :3].mean(axis=2) < 0.9) > 0.02
+
+
+def test_sweep_names_a_folder_that_is_not_an_experiment(tmp_path, capsys):
+    (tmp_path / "empty").mkdir()
+    assert main(["plot", "sweep", str(tmp_path / "empty"), "--out", str(tmp_path / "fig")]) == 2
+    assert "empty: no summary.json" in capsys.readouterr().err
+    (tmp_path / "bad").mkdir()
+    (tmp_path / "bad" / "summary.json").write_text('{"runs": 3}')
+    assert main(["plot", "sweep", str(tmp_path / "bad"), "--out", str(tmp_path / "fig")]) == 2
+    assert "missing runs_with_collision, deadlocks, timeouts, failing_runs" in capsys.readouterr().err
