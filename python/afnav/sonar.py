@@ -36,9 +36,9 @@ def blind_range_grid(blind_range_m: float, base: _core.PolarGrid | None = None) 
     if isinstance(b, bool) or not isinstance(b, (int, float, np.floating, np.integer)) or not np.isfinite(b):
         raise ValueError(f"blind_range_m = {b!r}: must be a finite number")
     step = g.range_step_m
-    if not (0.0 < b <= g.r_max_m - step):
-        raise ValueError(f"blind_range_m = {b!r}: must be in (0, {g.r_max_m - step:.4f}] m (the grid's last range "
-                         f"{g.r_max_m} m less one {step * 1000:.2f} mm step)")
+    if not (step <= b <= g.r_max_m - step):
+        raise ValueError(f"blind_range_m = {b!r}: must be in [{step:.4f}, {g.r_max_m - step:.4f}] m (one "
+                         f"{step * 1000:.2f} mm range step, up to the grid's last range {g.r_max_m} m less one)")
     steps = max(1, int(round((g.r_max_m - float(b)) / step)))
     return _core.PolarGrid(r_min_m=g.r_max_m - steps * step, r_max_m=g.r_max_m, n_ranges=steps + 1,
                            az_min_rad=g.az_min_rad, az_max_rad=g.az_max_rad, n_azimuths=g.n_azimuths)

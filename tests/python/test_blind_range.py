@@ -17,7 +17,7 @@ def test_the_published_blind_range_gives_the_standard_grid_exactly():
     assert blind_range_grid(0.5) == _core.PolarGrid()
 
 
-@pytest.mark.parametrize("blind_m", [0.05, 0.25, 0.3, 0.75, 2.0])
+@pytest.mark.parametrize("blind_m", [0.0039, 0.05, 0.25, 0.3, 0.75, 2.0, 4.995])
 def test_another_blind_range_keeps_the_step_and_the_bins_beyond_it(blind_m):
     std, g = _core.PolarGrid(), blind_range_grid(blind_m)
     assert abs(g.r_min_m - blind_m) <= std.range_step_m / 2 + 1e-12
@@ -29,7 +29,7 @@ def test_another_blind_range_keeps_the_step_and_the_bins_beyond_it(blind_m):
     np.testing.assert_allclose(np.asarray(g.ranges_m)[-n:], np.asarray(std.ranges_m)[-n:], atol=1e-12)
 
 
-@pytest.mark.parametrize("bad", [0.0, -0.1, 5.0, 7.0, float("nan"), float("inf"), True, "0.3"])
+@pytest.mark.parametrize("bad", [0.0, 0.001, -0.1, 5.0, 7.0, float("nan"), float("inf"), True, "0.3"])
 def test_a_bad_blind_range_is_named(bad):
     with pytest.raises(ValueError, match="blind_range_m = "):
         blind_range_grid(bad)
