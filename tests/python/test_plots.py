@@ -42,12 +42,12 @@ def test_echo_memory_scene_hits_the_post_without_the_memory_and_not_with_it(tmp_
     assert img.shape[1] > 800
 
 
-def _summary(folder, overrides, runs, collided, deadlocks, timeouts, failing_keys):
+def _summary(folder, overrides, runs, collided, deadlocks, timeouts, failing_keys, scenario="office"):
     import json
 
     folder.mkdir(parents=True)
     (folder / "summary.json").write_text(json.dumps({
-        "scenario": "office", "overrides": overrides, "sonar": "full chain", "runs": runs,
+        "scenario": scenario, "overrides": overrides, "sonar": "full chain", "runs": runs,
         "runs_with_collision": collided, "deadlocks": deadlocks, "timeouts": timeouts,
         "failing_runs": [{"key": k} for k in failing_keys]}))
 
@@ -70,6 +70,16 @@ def test_sweep_adds_the_folders_of_one_setting_and_keeps_settings_apart(tmp_path
     assert table[3].startswith("| sonar.blind_range_m=0.25 (full chain) | 150 | 0 | 10 | 1 | 10 |")
     img = mpimg.imread(out / "sweep.png")
     assert img.shape[1] > 600 and np.mean(img[..., :3].mean(axis=2) < 0.9) > 0.02
+
+
+def test_sweep_keeps_experiments_of_different_scenarios_apart(tmp_path):
+    from afnav.plots import sweep
+
+    _summary(tmp_path / "a", [], 150, 7, 0, 2, ["paper/layout-1/seed-0004"])
+    _summary(tmp_path / "b", [], 30, 1, 1, 0, ["paper/layout-2/seed-0001"], scenario="t_junction")
+    groups = sweep.read_groups([tmp_path / "a", tmp_path / "b"])
+    assert [g["label"] for g in groups] == ["office\ndefaults\n(full chain)", "t_junction\ndefaults\n(full chain)"]
+    assert [(g["runs"], g["runs_with_collision"]) for g in groups] == [(150, 7), (30, 1)]
 
 
 def test_sweep_names_a_folder_that_is_not_an_experiment(tmp_path, capsys):

@@ -3,8 +3,8 @@
     afnav plot sweep out/paper out/blind25 out/blind25-16 --out figures/
 
 Each folder's summary.json gives its runs, runs with a collision, deadlocks, timeouts and failing
-runs; folders with the same scenario changes (`--set ...`) and sonar mode are one bar group, their
-counts added (e.g. seeds 1-15 and 16-30). Writes sweep.png and sweep.md (the same numbers) to --out.
+runs; folders of the same scenario, scenario changes (`--set ...`) and sonar mode are one bar group,
+their counts added (e.g. seeds 1-15 and 16-30). Writes sweep.png and sweep.md (the same numbers) to --out.
 """
 
 from __future__ import annotations
@@ -25,15 +25,17 @@ def add_arguments(p) -> None:
     p.add_argument("--title", default=None, help="figure title [the scenario's name]")
 
 
-def _label(summary: dict) -> str:
+def _label(summary: dict, with_scenario: bool) -> str:
     changes = summary.get("overrides") or []
-    return "\n".join(changes if changes else ["defaults"]) + f"\n({summary.get('sonar', '?')})"
+    head = [summary.get("scenario", "?")] if with_scenario else []
+    return "\n".join(head + (changes if changes else ["defaults"])) + f"\n({summary.get('sonar', '?')})"
 
 
 def read_groups(dirs) -> list[dict]:
-    """One group per distinct (scenario changes, sonar mode), in the order first seen: its label,
-    folders and the summed counts of the paper variant's runs (baselines left out)."""
-    groups: dict[str, dict] = {}
+    """One group per distinct (scenario, scenario changes, sonar mode), in the order first seen: its
+    label (naming the scenario when the folders have more than one), folders and the summed counts
+    of the paper variant's runs (baselines left out)."""
+    summaries = []
     for d in dirs:
         path = Path(d) / "summary.json"
         if not path.is_file():
@@ -42,9 +44,14 @@ def read_groups(dirs) -> list[dict]:
         missing = [k for k in ("runs", "runs_with_collision", "deadlocks", "timeouts", "failing_runs") if k not in s]
         if missing:
             raise ValueError(f"{path}: missing {', '.join(missing)}")
-        g = groups.setdefault(_label(s), {"label": _label(s), "dirs": [], "scenario": s.get("scenario", "?"),
-                                          "runs": 0, "runs_with_collision": 0, "deadlocks": 0, "timeouts": 0,
-                                          "failing": 0})
+        summaries.append((d, s))
+    several = len({s.get("scenario", "?") for _, s in summaries}) > 1
+    groups: dict[str, dict] = {}
+    for d, s in summaries:
+        key = _label(s, True)
+        g = groups.setdefault(key, {"label": _label(s, several), "dirs": [], "scenario": s.get("scenario", "?"),
+                                    "runs": 0, "runs_with_collision": 0, "deadlocks": 0, "timeouts": 0,
+                                    "failing": 0})
         g["dirs"].append(str(d))
         for k in ("runs", "runs_with_collision", "deadlocks", "timeouts"):
             g[k] += int(s[k])
