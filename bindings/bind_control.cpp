@@ -153,6 +153,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
                      "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")
+      .def_readwrite("guard_record_threshold", &EchoMemoryParams::guard_record_threshold,
+                     "in (0, T_OA): echoes this far above their floor are also remembered, for the arc guard alone [amplitude]; 0: off")
       .def_readwrite("record_peak_m", &EchoMemoryParams::record_peak_m,
                      "> 0: remember an echo with its column's peak over this range beyond its first cell [m]")
       .def_readwrite("sidelobe_envelope", &EchoMemoryParams::sidelobe_envelope,

@@ -265,6 +265,14 @@ class EchoMemoryParams:
     def guard_near_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def guard_record_threshold(self) -> float:
+        """
+        in (0, T_OA): echoes this far above their floor are also remembered, for the arc guard alone [amplitude]; 0: off
+        """
+    @guard_record_threshold.setter
+    def guard_record_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def horizon_s(self) -> float:
         """
         an unobservable echo is kept this long [s]; 0: off

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -380,6 +381,68 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   EXPECT_THROW(p.validate(), InvalidArgument);
 }
 
+// A weak echo (a face at grazing incidence): 0.08 at its peak, 0.03 above the 0.05 clutter floor,
+// below T_OA. By default it is not remembered; with guard_record_threshold = 0.02 it is, flagged
+// weak (guard only): it turns on neither CA nor OA, not even once the approach gain would lift it
+// past T_OA inside the forward sonar's 0.5 m blind range, and there the arc guard slows the robot
+// short of it. Without it the robot drives on.
+TEST(EchoMemory, AGuardRecordThresholdRemembersAWeakEchoForTheGuardAlone) {
+  auto run = [](double guard_record_threshold) {
+    ControllerParams params;
+    params.memory.guard_record_threshold = guard_record_threshold;
+    LayeredController c(table1_layout(1), PolarGrid{}, params);
+    const double sensor_x_m = c.layout()[0].position_m().x();
+    double post_x_m = 0.78;
+    const double r_m = post_x_m - sensor_x_m;
+    const double strength = 0.08 * r_m * r_m;  // peak amplitude 0.08 (the blob's peak is strength / r^2)
+    auto tick = [&] {
+      const auto scene = render_scene(c.layout(), c.grid(), {{post_x_m, 0.0, strength}}, 1e-3);
+      return c.step(scene.data(), 0.3, 0.0);
+    };
+    const ControllerOutput first = tick();
+    const std::size_t held = c.memory().size();
+    double nearest_m = 1e9;
+    for (std::size_t k = 0; k < held; ++k) {
+      const RememberedEcho& e = c.memory().echoes()[k];
+      EXPECT_TRUE(e.weak && c.memory().guard_only(e));
+      nearest_m = std::min(nearest_m, (e.position_m - Eigen::Vector2d(post_x_m, 0.0)).norm());
+    }
+    c.set_odometry(3.0, 0.0);  // 0.3 m on: the post 0.48 m from the centre, 0.3 m from the sonar (blind)
+    post_x_m -= 0.3;
+    const ControllerOutput blind = tick();
+    return std::make_tuple(first, held, nearest_m, blind);
+  };
+  const auto [first0, held0, near0, blind0] = run(0.0);
+  EXPECT_FALSE(first0.ca.active || first0.oa.active);
+  EXPECT_EQ(held0, 0u) << "below T_OA above the floor: not remembered by default";
+  EXPECT_NEAR(blind0.v_m_s, 0.3, 1e-9) << "nothing known: the robot drives on";
+  const auto [first1, held1, near1, blind1] = run(0.02);
+  EXPECT_FALSE(first1.ca.active || first1.oa.active) << "a weak echo does not turn on CA or OA";
+  EXPECT_NEAR(first1.v_m_s, 0.3, 1e-9) << "0.78 m ahead is more than 1 s of travel away";
+  EXPECT_GT(held1, 0u);
+  EXPECT_LT(near1, 0.03) << "remembered where it is";
+  EXPECT_FALSE(blind1.ca.active || blind1.oa.active) << "a weak echo never counts in CA or OA";
+  EXPECT_EQ(blind1.ca.sums.remembered + blind1.oa.sums.remembered, 0);
+  // Free travel to the post's point: 0.48 - (0.2 + 0.03) = 0.25 m; the guard allows 0.25 m/s over its
+  // 1 s horizon, so the largest V of 0.3 x k/10 within it is 0.24 m/s.
+  EXPECT_TRUE(blind1.arc_guarded);
+  EXPECT_LE(blind1.v_m_s, 0.25 + 1e-9);
+  EXPECT_GT(blind1.v_m_s, 0.0);
+}
+
+TEST(EchoMemory, TheGuardRecordThresholdValidates) {
+  EchoMemoryParams p;
+  for (double bad : {-0.01, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    p.guard_record_threshold = bad;
+    try {
+      p.validate();
+      FAIL() << bad;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("guard_record_threshold"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A post ahead-left, beyond the RCF bands, that a single forward sonar sees until the robot passes it
 // and it leaves the field of view; then the guidance turns left, round and into it. Without the memory
 // the robot drives into the post; with it, CA stops it. The images are rendered each tick from the
@@ -507,6 +570,50 @@ TEST(EchoMemory, RowFilterDropsASidelobeButNotALoneWeakEcho) {
 // then 0.4 in rows 60..63 (floor 0.05, threshold 0.05: the first cell is row 60, 0.07 above the
 // floor). Kept: 0.07 with peak_rows 0, 0.25 with 1, 0.55 with 2 or more; always at row 60's range.
 // A second column whose echo begins 5 rows later is followed from its own first row.
+// remember_region_echoes with a weak threshold (EchoMemoryParams::guard_record_threshold), on a
+// hand-built image (floor 0, T_OA 0.05, weak threshold 0.02, separation 3 cm = 7.9 range rows):
+// column 20 holds a weak echo alone (0.03), column 60 a strong echo (0.3) whose rising edge (0.03)
+// is one row nearer, column 100 a weak echo 20 rows (7.6 cm) before a strong one. Recorded: the
+// strong echoes of 60 and 100 as before, and weak points in 20 (alone) and 100 (far enough ahead),
+// not in 60 (its weak cell is the strong echo's own edge). Off: only the two strong ones.
+TEST(EchoMemory, TheWeakThresholdAddsGuardOnlyEchoesWhereNoStrongEchoIsNear) {
+  const PolarGrid grid;
+  const int n_az = grid.n_azimuths;
+  std::vector<float> image(static_cast<std::size_t>(grid.n_ranges) * n_az, 0.f);
+  auto at = [&](int row, int az) -> float& { return image[static_cast<std::size_t>(row) * n_az + az]; };
+  at(50, 20) = 0.03f;
+  at(79, 60) = 0.03f;
+  at(80, 60) = 0.3f;
+  at(60, 100) = 0.03f;
+  at(80, 100) = 0.3f;
+  const RunMask mask = whole_rows(120, n_az);
+  const std::vector<float> floor(static_cast<std::size_t>(grid.n_ranges), 0.0f);
+  const SensorMount mount(0.0, 0.0, 0.0);
+  std::vector<int> first_row(static_cast<std::size_t>(n_az)), weak_row(static_cast<std::size_t>(n_az));
+  std::vector<float> first_amplitude(static_cast<std::size_t>(n_az));
+  auto recorded = [&](float weak_threshold) {
+    EchoMemory memory{EchoMemoryParams{}};
+    remember_region_echoes(mask, image.data(), 1000.f, floor.data(), 0.05f, mount, grid, first_row.data(),
+                           first_amplitude.data(), memory, 0.f, nullptr, 0, nullptr, weak_threshold,
+                           weak_row.data(), 0.03);
+    std::vector<std::tuple<int, int, bool>> out;  // (column, range row, weak)
+    for (const RememberedEcho& e : memory.echoes()) {
+      const double az = std::atan2(e.position_m.y(), e.position_m.x());
+      const int k = static_cast<int>(std::lround((az - grid.az_min_rad) / grid.azimuth_step_rad()));
+      const int i = static_cast<int>(std::lround((e.position_m.norm() - grid.r_min_m) / grid.range_step_m()));
+      out.emplace_back(k, i, e.weak);
+      EXPECT_EQ(e.weak, memory.guard_only(e));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  using T = std::tuple<int, int, bool>;
+  EXPECT_EQ(recorded(0.f), (std::vector<T>{{60, 80, false}, {100, 80, false}}));
+  EXPECT_EQ(recorded(0.02f), (std::vector<T>{{20, 50, true}, {60, 80, false}, {100, 60, true}, {100, 80, false}}));
+  // A weak threshold at or above T_OA changes nothing.
+  EXPECT_EQ(recorded(0.05f), (std::vector<T>{{60, 80, false}, {100, 80, false}}));
+}
+
 TEST(EchoMemory, PeakRowsKeepAnEchoAtItsColumnsPeak) {
   const PolarGrid grid;
   const int n_az = grid.n_azimuths;

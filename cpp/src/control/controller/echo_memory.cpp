@@ -94,9 +94,10 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
 }
 
 void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m,
-                     const Eigen::Vector2d& sensor_m) {
+                     const Eigen::Vector2d& sensor_m, bool weak) {
   if (params_.capacity <= 0) return;
   RememberedEcho e;
+  e.weak = weak;
   e.position_m = position_m;
   e.amplitude = amplitude;
   e.seen_range_m = seen_range_m;
@@ -118,7 +119,7 @@ double EchoMemory::approach_gain(const RememberedEcho& e) const {
 }
 
 bool EchoMemory::guard_only(const RememberedEcho& e) const {
-  return e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+  return e.weak || e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
 }
 
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
@@ -138,16 +139,20 @@ void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak,
-                            int peak_rows, SidelobeFilter* ghosts) {
+                            int peak_rows, SidelobeFilter* ghosts, float weak_threshold, int* weak_row,
+                            double weak_separation_m) {
   const int n_az = grid.n_azimuths;
+  const bool weak = weak_row != nullptr && weak_threshold > 0.f && weak_threshold < threshold;
+  const float lowest = weak ? weak_threshold : threshold;
   if (ghosts != nullptr && !ghosts->enabled()) ghosts = nullptr;
   if (ghosts != nullptr && !mask.runs.empty()) {
     // The lowest level a recorded cell can have: no strong cell below it can matter.
     float min_floor = row_floor[mask.runs.front().row];
     for (const MaskRun& run : mask.runs) min_floor = std::min(min_floor, row_floor[run.row]);
-    ghosts->begin(mask, energyscape, cap, min_floor + threshold);
+    ghosts->begin(mask, energyscape, cap, min_floor + lowest);
   }
   std::fill(first_row, first_row + n_az, -1);
+  if (weak) std::fill(weak_row, weak_row + n_az, -1);
   int last_first_row = -1;  // the farthest row in which some column had its first hit
   const bool ghosts_out = row_fraction > 0.f && row_peak != nullptr;
   if (ghosts_out) {  // the largest amplitude of the mask's cells per row, then over rows +-2
@@ -174,10 +179,19 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
         std::max(row_floor[run.row] + threshold, ghosts_out ? row_fraction * row_peak[run.row] : 0.f);
     const float* e = energyscape + run.start;
     const int az0 = static_cast<int>(run.start - run.row * static_cast<std::uint32_t>(n_az));
+    const int row = static_cast<int>(run.row);
+    if (weak) {  // the weak echoes: each column's first cell above floor + weak_threshold, no ghost
+      const float weak_level = row_floor[run.row] + weak_threshold;
+      for (int k = 0; k < run.length; ++k) {
+        const int az = az0 + k;
+        if (!(e[k] > weak_level) || weak_row[az] >= 0) continue;
+        if (ghosts != nullptr && !(e[k] > ghosts->bound(row, az))) continue;
+        weak_row[az] = row;
+      }
+    }
     int c = 0;
     for (; c + 4 <= run.length; c += 4)
       if (e[c] > level || e[c + 1] > level || e[c + 2] > level || e[c + 3] > level) break;
-    const int row = static_cast<int>(run.row);
     if (peak_rows > 0 && last_first_row >= 0 && row - last_first_row <= peak_rows) {
       // Some column's echo began within the last peak_rows rows: its amplitude is the largest of
       // its cells up to peak_rows beyond its first (the echo's peak, not its rising edge).
@@ -201,6 +215,15 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
     if (first_row[az] >= 0)
       memory.add(mount.to_robot(grid.range_m(first_row[az]), grid.azimuth_rad(az)), first_amplitude[az],
                  static_cast<float>(grid.range_m(first_row[az])), mount.position_m());
+  if (!weak) return;
+  for (int az = 0; az < n_az; ++az) {
+    const int i = weak_row[az];
+    if (i < 0 || (first_row[az] >= 0 && grid.range_m(first_row[az]) - grid.range_m(i) <= weak_separation_m)) continue;
+    const float r_m = static_cast<float>(grid.range_m(i));
+    memory.add(mount.to_robot(r_m, grid.azimuth_rad(az)),
+               above_floor(sanitise_amplitude(energyscape[grid.index(i, az)], cap), row_floor[i]), r_m,
+               mount.position_m(), true);
+  }
 }
 
 }  // namespace afnav

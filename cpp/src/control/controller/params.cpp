@@ -91,6 +91,8 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "edge_approach_m_s", edge_approach_m_s);
   if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
     fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
+  if (!(guard_record_threshold >= 0.0 && std::isfinite(guard_record_threshold)))
+    fail_argument(where, "guard_record_threshold", guard_record_threshold, "must be finite and >= 0 (0: off)");
   if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))
     fail_argument(where, "record_peak_m", record_peak_m, "must be in [0, 0.5]");
   if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");

@@ -35,6 +35,7 @@ struct RememberedEcho {
   Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
   float approached_at_age_s = -1.f;      // its age when the edge band last moved it (edge_approach_m_s)
   bool band_kept = false;                // the edge band kept it once: its column was empty there
+  bool weak = false;                     // below T_OA when seen (EchoMemoryParams::guard_record_threshold): for the arc guard alone
 };
 
 class EchoMemory {
@@ -57,7 +58,7 @@ class EchoMemory {
   // Remembers an echo seen now, at seen_range_m from a sensor at sensor_m (robot frame; 0: unknown,
   // no approach gain); when full, it replaces the oldest.
   void add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m = 0.f,
-           const Eigen::Vector2d& sensor_m = Eigen::Vector2d::Zero());
+           const Eigen::Vector2d& sensor_m = Eigen::Vector2d::Zero(), bool weak = false);
   // The factor an echo's amplitude counts with now: (seen range / range now from the same sensor,
   // at least 0.05 m)^approach_gain_exponent, at most approach_gain_max; 1 when off or unknown.
   double approach_gain(const RememberedEcho& e) const;
@@ -65,8 +66,9 @@ class EchoMemory {
   // y, 1/r^2 by the distance from the robot's centre, at least 0.1 m), and counts them in
   // sums.remembered. Echoes added since the last predict() (age 0, so in the live image) are left out.
   void add_to(const Region& region, RegionSums& sums) const;
-  // Kept only for the arc guard (EchoMemoryParams::guard_near_horizon_s): older than both horizons.
-  // add_to() leaves it out, and so should every other reader but the guard.
+  // Kept only for the arc guard: a weak echo (EchoMemoryParams::guard_record_threshold), or one older
+  // than both horizons (guard_near_horizon_s). add_to() leaves it out, and so should every other
+  // reader but the guard.
   bool guard_only(const RememberedEcho& e) const;
 
   void clear() { echoes_.clear(); }
@@ -87,9 +89,14 @@ class EchoMemory {
 // peak_rows beyond (EchoMemoryParams::record_peak_m): the echo's peak rather than its rising edge.
 // With an enabled `ghosts` filter, a cell the array's sidelobes can explain (at most
 // ghosts->bound()) is no echo: the column's first cell above it is recorded instead.
+// With 0 < weak_threshold < threshold (and weak_row: scratch of grid.n_azimuths ints), a column's
+// first cell above floor + weak_threshold (the ghost test applies to it too) is also remembered,
+// flagged weak, when the column has no echo above `threshold` or that echo lies more than
+// weak_separation_m farther: a weak echo, for the arc guard alone.
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction = 0.f,
-                            float* row_peak = nullptr, int peak_rows = 0, SidelobeFilter* ghosts = nullptr);
+                            float* row_peak = nullptr, int peak_rows = 0, SidelobeFilter* ghosts = nullptr,
+                            float weak_threshold = 0.f, int* weak_row = nullptr, double weak_separation_m = 0.03);
 
 }  // namespace afnav

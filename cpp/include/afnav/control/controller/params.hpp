@@ -104,6 +104,12 @@ struct EchoMemoryParams {
   double guard_near_horizon_s = 0.0;  // [s], >= 0; 0: off
   double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
   double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
+  // In (0, T_OA): a column's first cell this far above its floor is remembered too, flagged weak
+  // (RememberedEcho::weak), when the column has no echo above T_OA or that echo lies more than
+  // ghost_window_m farther: for the arc guard alone (EchoMemory::guard_only), so that the robot does
+  // not drive into a face it saw only faintly (an AGV's side at grazing incidence). CA, OA and the
+  // guidance's slide do not read it. 0: off.
+  double guard_record_threshold = 0.0;  // [amplitude above the floor], >= 0
   double max_distance_m = 1.6;      // echoes farther than this from the robot's centre are dropped [m]
   double visible_margin_m = 0.02;   // observable needs range >= the grid's first range + this [m]
   double visible_margin_rad = 0.035;  // and azimuth this far inside the grid's edges [rad] (2 deg)
