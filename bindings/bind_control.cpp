@@ -149,6 +149,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
       .def_readwrite("edge_band_m", &EchoMemoryParams::edge_band_m, "within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off")
       .def_readwrite("edge_tolerance_m", &EchoMemoryParams::edge_tolerance_m, "that live echo no farther than the remembered echo's range + this [m]")
+      .def_readwrite("edge_band_any_cell", &EchoMemoryParams::edge_band_any_cell,
+                     "true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops")
       .def_readwrite("edge_approach_m_s", &EchoMemoryParams::edge_approach_m_s, "> 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,

@@ -225,6 +225,14 @@ class EchoMemoryParams:
     def edge_approach_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def edge_band_any_cell(self) -> bool:
+        """
+        true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops
+        """
+    @edge_band_any_cell.setter
+    def edge_band_any_cell(self, arg0: bool) -> None:
+        ...
+    @property
     def edge_band_m(self) -> float:
         """
         within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off

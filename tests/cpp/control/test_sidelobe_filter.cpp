@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "afnav/control/controller/echo_memory.hpp"
+#include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/controller/sidelobe_filter.hpp"
 #include "afnav/control/error.hpp"
+#include "test_controller_scene.hpp"
 #include "test_run_masks.hpp"
 
 namespace afnav {
@@ -153,6 +155,41 @@ TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("sidelobe_envelope[7]"), std::string::npos) << e.what();
   }
+}
+
+// The edge band and the ghost test together (EchoMemoryParams::edge_band_any_cell), in the
+// controller, layout 1, robot standing still. Tick 1: an echo of its own (0.2) at 0.58 m, 30 deg
+// from the sonar (in the blind range's edge band), remembered. Tick 2: a strong echo (2.0) at
+// boresight at the same range puts a sidelobe (0.25, under the bound 1.5 x 0.1 x 2.0) into that
+// column and nothing else is there. The ghost test drops the cell, so by default the column counts
+// as empty and the band keeps the old point; with edge_band_any_cell the cell counts and the point
+// goes (the image shows energy where it was: no evidence of a reflector gone into the blind range).
+TEST(SidelobeFilter, TheEdgeBandCountsASidelobeCellOnlyWithEdgeBandAnyCell) {
+  const PolarGrid g;
+  const std::vector<SensorMount> layout = test::table1_layout(1);
+  const int row = g.nearest_range_index(0.58), c0 = column_at_deg(g, 0.0), c30 = column_at_deg(g, 30.0);
+  const Eigen::Vector2d place = layout[0].to_robot(g.range_m(row), g.azimuth_rad(c30));
+  auto held_after_two_ticks = [&](bool any_cell) {
+    ControllerParams params;
+    params.memory.sidelobe_envelope = step_envelope();
+    params.memory.sidelobe_du = kDu;
+    params.memory.edge_band_any_cell = any_cell;
+    LayeredController c(layout, g, params);
+    std::vector<float> img(g.size(), 0.f);
+    img[g.index(row, c30)] = 0.2f;
+    const float* one[1] = {img.data()};
+    c.step(one, 0.0, 0.0);
+    std::fill(img.begin(), img.end(), 0.f);
+    img[g.index(row, c0)] = 2.0f;
+    img[g.index(row, c30)] = 0.25f;
+    c.set_odometry(0.0, 0.0);
+    c.step(one, 0.0, 0.0);
+    return std::count_if(c.memory().echoes().begin(), c.memory().echoes().end(), [&](const RememberedEcho& e) {
+      return e.age_s > 0.f && (e.position_m - place).norm() < 1e-6;
+    });
+  };
+  EXPECT_EQ(held_after_two_ticks(false), 1) << "the ghost test empties the column: the band keeps the point";
+  EXPECT_EQ(held_after_two_ticks(true), 0) << "the sidelobe cell counts: the point is forgotten";
 }
 
 }  // namespace

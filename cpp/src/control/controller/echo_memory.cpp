@@ -140,7 +140,7 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction, float* row_peak,
                             int peak_rows, SidelobeFilter* ghosts, float weak_threshold, int* weak_row,
-                            double weak_separation_m) {
+                            double weak_separation_m, int* raw_first_row) {
   const int n_az = grid.n_azimuths;
   const bool weak = weak_row != nullptr && weak_threshold > 0.f && weak_threshold < threshold;
   const float lowest = weak ? weak_threshold : threshold;
@@ -153,6 +153,7 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
   }
   std::fill(first_row, first_row + n_az, -1);
   if (weak) std::fill(weak_row, weak_row + n_az, -1);
+  if (raw_first_row != nullptr) std::fill(raw_first_row, raw_first_row + n_az, -1);
   int last_first_row = -1;  // the farthest row in which some column had its first hit
   const bool ghosts_out = row_fraction > 0.f && row_peak != nullptr;
   if (ghosts_out) {  // the largest amplitude of the mask's cells per row, then over rows +-2
@@ -204,7 +205,9 @@ void remember_region_echoes(const RunMask& mask, const float* energyscape, float
     }
     for (; c < run.length; ++c) {
       const int az = az0 + c;
-      if (!(e[c] > level) || first_row[az] >= 0) continue;
+      if (!(e[c] > level)) continue;
+      if (raw_first_row != nullptr && raw_first_row[az] < 0) raw_first_row[az] = row;
+      if (first_row[az] >= 0) continue;
       if (ghosts != nullptr && !(e[c] > ghosts->bound(row, az))) continue;  // a sidelobe: look further
       first_row[az] = row;
       last_first_row = row;

@@ -74,6 +74,7 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
   first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
   weak_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
+  raw_first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
   row_peak_.assign(static_cast<std::size_t>(grid_.n_ranges), 0.f);
   record_peak_rows_ = static_cast<int>(std::lround(params_.memory.record_peak_m / grid_.range_step_m()));
   if (params_.memory.ghost_margin > 0.0 && !params_.memory.sidelobe_envelope.empty())
@@ -182,9 +183,12 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
                              layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
                              memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
                              record_peak_rows_, &ghosts_, static_cast<float>(p.memory.guard_record_threshold),
-                             weak_row_.data(), p.memory.ghost_window_m);
+                             weak_row_.data(), p.memory.ghost_window_m,
+                             p.memory.edge_band_any_cell ? raw_first_row_.data() : nullptr);
     // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
-    if (remember) memory_.forget_observable_by(layout_[static_cast<std::size_t>(j)], grid_, first_row_.data());
+    if (remember)
+      memory_.forget_observable_by(layout_[static_cast<std::size_t>(j)], grid_,
+                                   p.memory.edge_band_any_cell ? raw_first_row_.data() : first_row_.data());
   }
   const auto t1 = Clock::now();
 

@@ -93,10 +93,13 @@ class EchoMemory {
 // first cell above floor + weak_threshold (the ghost test applies to it too) is also remembered,
 // flagged weak, when the column has no echo above `threshold` or that echo lies more than
 // weak_separation_m farther: a weak echo, for the arc guard alone.
+// raw_first_row (scratch of grid.n_azimuths ints, or null): each column's first row above floor +
+// threshold before the ghost test (-1: none), for EchoMemoryParams::edge_band_any_cell.
 void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
                             float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
                             float* first_amplitude, EchoMemory& memory, float row_fraction = 0.f,
                             float* row_peak = nullptr, int peak_rows = 0, SidelobeFilter* ghosts = nullptr,
-                            float weak_threshold = 0.f, int* weak_row = nullptr, double weak_separation_m = 0.03);
+                            float weak_threshold = 0.f, int* weak_row = nullptr, double weak_separation_m = 0.03,
+                            int* raw_first_row = nullptr);
 
 }  // namespace afnav

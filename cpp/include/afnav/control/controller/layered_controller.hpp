@@ -86,6 +86,7 @@ class LayeredController {
   std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
   std::vector<float> first_amplitude_;
   std::vector<int> weak_row_;     // the same, of the weak echoes (EchoMemoryParams::guard_record_threshold)
+  std::vector<int> raw_first_row_;  // the same before the ghost test (EchoMemoryParams::edge_band_any_cell)
   std::vector<float> row_peak_;   // scratch of remember_region_echoes, one per range row
   int record_peak_rows_ = 0;      // EchoMemoryParams::record_peak_m in range rows
   SidelobeFilter ghosts_;         // the memory's sidelobe ghost test (off without an envelope)

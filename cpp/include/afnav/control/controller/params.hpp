@@ -121,6 +121,11 @@ struct EchoMemoryParams {
   // show it (docs/controller.md "The blind range's edge"). 0: off (observable = forgotten).
   double edge_band_m = 0.12;        // [m], >= 0: closing speeds up to 1.2 m/s over one 0.1 s tick
   double edge_tolerance_m = 0.05;   // [m], >= 0
+  // true: the band's test counts any cell of the column above floor + T_OA, also one the ghost test
+  // (ghost_margin) takes for a sidelobe of a stronger echo. A sidelobe ghost remembered in the band
+  // is then forgotten where the image shows its ghost again; with false (only recorded echoes
+  // count) the ghost test empties its column and the band keeps it up to horizon_s.
+  bool edge_band_any_cell = false;
   // > 0: an echo the band keeps (its column empty) is also moved towards the sensor by this x
   // tick_period_s per tick: where its reflector would be if it came at this speed (a person
   // walking up to the robot, whose echoes lag it). 0: off (kept where it was).
