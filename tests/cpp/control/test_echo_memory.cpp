@@ -431,6 +431,17 @@ TEST(EchoMemory, AGuardRecordThresholdRemembersAWeakEchoForTheGuardAlone) {
 }
 
 TEST(EchoMemory, TheGuardRecordThresholdValidates) {
+  ControllerParams c;
+  c.memory.guard_record_threshold = 0.02;
+  EXPECT_NO_THROW(c.validate());
+  c.memory.guard_record_threshold = c.oa.threshold;  // T_OA records it anyway: meaningless, named
+  try {
+    c.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("memory.guard_record_threshold"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("oa.threshold"), std::string::npos) << e.what();
+  }
   EchoMemoryParams p;
   for (double bad : {-0.01, std::nan(""), std::numeric_limits<double>::infinity()}) {
     p.guard_record_threshold = bad;

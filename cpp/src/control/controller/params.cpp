@@ -146,6 +146,9 @@ void ControllerParams::validate() const {
   if (ca.reverse_v_m_s < limits.v_min_m_s)
     fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
                   "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
+  if (memory.guard_record_threshold > 0.0 && !(memory.guard_record_threshold < oa.threshold))
+    fail_argument(where, "memory.guard_record_threshold", memory.guard_record_threshold,
+                  "must be < oa.threshold = " + detail::to_text(oa.threshold) + " (echoes above T_OA are remembered anyway), or 0 (off)");
 }
 
 }  // namespace afnav
