@@ -164,6 +164,8 @@ void bind_control(py::module_& parent) {
       .def_readwrite("sidelobe_du", &EchoMemoryParams::sidelobe_du, "step of sidelobe_envelope in u = sin(azimuth)")
       .def_readwrite("ghost_window_m", &EchoMemoryParams::ghost_window_m,
                      "range over which a strong echo's sidelobes spread, each side [m]")
+      .def_readwrite("ghost_power_sum", &EchoMemoryParams::ghost_power_sum,
+                     "true: the ghost bound is also at least the root-sum-square over the distinct strong echoes")
       .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,
                      "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off")
       .def_readwrite("approach_gain_exponent", &EchoMemoryParams::approach_gain_exponent,

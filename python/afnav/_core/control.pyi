@@ -257,6 +257,14 @@ class EchoMemoryParams:
     def ghost_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def ghost_power_sum(self) -> bool:
+        """
+        true: the ghost bound is also at least the root-sum-square over the distinct strong echoes
+        """
+    @ghost_power_sum.setter
+    def ghost_power_sum(self, arg0: bool) -> None:
+        ...
+    @property
     def ghost_window_m(self) -> float:
         """
         range over which a strong echo's sidelobes spread, each side [m]

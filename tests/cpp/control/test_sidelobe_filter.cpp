@@ -192,5 +192,32 @@ TEST(SidelobeFilter, TheEdgeBandCountsASidelobeCellOnlyWithEdgeBandAnyCell) {
   EXPECT_EQ(held_after_two_ticks(true), 0) << "the sidelobe cell counts: the point is forgotten";
 }
 
+// The power sum (EchoMemoryParams::ghost_power_sum): two echoes (1.0, with 0.9 shoulders one column
+// each side: one echo's main lobe) at -20 and +20 deg in one row put G = 0.1 each into the column
+// at 0 deg (du = 0.34). The largest alone bounds it at 1.5 x 0.1 = 0.15; the root-sum-square of the
+// two echoes (the shoulders not counted again) at 1.5 x sqrt(2) x 0.1 = 0.212. One echo alone: 0.15
+// either way.
+TEST(SidelobeFilter, ThePowerSumBoundsTheSidelobesOfSeveralEchoesAtOneRange) {
+  const PolarGrid g;
+  const int n_az = g.n_azimuths;
+  const int row = 40, c0 = column_at_deg(g, 0.0);
+  const RunMask mask = testing::whole_rows(300, n_az);
+  auto bound_at_0 = [&](bool power_sum, bool both) {
+    std::vector<float> img(g.size(), 0.f);
+    for (double d : both ? std::vector<double>{-20.0, 20.0} : std::vector<double>{-20.0}) {
+      const int c = column_at_deg(g, d);
+      img[g.index(row, c)] = 1.0f;
+      img[g.index(row, c - 1)] = img[g.index(row, c + 1)] = 0.9f;
+    }
+    SidelobeFilter f(step_envelope(), kDu, g, 0.03, 1.5, power_sum);
+    f.begin(mask, img.data(), 1000.f, 0.1f);
+    return f.bound(row, c0);
+  };
+  EXPECT_NEAR(bound_at_0(false, true), 0.15f, 1e-6);
+  EXPECT_NEAR(bound_at_0(true, true), 0.15f * std::sqrt(2.f), 1e-6);
+  EXPECT_NEAR(bound_at_0(false, false), 0.15f, 1e-6);
+  EXPECT_NEAR(bound_at_0(true, false), 0.15f, 1e-6);
+}
+
 }  // namespace
 }  // namespace afnav

@@ -79,7 +79,8 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   record_peak_rows_ = static_cast<int>(std::lround(params_.memory.record_peak_m / grid_.range_step_m()));
   if (params_.memory.ghost_margin > 0.0 && !params_.memory.sidelobe_envelope.empty())
     ghosts_ = SidelobeFilter(params_.memory.sidelobe_envelope, params_.memory.sidelobe_du, grid_,
-                             params_.memory.ghost_window_m, params_.memory.ghost_margin);
+                             params_.memory.ghost_window_m, params_.memory.ghost_margin,
+                             params_.memory.ghost_power_sum);
 }
 
 bool LayeredController::set_stale(int sensor, bool stale) {

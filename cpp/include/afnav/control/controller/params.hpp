@@ -149,6 +149,10 @@ struct EchoMemoryParams {
   std::vector<float> sidelobe_envelope;  // G at du = (j - (n - 1) / 2) x sidelobe_du, n odd; each in [0, 2]
   double sidelobe_du = 0.01;             // its step in u = sin(azimuth), > 0
   double ghost_window_m = 0.03;          // range over which a strong echo's sidelobes spread, each side [m], in (0, 0.5]
+  // true: the ghost test's bound is also at least the root-sum-square of the distinct strong
+  // echoes' sidelobes (SidelobeFilter power_sum), not only the largest: several echoes at one
+  // range (a wall's specular echo and a corner's) put more into a column than any one of them.
+  bool ghost_power_sum = false;
   double ghost_margin = 1.5;             // >= 0; 0: off (1.5: docs/experiment.md "Deadlocks: the ghost test, the approach gain, the detour side")
   // The approach gain (docs/controller.md "The approach gain"): a remembered echo counts in CA and
   // OA with its amplitude when seen x (range when seen / range now)^approach_gain_exponent, both
