@@ -90,3 +90,13 @@ def test_sweep_names_a_folder_that_is_not_an_experiment(tmp_path, capsys):
     (tmp_path / "bad" / "summary.json").write_text('{"runs": 3}')
     assert main(["plot", "sweep", str(tmp_path / "bad"), "--out", str(tmp_path / "fig")]) == 2
     assert "missing runs_with_collision, deadlocks, timeouts, failing_runs" in capsys.readouterr().err
+
+
+def test_sweep_tick_labels_break_long_keys_after_a_dot():
+    from afnav.plots.sweep import _tick_label
+
+    label = "controller.memory.guard_record_threshold=0.02\n(full chain)"
+    lines = _tick_label(label).split("\n")
+    assert lines == ["controller.memory.", "guard_record_threshold=0.02", "(full chain)"]
+    assert "".join(lines[:2]) == "controller.memory.guard_record_threshold=0.02"  # nothing lost
+    assert _tick_label("defaults\n(fast path)") == "defaults\n(fast path)"  # short lines unchanged

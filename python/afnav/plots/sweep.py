@@ -31,6 +31,24 @@ def _label(summary: dict, with_scenario: bool) -> str:
     return "\n".join(head + (changes if changes else ["defaults"])) + f"\n({summary.get('sonar', '?')})"
 
 
+def _tick_label(label: str, width: int = 26) -> str:
+    """The label for the axis: each line longer than ``width`` broken after a dot of its key
+    (``controller.memory.`` / ``ghost_margin=2``), so that neighbouring labels do not overlap."""
+    out = []
+    for line in label.split("\n"):
+        key, eq, value = line.partition("=")  # only the key's dots: a value may hold one (0.02)
+        parts = key.split(".")
+        cur = parts[0]
+        for part in parts[1:]:
+            if len(cur) + 1 + len(part) + len(eq + value) > width:
+                out.append(cur + ".")
+                cur = part
+            else:
+                cur = cur + "." + part
+        out.append(cur + eq + value)
+    return "\n".join(out)
+
+
 def read_groups(dirs) -> list[dict]:
     """One group per distinct (scenario, scenario changes, sonar mode), in the order first seen: its
     label (naming the scenario when the folders have more than one), folders and the summed counts
@@ -82,7 +100,7 @@ def main(args) -> int:
         bars = ax.bar(x + (j - (len(KINDS) - 1) / 2) * width, share[key], width, label=name, color=colour)
         for b, v, g in zip(bars, share[key], groups):
             ax.text(b.get_x() + b.get_width() / 2, v + 0.01 * top, str(g[key]), ha="center", va="bottom", fontsize=8)
-    ax.set_xticks(x, [f"{g['label']}\n{g['runs']} runs" for g in groups], fontsize=8)
+    ax.set_xticks(x, [f"{_tick_label(g['label'])}\n{g['runs']} runs" for g in groups], fontsize=8)
     ax.set_ylabel("share of the runs [%] (counts on the bars)")
     ax.set_ylim(0, top * 1.15)
     ax.legend(fontsize=8, loc="upper left")
