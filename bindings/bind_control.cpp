@@ -223,7 +223,9 @@ void bind_control(py::module_& parent) {
                      "an echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther off [m/s]; 0: off")
       .def_readwrite("age_margin_max_m", &ArcGuardParams::age_margin_max_m, "the largest such margin [m]")
       .def_readwrite("age_band_kept_only", &ArcGuardParams::age_band_kept_only,
-                     "the age margin only for echoes the memory's edge band kept");
+                     "the age margin only for echoes the memory's edge band kept")
+      .def_readwrite("object_radius_m", &ArcGuardParams::object_radius_m,
+                     "> 0: each echo is the near side of a disc of this radius beyond it, seen from its sensor [m]; 0: off");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {

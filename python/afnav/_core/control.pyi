@@ -642,6 +642,14 @@ class ArcGuardParams:
     def margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def object_radius_m(self) -> float:
+        """
+        > 0: each echo is the near side of a disc of this radius beyond it, seen from its sensor [m]; 0: off
+        """
+    @object_radius_m.setter
+    def object_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def speed_steps(self) -> int:
         """
         V tried at k / speed_steps of the layers' V

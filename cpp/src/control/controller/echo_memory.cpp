@@ -31,6 +31,7 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
   for (RememberedEcho& e : echoes_) {
     const Eigen::Vector2d q = e.position_m - t;
     e.position_m = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};  // R(-dtheta) q
+    e.look = Eigen::Vector2d(c * e.look.x() + s * e.look.y(), -s * e.look.x() + c * e.look.y());
     e.age_s += dt;
     const double r2 = e.position_m.squaredNorm();
     if (r2 <= max_d2 && e.age_s <= (r2 <= near_r2 ? near_horizon : horizon)) *keep++ = e;
@@ -102,6 +103,10 @@ void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float s
   e.amplitude = amplitude;
   e.seen_range_m = seen_range_m;
   e.sensor_m = sensor_m;
+  if (seen_range_m > 0.f) {
+    const Eigen::Vector2d d = position_m - sensor_m;
+    if (d.norm() > 1e-9) e.look = d / d.norm();
+  }
   if (echoes_.size() < static_cast<std::size_t>(params_.capacity)) {
     echoes_.push_back(e);
     return;

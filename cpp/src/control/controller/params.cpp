@@ -119,6 +119,8 @@ void ArcGuardParams::validate() const {
   require_non_negative(where, "margin_m", margin_m);
   require_non_negative(where, "age_speed_m_s", age_speed_m_s);
   require_non_negative(where, "age_margin_max_m", age_margin_max_m);
+  if (!(object_radius_m >= 0.0 && object_radius_m <= 1.0))
+    fail_argument(where, "object_radius_m", object_radius_m, "must be in [0, 1]");
   if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
 }
 

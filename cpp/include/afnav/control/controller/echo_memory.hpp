@@ -33,6 +33,10 @@ struct RememberedEcho {
   float age_s = 0.f;                     // time since it was last seen [s]
   float seen_range_m = 0.f;              // its range from the sensor that saw it, then [m]; 0: unknown
   Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
+  // Unit direction from that sensor to the echo when it was seen, robot frame (turned with the robot
+  // by predict(), so fixed in the world); zero when seen_range_m is unknown. The reflector lies
+  // along it beyond the echo (ArcGuardParams::object_radius_m).
+  Eigen::Vector2d look{0.0, 0.0};
   float approached_at_age_s = -1.f;      // its age when the edge band last moved it (edge_approach_m_s)
   bool band_kept = false;                // the edge band kept it once: its column was empty there
   bool weak = false;                     // below T_OA when seen (EchoMemoryParams::guard_record_threshold): for the arc guard alone

@@ -178,6 +178,13 @@ struct ArcGuardParams {
   // true: only for the echoes the memory's edge band kept (RememberedEcho::band_kept: at the blind
   // range's edge with no echo in their column, where a reflector coming closer goes out of sight).
   bool age_band_kept_only = true;
+  // > 0: every echo is taken for the near side of a round reflector of this radius, lying beyond the
+  // echo along the line from the sensor that saw it (RememberedEcho::look), and the robot is kept off
+  // that disc instead of the point. A sonar hears a round reflector at its point nearest the sensor;
+  // once the robot has moved past it, the reflector's side now nearest the robot may be one the
+  // memory never held (a person, the AGV's corner). A wall seen face-on is unchanged (the disc lies
+  // behind it); one seen at incidence i stands out by radius x (1 - cos i). 0: off (the point alone).
+  double object_radius_m = 0.0;  // [m], in [0, 1]
   void validate() const;
 };
 
