@@ -72,3 +72,30 @@ def test_plan_and_summary_counts():
     assert [p["layout"] for p in s["per_layout"]] == ["1", "2"]
     assert s["per_layout"][0]["collisions"] == 2
     assert {f["key"] for f in s["failing_runs"]} == {"1/2", "2/1"}
+
+
+def _record(layout, seed, contacts=(), deadlocks=(), missed=None, reached=6):
+    return {"key": f"paper/layout-{layout}/seed-{seed:04d}", "spec": {"variant": "paper", "layout": layout, "seed": seed},
+            "collisions": len(contacts), "deadlock": bool(deadlocks), "waypoints_reached": reached,
+            "waypoints_total": 6,
+            "collision_events": [{"x_m": x, "y_m": y, "what": w, "kind": "agent"} for x, y, w in contacts],
+            "deadlock_details": [{"x_m": x, "y_m": y} for x, y in deadlocks], "missed_leg": missed}
+
+
+def test_failure_events_place_each_failure_where_its_record_says(tmp_path):
+    from afnav.experiment.figures import failure_events, failure_map
+    from afnav.scenario import load_scenario
+
+    records = [
+        _record("3", 1, contacts=[(8.6, 8.7, "AGV (hall)"), (8.8, 8.9, "AGV (hall)")]),
+        _record("7", 29, deadlocks=[(13.4, 0.7)], missed={"waypoint_index": 2, "x_m": 13.5, "y_m": 0.6}, reached=2),
+        # A run that reached every waypoint keeps its last leg in missed_leg: not a failure.
+        _record("1", 2, missed={"waypoint_index": 5, "x_m": 2.0, "y_m": 0.1}),
+    ]
+    ev = failure_events(records)
+    assert [(e["x_m"], e["y_m"], e["what"], e["run"]) for e in ev["contacts"]] == [
+        (8.6, 8.7, "AGV (hall)", "L3 s1"), (8.8, 8.9, "AGV (hall)", "L3 s1")]
+    assert [(e["x_m"], e["y_m"], e["run"]) for e in ev["deadlocks"]] == [(13.4, 0.7, "L7 s29")]
+    assert [(e["x_m"], e["y_m"], e["run"]) for e in ev["missed"]] == [(13.5, 0.6, "L7 s29")]
+    path = failure_map(records, load_scenario("office"), tmp_path / "failures.png")
+    assert path.stat().st_size > 10_000

@@ -67,7 +67,8 @@ def test_experiment_command_writes_every_output(tmp_path):
     rows = (out / "runs.csv").read_text().splitlines()
     assert len(rows) == 1 + 2 + 2 + 2
     assert "| layout |" in (out / "per_layout.md").read_text()
-    for name in ("heatmap.png", "trajectories_layout-1.png", "trajectories_single-sensor.png", "metrics.png"):
+    for name in ("heatmap.png", "failures.png", "trajectories_layout-1.png", "trajectories_single-sensor.png",
+                 "metrics.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
     assert np.isfinite(summary["min_clearance_m"])
     # A report-only invocation keeps the timing of the one that ran the runs.

@@ -1,5 +1,6 @@
 """Figures of an experiment: the heat map of all trajectories (the paper's Fig. 7), one trajectory
-figure per layout, and a comparison of the layouts' (and baselines') metrics."""
+figure per layout, a map of where the runs failed, and a comparison of the layouts' (and
+baselines') metrics."""
 
 from __future__ import annotations
 
@@ -89,6 +90,65 @@ def layout_trajectories(records, scenario, out_dir: Path, layout: str, path: Pat
     return path
 
 
+def failure_events(records) -> dict:
+    """Where the runs failed, from their records alone: every contact's point (`collision_events`,
+    by what was touched), where every deadlock episode began (`deadlock_details`), and where every
+    run that missed a waypoint ended (`missed_leg`). Each event carries its run's layout and seed."""
+    out = {"contacts": [], "deadlocks": [], "missed": []}
+    for r in records:
+        run = f"L{r['spec']['layout']} s{r['spec']['seed']}"
+        for e in r.get("collision_events", []):
+            out["contacts"].append({"x_m": e["x_m"], "y_m": e["y_m"], "what": e.get("what", e.get("kind", "?")),
+                                    "run": run})
+        for d in r.get("deadlock_details", []):
+            out["deadlocks"].append({"x_m": d["x_m"], "y_m": d["y_m"], "run": run})
+        m = r.get("missed_leg")
+        if m and r["waypoints_reached"] < r["waypoints_total"]:
+            out["missed"].append({"x_m": m["x_m"], "y_m": m["y_m"], "run": run})
+    return out
+
+
+def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
+    """The map with every failure of the runs where it happened: contacts (x, coloured by what was
+    touched), the start of every deadlock episode (square), the end of every run that missed a
+    waypoint (triangle), each labelled with its run while there are at most max_labels runs."""
+    ev = failure_events(records)
+    fig, ax, (x0, x1, y0, y1) = _map_axes(scenario)
+    draw_map(ax, scenario, agents=True)
+    whats = sorted({e["what"] for e in ev["contacts"]})
+    colours = dict(zip(whats, plt.get_cmap("tab10")(np.arange(len(whats)) % 10)))
+    for w in whats:
+        pts = [e for e in ev["contacts"] if e["what"] == w]
+        ax.plot([e["x_m"] for e in pts], [e["y_m"] for e in pts], "x", color=colours[w], ms=9, mew=2.2, zorder=8,
+                label=f"contact with {w} ({len(pts)})")
+    for key, marker, colour, label in (("deadlocks", "s", "tab:purple", "deadlock began"),
+                                       ("missed", "^", "k", "run ended short of a waypoint")):
+        if ev[key]:
+            ax.plot([e["x_m"] for e in ev[key]], [e["y_m"] for e in ev[key]], marker, mfc="none", mec=colour,
+                    ms=10, mew=1.8, zorder=8, label=f"{label} ({len(ev[key])})")
+    first = {}
+    for key in ("contacts", "deadlocks", "missed"):
+        for e in ev[key]:
+            first.setdefault(e["run"], e)
+    if len(first) <= max_labels:
+        for run, e in first.items():
+            ax.annotate(run, (e["x_m"], e["y_m"]), xytext=(5, 5), textcoords="offset points", fontsize=7, zorder=9,
+                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7})
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    if first:
+        ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
+    failing = len({r["key"] for r in records if r["collisions"] > 0 or r["deadlock"]
+                   or r["waypoints_reached"] < r["waypoints_total"]})
+    ax.set_title(f"Where the runs failed: {failing} of {len(records)} runs, {len(ev['contacts'])} contacts, "
+                 f"{len(ev['deadlocks'])} deadlock episodes, {len(ev['missed'])} runs short of a waypoint"
+                 if failing else f"Where the runs failed: none of {len(records)} runs failed", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def metrics_comparison(summary: dict, path: Path) -> Path:
     groups = [(f"L{p['layout']}", p) for p in summary["per_layout"]]
     groups += [(name, g) for name, g in summary["baselines"].items()]
@@ -137,7 +197,8 @@ def write_figures(records: list[dict], scenario, out_dir: Path, sonar: str = "")
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
     paper = [r for r in records if r["spec"]["variant"] == PAPER]
-    written = [heat_map(paper, scenario, out_dir, fig_dir / "heatmap.png")] if paper else []
+    written = [heat_map(paper, scenario, out_dir, fig_dir / "heatmap.png"),
+               failure_map(paper, scenario, fig_dir / "failures.png")] if paper else []
     for lay in sorted({r["spec"]["layout"] for r in paper}, key=lambda s: (len(s), s)):
         rs = [r for r in paper if r["spec"]["layout"] == lay]
         written.append(layout_trajectories(rs, scenario, out_dir, lay, fig_dir / f"trajectories_layout-{lay}.png"))
