@@ -100,3 +100,37 @@ def test_sweep_tick_labels_break_long_keys_after_a_dot():
     assert lines == ["controller.memory.", "guard_record_threshold=0.02", "(full chain)"]
     assert "".join(lines[:2]) == "controller.memory.guard_record_threshold=0.02"  # nothing lost
     assert _tick_label("defaults\n(fast path)") == "defaults\n(fast path)"  # short lines unchanged
+
+
+def test_failures_map_joins_the_folders_of_one_scenario(tmp_path, capsys):
+    import json
+
+    from afnav.plots import failures
+
+    def folder(name, runs, scenario="office"):
+        d = tmp_path / name
+        (d / "runs" / "paper" / "layout-1").mkdir(parents=True)
+        (d / "summary.json").write_text(json.dumps({"scenario": scenario, "overrides": []}))
+        for seed, contacts in runs:
+            rec = {"key": f"paper/layout-1/seed-{seed:04d}", "spec": {"variant": "paper", "layout": "1", "seed": seed},
+                   "collisions": len(contacts), "deadlock": False, "waypoints_reached": 6, "waypoints_total": 6,
+                   "collision_events": [{"x_m": x, "y_m": y, "what": "person 2 (corridor B)"} for x, y in contacts],
+                   "deadlock_details": [], "missed_leg": None}
+            (d / "runs" / "paper" / "layout-1" / f"seed-{seed:04d}.json").write_text(json.dumps(rec))
+        return d
+
+    a = folder("a", [(1, [(6.6, 4.0)]), (2, [])])
+    b = folder("b", [(2, []), (16, [(6.7, 4.2), (6.8, 4.3)])])  # seed 2 again: counted once
+    records, name, overrides = failures.read_records([a, b])
+    assert name == "office" and overrides == []
+    assert sorted(r["key"] for r in records) == ["paper/layout-1/seed-0001", "paper/layout-1/seed-0002",
+                                                 "paper/layout-1/seed-0016"]
+    out = tmp_path / "fig" / "failures.png"
+    assert main(["plot", "failures", str(a), str(b), "--out", str(out)]) == 0
+    assert out.stat().st_size > 10_000
+    c = folder("c", [(3, [])], scenario="t_junction")
+    assert main(["plot", "failures", str(a), str(c), "--out", str(out)]) == 2
+    assert "one map per scenario" in capsys.readouterr().err
+    (tmp_path / "empty").mkdir()
+    assert main(["plot", "failures", str(tmp_path / "empty"), "--out", str(out)]) == 2
+    assert "empty: no summary.json" in capsys.readouterr().err

@@ -131,8 +131,15 @@ def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
         for e in ev[key]:
             first.setdefault(e["run"], e)
     if len(first) <= max_labels:
+        # Each label goes to the lowest of the slots above its point whose box (about 0.8 x 0.22 m
+        # at this size) overlaps none placed before it.
+        placed = []
         for run, e in first.items():
-            ax.annotate(run, (e["x_m"], e["y_m"]), xytext=(5, 5), textcoords="offset points", fontsize=7, zorder=9,
+            lx = e["x_m"] + 0.08
+            ly = next(e["y_m"] + 0.06 + 0.24 * k for k in range(50)
+                      if all(abs(lx - px) > 0.85 or abs(e["y_m"] + 0.06 + 0.24 * k - py) > 0.23 for px, py in placed))
+            placed.append((lx, ly))
+            ax.annotate(run, (e["x_m"], e["y_m"]), xytext=(lx, ly), textcoords="data", fontsize=7, zorder=9,
                         bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7})
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
