@@ -152,6 +152,10 @@ void bind_control(py::module_& parent) {
       .def_readwrite("edge_band_any_cell", &EchoMemoryParams::edge_band_any_cell,
                      "true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops")
       .def_readwrite("edge_approach_m_s", &EchoMemoryParams::edge_approach_m_s, "> 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off")
+      .def_readwrite("edge_approach_measured", &EchoMemoryParams::edge_approach_measured,
+                     "true: such an echo moves at the speed its reflector was measured closing on the sensor (fixed ones stay)")
+      .def_readwrite("edge_approach_stop_m", &EchoMemoryParams::edge_approach_stop_m,
+                     "an echo so moved stops this far from the robot's centre [m]")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
                      "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")

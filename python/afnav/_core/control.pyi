@@ -225,6 +225,22 @@ class EchoMemoryParams:
     def edge_approach_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def edge_approach_measured(self) -> bool:
+        """
+        true: such an echo moves at the speed its reflector was measured closing on the sensor (fixed ones stay)
+        """
+    @edge_approach_measured.setter
+    def edge_approach_measured(self, arg0: bool) -> None:
+        ...
+    @property
+    def edge_approach_stop_m(self) -> float:
+        """
+        an echo so moved stops this far from the robot's centre [m]
+        """
+    @edge_approach_stop_m.setter
+    def edge_approach_stop_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def edge_band_any_cell(self) -> bool:
         """
         true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops

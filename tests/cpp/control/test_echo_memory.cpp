@@ -180,6 +180,83 @@ TEST(EchoMemory, ForgetsOnlyWhatAUsedSensorCanObserve) {
 // forward sonar 0.18 m ahead, first range 0.5 m + visible_margin_m 0.02, so the band is sensor ranges
 // [0.52, 0.64) m. There an observable echo goes only when its column (+-1 bin) shows a live echo no
 // farther than its range + 0.05 m; beyond the band it goes whatever the image shows.
+// edge_approach_measured: a person walks straight at a still robot's forward sonar (layout 1) at
+// 0.5 m/s, heard at 0.80, 0.75, 0.70, 0.65 and 0.60 m, then gone into the blind range (its column
+// empty). Its echoes measure 0.05 m closer per 0.1 s tick: 0.5 m/s after two ticks, and the last one
+// walks on into the blind range at that speed, 0.05 m per tick, until it is edge_approach_stop_m
+// from the robot's centre. A wall the robot drives up to at 0.3 m/s measures 0 (its echoes, moved
+// with the robot, are where the new ones are) and, kept in the band, stays where it was heard.
+TEST(EchoMemory, AMeasuredClosingSpeedCarriesAnApproachingEchoIntoTheBlindRange) {
+  const std::vector<SensorMount> layout = table1_layout(1);
+  const SensorMount& sonar = layout[0];
+  const PolarGrid grid;
+  const int ahead = grid.nearest_azimuth_index(0.0);
+  std::vector<int> first_row(static_cast<std::size_t>(grid.n_azimuths), -1);
+  EchoMemoryParams p = on();
+  p.edge_approach_measured = true;
+  auto tick = [&](EchoMemory& m, double v_m_s, double range_m) {  // range_m < 0: nothing heard
+    m.predict(v_m_s, 0.0, p.tick_period_s);
+    first_row[static_cast<std::size_t>(ahead)] = range_m > 0.0 ? grid.nearest_range_index(range_m) : -1;
+    if (range_m > 0.0) {
+      const double r = grid.range_m(first_row[static_cast<std::size_t>(ahead)]);
+      m.add(sonar.to_robot(r, 0.0), 1.f, static_cast<float>(r), sonar.position_m());
+    }
+    m.forget_observable_by(sonar, grid, first_row.data());
+  };
+  EchoMemory walker(p);
+  for (const double r : {0.80, 0.75, 0.70}) tick(walker, 0.0, r);
+  ASSERT_EQ(walker.size(), 1u) << "each tick's echo replaces the last: the image speaks for it";
+  EXPECT_EQ(walker.echoes()[0].closing_ticks, 2);
+  EXPECT_NEAR(walker.echoes()[0].closing_m_s, 0.5, 0.05);  // range bins of 3.8 mm over 0.1 s
+  for (const double r : {0.65, 0.60}) tick(walker, 0.0, r);
+  const double heard_m = (walker.echoes()[0].position_m - sonar.position_m()).norm();
+  tick(walker, 0.0, -1.0);  // gone: in the band, its column empty, it walks on
+  ASSERT_EQ(walker.size(), 1u);
+  EXPECT_TRUE(walker.echoes()[0].band_kept);
+  EXPECT_NEAR((walker.echoes()[0].position_m - sonar.position_m()).norm(), heard_m - 0.05, 0.006);
+  for (int k = 0; k < 15; ++k) tick(walker, 0.0, -1.0);  // on inside the blind range, then held
+  ASSERT_EQ(walker.size(), 1u);
+  const double centre_m = walker.echoes()[0].position_m.norm();
+  EXPECT_GE(centre_m, p.edge_approach_stop_m);
+  EXPECT_LT(centre_m, p.edge_approach_stop_m + 0.06) << "it walked on to the robot's body";
+  EXPECT_NEAR(walker.echoes()[0].position_m.y(), 0.0, 1e-9) << "along its line of sight";
+
+  EchoMemory wall(p);
+  double r = 0.80;
+  for (int k = 0; k < 7; ++k, r -= 0.03) tick(wall, 0.3, r);  // 0.80 .. 0.62 m: in the band
+  ASSERT_EQ(wall.size(), 1u);
+  EXPECT_EQ(wall.echoes()[0].closing_ticks, 0) << "a fixed reflector measures no closing";
+  const Eigen::Vector2d kept = wall.echoes()[0].position_m;
+  tick(wall, 0.0, -1.0);  // its column empty (an echo gone at the edge): kept, not moved
+  ASSERT_EQ(wall.size(), 1u);
+  EXPECT_NEAR((wall.echoes()[0].position_m - kept).norm(), 0.0, 1e-9);
+
+  EchoMemoryParams off = on();  // the default: no measured approach, nothing moves
+  EchoMemory still(off);
+  for (const double rr : {0.80, 0.75, 0.70, 0.65, 0.60}) {
+    still.predict(0.0, 0.0, off.tick_period_s);
+    first_row[static_cast<std::size_t>(ahead)] = grid.nearest_range_index(rr);
+    const double rq = grid.range_m(first_row[static_cast<std::size_t>(ahead)]);
+    still.add(sonar.to_robot(rq, 0.0), 1.f, static_cast<float>(rq), sonar.position_m());
+    still.forget_observable_by(sonar, grid, first_row.data());
+  }
+  const Eigen::Vector2d last = still.echoes()[0].position_m;
+  EXPECT_EQ(still.echoes()[0].closing_ticks, 0) << "not measured when off";
+  still.predict(0.0, 0.0, off.tick_period_s);
+  first_row[static_cast<std::size_t>(ahead)] = -1;
+  still.forget_observable_by(sonar, grid, first_row.data());
+  EXPECT_NEAR((still.echoes()[0].position_m - last).norm(), 0.0, 1e-12);
+
+  EchoMemoryParams bad = on();
+  bad.edge_approach_stop_m = -0.1;
+  try {
+    bad.validate();
+    FAIL() << "a negative stop distance passed";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("edge_approach_stop_m"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) {
   const std::vector<SensorMount> layout = table1_layout(1);
   const SensorMount& sonar = layout[0];

@@ -44,8 +44,46 @@ void EchoMemory::forget_observable(const std::vector<SensorMount>& layout, const
     if (used[j]) forget_observable_by(layout[j], grid, nullptr);
 }
 
+void EchoMemory::measure_closing(const SensorMount& mount, const PolarGrid& grid, const int* first_row) {
+  const double dt = params_.tick_period_s;
+  const Eigen::Vector2d at = mount.position_m();
+  auto from_this_sensor = [&](const RememberedEcho& e) {
+    return e.seen_range_m > 0.f && (e.sensor_m - at).squaredNorm() < 1e-12;
+  };
+  auto column = [&](const RememberedEcho& e, double* r_m) {
+    const Eigen::Vector2d q = mount.to_sensor(e.position_m);
+    *r_m = q.norm();
+    return grid.nearest_azimuth_index(std::atan2(q.y(), q.x()));
+  };
+  columns_.assign(static_cast<std::size_t>(grid.n_azimuths), ColumnMatch{});
+  // Last tick's echoes of this sensor (turned and moved with the robot since: where a fixed
+  // reflector is now), the nearest per column, against this tick's first echo in that column.
+  for (const RememberedEcho& e : echoes_) {
+    if (!(e.age_s > 0.f && e.age_s <= 1.5 * dt) || !from_this_sensor(e)) continue;
+    double r = 0.0;
+    const int k = column(e, &r);
+    if (k < 0 || first_row[k] < 0) continue;
+    ColumnMatch& m = columns_[static_cast<std::size_t>(k)];
+    if (m.range_m >= 0.f && m.range_m <= r) continue;
+    m = {static_cast<float>(r - grid.range_m(first_row[k])), e.closing_m_s, e.closing_ticks, static_cast<float>(r)};
+  }
+  for (RememberedEcho& e : echoes_) {
+    if (e.age_s > 0.f || !from_this_sensor(e)) continue;
+    double r = 0.0;
+    const int k = column(e, &r);
+    if (k < 0) continue;
+    const ColumnMatch& m = columns_[static_cast<std::size_t>(k)];
+    const bool closing = m.range_m >= 0.f && m.drop_m >= 0.03f && m.drop_m <= 0.15f;
+    if (!closing) continue;
+    const float measured = static_cast<float>(m.drop_m / dt);
+    e.closing_ticks = m.closing_ticks + 1;
+    e.closing_m_s = m.closing_ticks > 0 ? 0.5f * (measured + m.closing_m_s) : measured;
+  }
+}
+
 void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row) {
   if (echoes_.empty()) return;
+  if (params_.edge_approach_measured && first_row != nullptr) measure_closing(mount, grid, first_row);
   const double r_lo = grid.r_min_m + params_.visible_margin_m, r_hi = grid.r_max_m;
   const double r_band = r_lo + params_.edge_band_m;  // below it: the blind range's edge band
   const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi, r2_band = r_band * r_band;
@@ -68,10 +106,24 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
   };
   // With edge_approach_m_s > 0, an echo the band keeps moves towards the sensor (once per tick).
   const double approach_m = params_.edge_approach_m_s * params_.tick_period_s;
+  // Moves an echo the band kept towards the sensor, once per tick: at edge_approach_m_s, or at its
+  // measured closing speed (edge_approach_measured) down to edge_approach_stop_m from the centre.
+  const bool measured = params_.edge_approach_measured;
+  auto approach = [&](RememberedEcho& e, const Eigen::Vector2d& q, double r) {
+    const double step_m =
+        measured ? (e.closing_ticks >= 2 ? e.closing_m_s * params_.tick_period_s : 0.0) : approach_m;
+    if (!(step_m > 0.0) || e.approached_at_age_s == e.age_s) return;
+    const Eigen::Vector2d moved = mount.to_robot(std::max(r - step_m, 0.0), std::atan2(q.y(), q.x()));
+    if (!measured || moved.norm() >= params_.edge_approach_stop_m) e.position_m = moved;
+    e.approached_at_age_s = e.age_s;
+  };
   auto observable = [&](RememberedEcho& e) {
     if (e.age_s <= 0.f) return false;  // seen this tick
     const Eigen::Vector2d q = mount.to_sensor(e.position_m);
     const double r2 = q.squaredNorm();
+    // With measured closing speeds a kept echo goes on inside the blind range, moved by its own sensor.
+    if (r2 < r2_lo && measured && e.band_kept && (e.sensor_m - mount.position_m()).squaredNorm() < 1e-12)
+      approach(e, q, std::sqrt(r2));
     if (r2 < r2_lo || r2 > r2_hi) return false;
     const bool in_view =
         narrow ? (lo.x() * q.y() - lo.y() * q.x() >= 0.0 && q.x() * hi.y() - q.y() * hi.x() >= 0.0)
@@ -81,11 +133,7 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
     const double r = std::sqrt(r2);
     if (column_shows_echo(q, r)) return true;
     if (first_row != nullptr) e.band_kept = true;  // an image, and its column was empty
-    if (approach_m > 0.0 && e.approached_at_age_s != e.age_s) {
-      const double r_new = std::max(r - approach_m, 0.0);
-      e.position_m = mount.to_robot(r_new, std::atan2(q.y(), q.x()));
-      e.approached_at_age_s = e.age_s;
-    }
+    approach(e, q, r);
     return false;
   };
   auto keep = echoes_.begin();

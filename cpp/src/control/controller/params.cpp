@@ -89,6 +89,7 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "edge_band_m", edge_band_m);
   require_non_negative(where, "edge_tolerance_m", edge_tolerance_m);
   require_non_negative(where, "edge_approach_m_s", edge_approach_m_s);
+  require_non_negative(where, "edge_approach_stop_m", edge_approach_stop_m);
   if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
     fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
   if (!(guard_record_threshold >= 0.0 && std::isfinite(guard_record_threshold)))

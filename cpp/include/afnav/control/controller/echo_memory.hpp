@@ -38,6 +38,10 @@ struct RememberedEcho {
   // along it beyond the echo (ArcGuardParams::object_radius_m).
   Eigen::Vector2d look{0.0, 0.0};
   float approached_at_age_s = -1.f;      // its age when the edge band last moved it (edge_approach_m_s)
+  // How fast its reflector closed on the sensor when seen (EchoMemoryParams::edge_approach_measured):
+  // the mean of the last two ticks' range drops in its column [m/s], over closing_ticks ticks in a row.
+  float closing_m_s = 0.f;
+  int closing_ticks = 0;
   bool band_kept = false;                // the edge band kept it once: its column was empty there
   bool weak = false;                     // below T_OA when seen (EchoMemoryParams::guard_record_threshold): for the arc guard alone
 };
@@ -80,8 +84,18 @@ class EchoMemory {
   const std::vector<RememberedEcho>& echoes() const { return echoes_; }
 
  private:
+  // edge_approach_measured: how fast each column's new echo closed on the sensor since last tick.
+  void measure_closing(const SensorMount& mount, const PolarGrid& grid, const int* first_row);
+
   EchoMemoryParams params_;
   std::vector<RememberedEcho> echoes_;  // capacity reserved once: no allocation per tick
+  struct ColumnMatch {
+    float drop_m = 0.f;      // last tick's echo's range now - this tick's first echo's range [m]
+    float closing_m_s = 0.f;  // that echo's closing speed, and its ticks
+    int closing_ticks = 0;
+    float range_m = -1.f;    // its range; < 0: no echo of last tick in the column
+  };
+  std::vector<ColumnMatch> columns_;  // scratch of measure_closing, grid.n_azimuths (sized once)
 };
 
 // The nearest cell of every azimuth column of a run mask (the sensor's record region) whose amplitude is above its row's

@@ -130,6 +130,14 @@ struct EchoMemoryParams {
   // tick_period_s per tick: where its reflector would be if it came at this speed (a person
   // walking up to the robot, whose echoes lag it). 0: off (kept where it was).
   double edge_approach_m_s = 0.0;   // [m/s], >= 0
+  // true: instead of edge_approach_m_s, each such echo moves at the speed its reflector was
+  // measured closing on the sensor before it went out of sight (RememberedEcho::closing_m_s): a
+  // column's echo nearer by 3-15 cm than last tick's echo there (turned and moved with the robot,
+  // so a fixed reflector measures 0) on at least two ticks in a row. Fixed reflectors (walls,
+  // pillars, a person standing) stay where they were; the echo stops edge_approach_stop_m from the
+  // robot's centre (a reflector does not walk into the robot). false: off.
+  bool edge_approach_measured = false;
+  double edge_approach_stop_m = 0.25;  // [m], >= 0
   int capacity = 4096;              // most echoes held (the oldest is replaced)
   // > 0: a column's echo is recorded only if it reaches this fraction of the largest amplitude
   // in its range rows (+-2) within the sensor's record region. The array's far azimuth sidelobes
