@@ -156,6 +156,8 @@ void bind_control(py::module_& parent) {
                      "true: such an echo moves at the speed its reflector was measured closing on the sensor (fixed ones stay)")
       .def_readwrite("edge_approach_stop_m", &EchoMemoryParams::edge_approach_stop_m,
                      "an echo so moved stops this far from the robot's centre [m]")
+      .def_readwrite("edge_approach_guard_only", &EchoMemoryParams::edge_approach_guard_only,
+                     "an echo so moved is for the arc guard alone")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
                      "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")

@@ -217,6 +217,14 @@ class EchoMemoryParams:
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def edge_approach_guard_only(self) -> bool:
+        """
+        an echo so moved is for the arc guard alone
+        """
+    @edge_approach_guard_only.setter
+    def edge_approach_guard_only(self, arg0: bool) -> None:
+        ...
+    @property
     def edge_approach_m_s(self) -> float:
         """
         > 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off

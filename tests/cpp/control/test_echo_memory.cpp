@@ -220,6 +220,11 @@ TEST(EchoMemory, AMeasuredClosingSpeedCarriesAnApproachingEchoIntoTheBlindRange)
   EXPECT_GE(centre_m, p.edge_approach_stop_m);
   EXPECT_LT(centre_m, p.edge_approach_stop_m + 0.06) << "it walked on to the robot's body";
   EXPECT_NEAR(walker.echoes()[0].position_m.y(), 0.0, 1e-9) << "along its line of sight";
+  EXPECT_TRUE(walker.echoes()[0].walked);
+  EXPECT_FALSE(walker.guard_only(walker.echoes()[0])) << "by default every layer reads it";
+  EchoMemoryParams guard = p;
+  guard.edge_approach_guard_only = true;
+  EXPECT_TRUE(EchoMemory(guard).guard_only(walker.echoes()[0])) << "edge_approach_guard_only: the arc guard alone";
 
   EchoMemory wall(p);
   double r = 0.80;
@@ -230,6 +235,7 @@ TEST(EchoMemory, AMeasuredClosingSpeedCarriesAnApproachingEchoIntoTheBlindRange)
   tick(wall, 0.0, -1.0);  // its column empty (an echo gone at the edge): kept, not moved
   ASSERT_EQ(wall.size(), 1u);
   EXPECT_NEAR((wall.echoes()[0].position_m - kept).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(wall.echoes()[0].walked);
 
   EchoMemoryParams off = on();  // the default: no measured approach, nothing moves
   EchoMemory still(off);

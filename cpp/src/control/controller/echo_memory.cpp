@@ -114,7 +114,10 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
         measured ? (e.closing_ticks >= 2 ? e.closing_m_s * params_.tick_period_s : 0.0) : approach_m;
     if (!(step_m > 0.0) || e.approached_at_age_s == e.age_s) return;
     const Eigen::Vector2d moved = mount.to_robot(std::max(r - step_m, 0.0), std::atan2(q.y(), q.x()));
-    if (!measured || moved.norm() >= params_.edge_approach_stop_m) e.position_m = moved;
+    if (!measured || moved.norm() >= params_.edge_approach_stop_m) {
+      e.position_m = moved;
+      e.walked = measured;
+    }
     e.approached_at_age_s = e.age_s;
   };
   auto observable = [&](RememberedEcho& e) {
@@ -172,7 +175,8 @@ double EchoMemory::approach_gain(const RememberedEcho& e) const {
 }
 
 bool EchoMemory::guard_only(const RememberedEcho& e) const {
-  return e.weak || e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+  return e.weak || (e.walked && params_.edge_approach_guard_only) ||
+         e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
 }
 
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {

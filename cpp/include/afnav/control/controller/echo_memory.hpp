@@ -42,6 +42,7 @@ struct RememberedEcho {
   // the mean of the last two ticks' range drops in its column [m/s], over closing_ticks ticks in a row.
   float closing_m_s = 0.f;
   int closing_ticks = 0;
+  bool walked = false;                   // moved by the measured approach (edge_approach_measured)
   bool band_kept = false;                // the edge band kept it once: its column was empty there
   bool weak = false;                     // below T_OA when seen (EchoMemoryParams::guard_record_threshold): for the arc guard alone
 };

@@ -138,6 +138,9 @@ struct EchoMemoryParams {
   // robot's centre (a reflector does not walk into the robot). false: off.
   bool edge_approach_measured = false;
   double edge_approach_stop_m = 0.25;  // [m], >= 0
+  // true: an echo so moved is for the arc guard alone (EchoMemory::guard_only): the guard keeps the
+  // commanded arc off where the reflector has walked to, CA, OA and the slide no longer count it.
+  bool edge_approach_guard_only = false;
   int capacity = 4096;              // most echoes held (the oldest is replaced)
   // > 0: a column's echo is recorded only if it reaches this fraction of the largest amplitude
   // in its range rows (+-2) within the sensor's record region. The array's far azimuth sidelobes
