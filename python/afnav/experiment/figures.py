@@ -139,8 +139,10 @@ def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
             ly = next(e["y_m"] + 0.06 + 0.24 * k for k in range(50)
                       if all(abs(lx - px) > 0.85 or abs(e["y_m"] + 0.06 + 0.24 * k - py) > 0.23 for px, py in placed))
             placed.append((lx, ly))
+            lifted = ly - e["y_m"] > 0.2  # a leader line back to its mark
             ax.annotate(run, (e["x_m"], e["y_m"]), xytext=(lx, ly), textcoords="data", fontsize=7, zorder=9,
-                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7})
+                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7},
+                        arrowprops={"arrowstyle": "-", "lw": 0.5, "color": "0.45"} if lifted else None)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     if first:
