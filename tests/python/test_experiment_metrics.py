@@ -5,7 +5,7 @@ import pytest
 
 from afnav.experiment.metrics import DeadlockRule, deadlock_episodes, path_length_m, run_metrics
 from afnav.experiment.plan import make_plan
-from afnav.experiment.report import group_figures, summarise
+from afnav.experiment.report import bar_verdict, group_figures, summarise
 
 
 def series(t, x, y, layer="input", clearance=1.0):
@@ -72,6 +72,20 @@ def test_plan_and_summary_counts():
     assert [p["layout"] for p in s["per_layout"]] == ["1", "2"]
     assert s["per_layout"][0]["collisions"] == 2
     assert {f["key"] for f in s["failing_runs"]} == {"1/2", "2/1"}
+    lines = bar_verdict(s, "out/failures.md")
+    assert lines[0].endswith("2 of 3 runs fail; why, run by run: out/failures.md")
+    assert sorted(lines[1:]) == ["  1/2: 2 contacts", "  2/1: 3 of 4 waypoints (timeout)"]
+
+
+def test_the_bar_verdict_says_met_or_lists_what_failed():
+    ok = {"runs": 150, "failing_runs": []}
+    assert bar_verdict(ok, "f.md") == ["the paper's bar (no collision, no deadlock, every waypoint reached): met by all 150 runs"]
+    failing = [{"key": f"run-{i}", "outcome": "reached", "collisions": 1 if i % 2 else 0, "deadlock": i % 2 == 0,
+                "waypoints_reached": 6, "waypoints_total": 6} for i in range(12)]
+    lines = bar_verdict({"runs": 150, "failing_runs": failing}, "f.md", max_listed=10)
+    assert "12 of 150 runs fail" in lines[0]
+    assert lines[1:3] == ["  run-0: a deadlock", "  run-1: 1 contact"]
+    assert len(lines) == 1 + 10 + 1 and lines[-1] == "  ... and 2 more"
 
 
 def _record(layout, seed, contacts=(), deadlocks=(), missed=None, reached=6):

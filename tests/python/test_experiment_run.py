@@ -53,11 +53,12 @@ def test_local_processes_and_dask_cluster_agree(tmp_path, short_corridor):
         assert a == b
 
 
-def test_experiment_command_writes_every_output(tmp_path):
+def test_experiment_command_writes_every_output(tmp_path, capsys):
     out = tmp_path / "exp"
     rc = main(["experiment", "paper", "--out", str(out), "--scenario", "straight_corridor", "--layouts", "1",
                "--runs", "2", "--fast", "--workers", "2"])
     assert rc == 0
+    assert "the paper's bar (no collision, no deadlock, every waypoint reached):" in capsys.readouterr().out
     summary = json.loads((out / "summary.json").read_text())
     for key in ("runs", "runs_with_collision", "collisions", "deadlocks", "waypoints_reached_fraction",
                 "min_clearance_m", "per_layout"):

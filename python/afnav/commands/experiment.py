@@ -47,7 +47,7 @@ def main(args) -> int:
     from ..experiment import make_plan, run_plan
     from ..experiment.execute import pending
     from ..experiment.figures import write_figures
-    from ..experiment.report import summarise, write_tables
+    from ..experiment.report import bar_verdict, summarise, write_tables
     from ..scenario import load_scenario
 
     seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else None
@@ -74,5 +74,6 @@ def main(args) -> int:
         written += write_figures(records, scenario, args.out, sonar=meta["sonar"])
     print(json.dumps({k: summary[k] for k in ("runs", "runs_with_collision", "collisions", "deadlocks", "timeouts",
                                                "waypoints_reached_fraction", "min_clearance_m")}, indent=1))
+    print("\n".join(bar_verdict(summary, str(args.out / "failures.md"))))
     print(f"{len(plan)} runs in the plan; this invocation took {wall_s:.1f} s; wrote {len(written)} files to {args.out}")
     return 0

@@ -60,6 +60,28 @@ def summarise(records: list[dict], meta: dict) -> dict:
     return {**meta, **group_figures(paper), "per_layout": per_layout, "baselines": baselines, "failing_runs": failing}
 
 
+def bar_verdict(summary: dict, failures_path: str, max_listed: int = 10) -> list[str]:
+    """The paper's bar (no collision, no deadlock, every waypoint reached) as printed lines: met by
+    every run, or how many runs fail and, for the first max_listed of them, what failed."""
+    n, failing = summary["runs"], summary["failing_runs"]
+    head = "the paper's bar (no collision, no deadlock, every waypoint reached):"
+    if not failing:
+        return [f"{head} met by all {n} runs"]
+    lines = [f"{head} {len(failing)} of {n} runs fail; why, run by run: {failures_path}"]
+    for f in failing[:max_listed]:
+        what = []
+        if f["collisions"]:
+            what.append(f"{f['collisions']} contact{'s' if f['collisions'] != 1 else ''}")
+        if f["deadlock"]:
+            what.append("a deadlock")
+        if f["waypoints_reached"] < f["waypoints_total"]:
+            what.append(f"{f['waypoints_reached']} of {f['waypoints_total']} waypoints ({f['outcome']})")
+        lines.append(f"  {f['key']}: {', '.join(what)}")
+    if len(failing) > max_listed:
+        lines.append(f"  ... and {len(failing) - max_listed} more")
+    return lines
+
+
 def _fmt(v) -> str:
     if isinstance(v, float):
         return "nan" if math.isnan(v) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
