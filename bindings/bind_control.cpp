@@ -232,6 +232,13 @@ void bind_control(py::module_& parent) {
                      "the age margin only for echoes the memory's edge band kept")
       .def_readwrite("object_radius_m", &ArcGuardParams::object_radius_m,
                      "> 0: each echo is the near side of a disc of this radius beyond it, seen from its sensor [m]; 0: off");
+  params_class<MoverHoldParams>(m, "MoverHoldParams",
+                                "Holding still for an approaching mover: V <= 0 for hold_s after an echo closing on its sensor.")
+      .def_readwrite("hold_s", &MoverHoldParams::hold_s, "V held at most 0 this long after the last such echo [s]; 0: off")
+      .def_readwrite("radius_m", &MoverHoldParams::radius_m, "echoes within this distance of the robot's centre [m]")
+      .def_readwrite("min_closing_m_s", &MoverHoldParams::min_closing_m_s,
+                     "closing on their sensor at least this fast (the robot's own motion taken out) [m/s]")
+      .def_readwrite("min_ticks", &MoverHoldParams::min_ticks, "on at least this many ticks in a row");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {
@@ -250,6 +257,7 @@ void bind_control(py::module_& parent) {
       .def_readwrite("aff", &ControllerParams::aff)
       .def_readwrite("memory", &ControllerParams::memory)
       .def_readwrite("guard", &ControllerParams::guard)
+      .def_readwrite("mover_hold", &ControllerParams::mover_hold)
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
       .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
@@ -331,7 +339,8 @@ void bind_control(py::module_& parent) {
       .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells)
       .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds")
       .def_readonly("arc_guarded", &ControllerOutput::arc_guarded, "the arc guard lowered V")
-      .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]");
+      .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]")
+      .def_readonly("mover_hold", &ControllerOutput::mover_hold, "V held at most 0 for an approaching mover");
 
   py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
       .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),

@@ -40,7 +40,7 @@ FlowFollowingParams = _k.FlowFollowingParams
 default_regions = _k.default_regions
 
 _PRESET = "controller.toml"
-_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "guard", "geometry")
+_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "guard", "mover_hold", "geometry")
 _TOP_LEVEL = ("energy_cap", "clutter_floor", "clutter_floor_row_fraction", "stop_when_blind", "steering_full_speed_m_s")
 
 
@@ -159,6 +159,7 @@ class StepResult:
     omega_limited: bool             # the layer's |omega| was clamped to omega_max
     arc_guarded: bool               # the arc guard lowered V (docs/controller.md "The arc guard")
     v_unguarded_m_s: float          # V before the arc guard [m/s]
+    mover_hold: bool = False        # V held at most 0 for an approaching mover (docs/controller.md "Holding for a mover")
 
 
 def _layer_state(report) -> LayerState:
@@ -215,7 +216,8 @@ class LayeredController:
             sensors_used=tuple(j for j in range(self._c.sensor_count) if o.sensors_used >> j & 1),
             n_sensors_missing=o.n_sensors_missing, sanitised_cells=o.sanitised_cells,
             input_sanitised=o.input_sanitised, v_limited=o.v_limited, omega_limited=o.omega_limited,
-            remembered_echoes=o.remembered_echoes, arc_guarded=o.arc_guarded, v_unguarded_m_s=o.v_unguarded_m_s)
+            remembered_echoes=o.remembered_echoes, arc_guarded=o.arc_guarded, v_unguarded_m_s=o.v_unguarded_m_s,
+            mover_hold=o.mover_hold)
 
     def mark_stale(self, sensor: int, stale: bool = True) -> None:
         """Ignore sensor ``sensor`` (index into the layout) from now on, or use it again."""

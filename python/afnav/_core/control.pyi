@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'MoverHoldParams', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -681,6 +681,52 @@ class ArcGuardParams:
     @speed_steps.setter
     def speed_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+class MoverHoldParams:
+    """
+    Holding still for an approaching mover: V <= 0 for hold_s after an echo closing on its sensor.
+    """
+    def __getstate__(self) -> bytes:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __setstate__(self, arg0: bytes) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Throws ValueError naming the field and value.
+        """
+    @property
+    def hold_s(self) -> float:
+        """
+        V held at most 0 this long after the last such echo [s]; 0: off
+        """
+    @hold_s.setter
+    def hold_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_closing_m_s(self) -> float:
+        """
+        closing on their sensor at least this fast (the robot's own motion taken out) [m/s]
+        """
+    @min_closing_m_s.setter
+    def min_closing_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_ticks(self) -> int:
+        """
+        on at least this many ticks in a row
+        """
+    @min_ticks.setter
+    def min_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def radius_m(self) -> float:
+        """
+        echoes within this distance of the robot's centre [m]
+        """
+    @radius_m.setter
+    def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ControllerParams:
     """
     All parameters of the layered controller.
@@ -691,6 +737,7 @@ class ControllerParams:
     guard: ArcGuardParams
     limits: RobotLimits
     memory: EchoMemoryParams
+    mover_hold: MoverHoldParams
     oa: ObstacleAvoidanceParams
     rcf: ReactiveCorridorParams
     def __init__(self) -> None:
@@ -973,6 +1020,11 @@ class ControllerOutput:
     @property
     def layer(self) -> ActiveLayer:
         ...
+    @property
+    def mover_hold(self) -> bool:
+        """
+        V held at most 0 for an approaching mover
+        """
     @property
     def n_sensors_missing(self) -> int:
         ...

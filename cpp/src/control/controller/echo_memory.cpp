@@ -5,7 +5,8 @@
 
 namespace afnav {
 
-EchoMemory::EchoMemory(const EchoMemoryParams& params) : params_(params) {
+EchoMemory::EchoMemory(const EchoMemoryParams& params, bool measure_closing)
+    : params_(params), measure_closing_(measure_closing || params.edge_approach_measured) {
   echoes_.reserve(static_cast<std::size_t>(std::max(params_.capacity, 0)));
 }
 
@@ -83,7 +84,7 @@ void EchoMemory::measure_closing(const SensorMount& mount, const PolarGrid& grid
 
 void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row) {
   if (echoes_.empty()) return;
-  if (params_.edge_approach_measured && first_row != nullptr) measure_closing(mount, grid, first_row);
+  if (measure_closing_ && first_row != nullptr) measure_closing(mount, grid, first_row);
   const double r_lo = grid.r_min_m + params_.visible_margin_m, r_hi = grid.r_max_m;
   const double r_band = r_lo + params_.edge_band_m;  // below it: the blind range's edge band
   const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi, r2_band = r_band * r_band;

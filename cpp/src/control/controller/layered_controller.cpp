@@ -49,7 +49,10 @@ struct SteadyClock {
 }  // namespace
 
 LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid grid, ControllerParams params)
-    : layout_(std::move(layout)), grid_(grid), params_(std::move(params)), memory_(params_.memory) {
+    : layout_(std::move(layout)),
+      grid_(grid),
+      params_(std::move(params)),
+      memory_(params_.memory, params_.mover_hold.hold_s > 0.0) {
   validate_layout(layout_);
   validate_grid_size(grid_);
   params_.validate();
@@ -104,6 +107,7 @@ void LayeredController::reset() {
   ca_turn_sign_ = 1;
   ticks_since_ca_ = 1 << 30;
   follow_through_left_ = 0;
+  mover_hold_ticks_left_ = 0;
   has_d_p_ = false;
   d_p_m_ = 0.0;
   memory_.clear();
@@ -305,6 +309,23 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
                                        p.geometry.robot_radius_m, p.guard);
     out.arc_guarded = g.limited;
     limited.command.v_m_s = g.v_m_s;
+  }
+  if (p.mover_hold.hold_s > 0.0) {
+    // Holding for a mover (MoverHoldParams): a new echo near the robot closing on its sensor
+    // restarts the hold; while it lasts, V is at most 0.
+    const MoverHoldParams& h = p.mover_hold;
+    const double r2 = h.radius_m * h.radius_m;
+    for (const RememberedEcho& e : memory_.echoes())
+      if (e.age_s <= 0.f && e.closing_ticks >= h.min_ticks && e.closing_m_s >= h.min_closing_m_s &&
+          e.position_m.squaredNorm() <= r2)
+        mover_hold_ticks_left_ = std::max(1, static_cast<int>(std::lround(h.hold_s / p.memory.tick_period_s)));
+    if (mover_hold_ticks_left_ > 0) {
+      --mover_hold_ticks_left_;
+      if (out.n_sensors_used > 0) {
+        out.mover_hold = true;
+        limited.command.v_m_s = std::min(limited.command.v_m_s, 0.0);
+      }
+    }
   }
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;

@@ -125,6 +125,15 @@ void ArcGuardParams::validate() const {
   if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
 }
 
+void MoverHoldParams::validate() const {
+  const char* where = "MoverHoldParams";
+  require_non_negative(where, "hold_s", hold_s);
+  if (hold_s > 600.0) fail_argument(where, "hold_s", hold_s, "must be <= 600");
+  require_positive(where, "radius_m", radius_m);
+  require_non_negative(where, "min_closing_m_s", min_closing_m_s);
+  if (min_ticks < 1 || min_ticks > 100) fail_argument(where, "min_ticks", min_ticks, "must be in [1, 100]");
+}
+
 void ControllerParams::validate() const {
   limits.validate();
   ca.validate();
@@ -133,6 +142,7 @@ void ControllerParams::validate() const {
   aff.validate();
   memory.validate();
   guard.validate();
+  mover_hold.validate();
   geometry.validate();
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";
@@ -149,6 +159,9 @@ void ControllerParams::validate() const {
   if (ca.reverse_v_m_s < limits.v_min_m_s)
     fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
                   "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
+  if (mover_hold.hold_s > 0.0 && !(memory.horizon_s > 0.0))
+    fail_argument(where, "mover_hold.hold_s", mover_hold.hold_s,
+                  "needs the echo memory, which measures the closing speeds (memory.horizon_s > 0)");
   if (memory.guard_record_threshold > 0.0 && !(memory.guard_record_threshold < oa.threshold))
     fail_argument(where, "memory.guard_record_threshold", memory.guard_record_threshold,
                   "must be < oa.threshold = " + detail::to_text(oa.threshold) + " (echoes above T_OA are remembered anyway), or 0 (off)");

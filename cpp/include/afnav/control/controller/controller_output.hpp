@@ -47,6 +47,7 @@ struct ControllerOutput {
   bool omega_limited = false;     // the layer's |omega| exceeded omega_max
   bool arc_guarded = false;       // the arc guard lowered V (arc_guard.hpp)
   double v_unguarded_m_s = 0.0;   // V before the arc guard (within the limits) [m/s]
+  bool mover_hold = false;        // V held at most 0 for an approaching mover (MoverHoldParams)
 
   LayerReport ca, ca_rear, oa, rcf;
   int ca_consecutive = 0;         // consecutive ticks CA has acted, this one included

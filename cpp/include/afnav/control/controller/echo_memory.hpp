@@ -49,7 +49,9 @@ struct RememberedEcho {
 
 class EchoMemory {
  public:
-  explicit EchoMemory(const EchoMemoryParams& params);
+  // measure_closing: each new echo's closing speed is measured (RememberedEcho::closing_m_s) also
+  // without edge_approach_measured (for MoverHoldParams).
+  explicit EchoMemory(const EchoMemoryParams& params, bool measure_closing = false);
 
   // The robot moved with (v, omega) for dt: every echo moves the opposite way in the robot frame
   // (exact unicycle arc) and ages by dt; echoes past the horizon (the near horizon within
@@ -89,6 +91,7 @@ class EchoMemory {
   void measure_closing(const SensorMount& mount, const PolarGrid& grid, const int* first_row);
 
   EchoMemoryParams params_;
+  bool measure_closing_ = false;  // params_.edge_approach_measured, or asked for by the constructor
   std::vector<RememberedEcho> echoes_;  // capacity reserved once: no allocation per tick
   struct ColumnMatch {
     float drop_m = 0.f;      // last tick's echo's range now - this tick's first echo's range [m]

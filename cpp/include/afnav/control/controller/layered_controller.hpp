@@ -102,6 +102,7 @@ class LayeredController {
   int ca_turn_sign_ = 1;
   int ticks_since_ca_ = 1 << 30;  // ticks since CA last acted (turn memory)
   int follow_through_left_ = 0;   // ticks of follow-through still allowed
+  int mover_hold_ticks_left_ = 0;  // ticks V is still held at most 0 for an approaching mover (this one included)
   bool has_d_p_ = false;
   double d_p_m_ = 0.0;
 };

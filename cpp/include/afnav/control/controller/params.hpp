@@ -199,6 +199,22 @@ struct ArcGuardParams {
   void validate() const;
 };
 
+// Holding still for an approaching mover (docs/controller.md "Holding for a mover"; an afnav
+// addition, off by default). A reflector whose echo came nearer by 3-15 cm per tick on min_ticks
+// ticks in a row, after the robot's own motion is taken out (EchoMemory's closing speed: a wall or
+// a standing person measures 0), walks towards the robot. Once one is seen within radius_m of the
+// robot's centre closing at min_closing_m_s or more, V is held at most 0 for hold_s: a person or an
+// AGV walking up to a robot stops just outside, or inside, the sonar's 0.5 m blind range, and a
+// robot that drives on then touches what it can no longer see. Turning on the spot, and CA's
+// reversing, stay allowed. Needs the echo memory (memory.horizon_s > 0).
+struct MoverHoldParams {
+  double hold_s = 0.0;            // [s], >= 0, rounded to whole ticks (memory.tick_period_s), at least 1; 0: off
+  double radius_m = 0.9;          // [m], > 0; echoes are remembered within memory.record_radius_m only
+  double min_closing_m_s = 0.3;   // [m/s], >= 0
+  int min_ticks = 2;              // closing on this many ticks in a row, in [1, 100]
+  void validate() const;
+};
+
 struct ControllerParams {
   RobotLimits limits;
   CollisionAvoidanceParams ca;
@@ -207,6 +223,7 @@ struct ControllerParams {
   FlowFollowingParams aff;
   EchoMemoryParams memory;
   ArcGuardParams guard;  // the arc guard on the final command (arc_guard.hpp); horizon_s = 0: off
+  MoverHoldParams mover_hold;  // V held at most 0 after an approaching mover (hold_s = 0: off)
   RegionGeometry geometry;                         // builds the default regions
   std::optional<ControllerRegions> custom_regions;  // replaces them when set
   double energy_cap = 1000.0;  // cells above this (and +inf) count as this amplitude
