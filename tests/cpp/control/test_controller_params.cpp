@@ -1,6 +1,8 @@
 // ControllerParams: defaults, validation naming field and value, default regions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "afnav/control/controller/layered_controller.hpp"
@@ -55,6 +57,19 @@ TEST(ControllerParams, ValidateNamesFieldAndValue) {
   p = ControllerParams{};
   p.custom_regions = ControllerRegions{};  // empty regions
   EXPECT_NE(message_of(p).find("ControllerRegions.ca"), std::string::npos) << message_of(p);
+}
+
+TEST(ErrorText, NumbersReadAsWritten) {
+  EXPECT_EQ(detail::to_text(0.15), "0.15");
+  EXPECT_EQ(detail::to_text(-0.1), "-0.1");
+  EXPECT_EQ(detail::to_text(100000.0), "100000");
+  EXPECT_EQ(detail::to_text(0.0), "0");
+  EXPECT_EQ(detail::to_text(1e-12), "1e-12");
+  EXPECT_EQ(detail::to_text(2.5e20), "2.5e+20");
+  EXPECT_EQ(detail::to_text(std::nan("")), "nan");
+  EXPECT_EQ(detail::to_text(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(detail::to_text(0.1f), "0.1");  // a float's own shortest text, not its double's
+  EXPECT_EQ(detail::to_text(3), "3");
 }
 
 TEST(ControllerParams, DefaultRegionsFollowTheGeometry) {
