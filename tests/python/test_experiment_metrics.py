@@ -113,3 +113,17 @@ def test_failure_events_place_each_failure_where_its_record_says(tmp_path):
     assert [(e["x_m"], e["y_m"], e["run"]) for e in ev["missed"]] == [(13.5, 0.6, "L7 s29")]
     path = failure_map(records, load_scenario("office"), tmp_path / "failures.png")
     assert path.stat().st_size > 10_000
+
+
+def test_a_run_failing_at_two_places_is_labelled_at_both():
+    from afnav.experiment.figures import failure_events, labelled_events
+
+    records = [
+        # Two contacts 0.28 m apart: one place, one label.
+        _record("3", 1, contacts=[(8.6, 8.7, "AGV (hall)"), (8.8, 8.9, "AGV (hall)")]),
+        # A contact in the hall and, 12 m away, the end short of a waypoint: two labels.
+        _record("3", 12, contacts=[(8.6, 8.7, "AGV (hall)")], missed={"waypoint_index": 2, "x_m": 13.5, "y_m": 0.6},
+                reached=2),
+    ]
+    got = [(e["run"], e["x_m"], e["y_m"]) for e in labelled_events(failure_events(records), spacing_m=1.5)]
+    assert got == [("L3 s1", 8.6, 8.7), ("L3 s12", 8.6, 8.7), ("L3 s12", 13.5, 0.6)]

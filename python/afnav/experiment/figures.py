@@ -108,10 +108,24 @@ def failure_events(records) -> dict:
     return out
 
 
-def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
+def labelled_events(ev: dict, spacing_m: float) -> list[dict]:
+    """The events of failure_events that get a label: a run's contacts, then deadlocks, then its end
+    short of a waypoint, each unless one of that run's labelled events lies within spacing_m, so a
+    run that fails at two places is labelled at both."""
+    labelled = []
+    for key in ("contacts", "deadlocks", "missed"):
+        for e in ev[key]:
+            if all(o["run"] != e["run"] or np.hypot(o["x_m"] - e["x_m"], o["y_m"] - e["y_m"]) > spacing_m
+                   for o in labelled):
+                labelled.append(e)
+    return labelled
+
+
+def failure_map(records, scenario, path: Path, max_labels: int = 40, label_spacing_m: float = 0.6) -> Path:
     """The map with every failure of the runs where it happened: contacts (x, coloured by what was
     touched), the start of every deadlock episode (square), the end of every run that missed a
-    waypoint (triangle), each labelled with its run while there are at most max_labels runs."""
+    waypoint (triangle), each labelled with its run (once per place: events of a run within
+    label_spacing_m of one already labelled share its label) while at most max_labels runs failed."""
     ev = failure_events(records)
     fig, ax, (x0, x1, y0, y1) = _map_axes(scenario)
     draw_map(ax, scenario, agents=True)
@@ -126,15 +140,14 @@ def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
         if ev[key]:
             ax.plot([e["x_m"] for e in ev[key]], [e["y_m"] for e in ev[key]], marker, mfc="none", mec=colour,
                     ms=10, mew=1.8, zorder=8, label=f"{label} ({len(ev[key])})")
-    first = {}
-    for key in ("contacts", "deadlocks", "missed"):
-        for e in ev[key]:
-            first.setdefault(e["run"], e)
-    if len(first) <= max_labels:
+    labelled = labelled_events(ev, label_spacing_m)
+    runs_failed = {e["run"] for e in labelled}
+    if len(runs_failed) <= max_labels:
         # Each label goes to the lowest of the slots above its point whose box (about 0.8 x 0.22 m
         # at this size) overlaps none placed before it.
         placed = []
-        for run, e in first.items():
+        for e in labelled:
+            run = e["run"]
             lx = e["x_m"] + 0.08
             ly = next(e["y_m"] + 0.06 + 0.24 * k for k in range(50)
                       if all(abs(lx - px) > 0.85 or abs(e["y_m"] + 0.06 + 0.24 * k - py) > 0.23 for px, py in placed))
@@ -145,7 +158,7 @@ def failure_map(records, scenario, path: Path, max_labels: int = 40) -> Path:
                         arrowprops={"arrowstyle": "-", "lw": 0.5, "color": "0.45"} if lifted else None)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
-    if first:
+    if labelled:
         ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
     failing = len({r["key"] for r in records if r["collisions"] > 0 or r["deadlock"]
                    or r["waypoints_reached"] < r["waypoints_total"]})
