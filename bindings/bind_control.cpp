@@ -238,7 +238,9 @@ void bind_control(py::module_& parent) {
       .def_readwrite("radius_m", &MoverHoldParams::radius_m, "echoes within this distance of the robot's centre [m]")
       .def_readwrite("min_closing_m_s", &MoverHoldParams::min_closing_m_s,
                      "closing on their sensor at least this fast (the robot's own motion taken out) [m/s]")
-      .def_readwrite("min_ticks", &MoverHoldParams::min_ticks, "on at least this many ticks in a row");
+      .def_readwrite("min_ticks", &MoverHoldParams::min_ticks, "on at least this many ticks in a row")
+      .def_readwrite("reverse_v_m_s", &MoverHoldParams::reverse_v_m_s,
+                     "< 0: V at most this during a hold for a mover ahead, CA's rear guard clear [m/s]; 0: stand");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {

@@ -727,6 +727,14 @@ class MoverHoldParams:
     @radius_m.setter
     def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def reverse_v_m_s(self) -> float:
+        """
+        < 0: V at most this during a hold for a mover ahead, CA's rear guard clear [m/s]; 0: stand
+        """
+    @reverse_v_m_s.setter
+    def reverse_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ControllerParams:
     """
     All parameters of the layered controller.

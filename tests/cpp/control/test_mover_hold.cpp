@@ -55,7 +55,9 @@ TEST(MoverHold, AReflectorWalkingUpHoldsTheRobotForHoldSecondsAfterItStops) {
     } else {
       EXPECT_DOUBLE_EQ(h.v_m_s, t.v_m_s) << "tick " << k << ": outside the hold, the twin's command";
     }
-    if (first_hold < 0) EXPECT_LT(ticks_inside, 3) << "tick " << k << ": three sightings inside make two closings";
+    if (first_hold < 0) {
+      EXPECT_LT(ticks_inside, 3) << "tick " << k << ": three sightings inside make two closings";
+    }
   }
   ASSERT_GE(first_hold, 0) << "never held";
   // Remembered within 0.9 m of the centre from 0.85 m on (the blob's rising edge at 0.90 m lies just
@@ -79,6 +81,51 @@ TEST(MoverHold, AWallTheRobotDrivesUpToNeverHoldsIt) {
   }
 }
 
+// Backing away (reverse_v_m_s < 0), layout 6 (a front sonar and one looking back from the centre):
+// a walker coming up ahead, with nothing behind, makes V at most reverse_v_m_s while the hold
+// lasts; with a post 0.6 m behind the rear sonar (CA's rear guard sees it), or with the walker
+// coming up from behind, the robot stands (V at most 0). Outside the hold: the twin's command.
+struct ReverseCase {
+  double walker_sign;  // +1: it comes up ahead, -1: from behind
+  bool post_behind;
+  double expected_v_max_m_s;
+};
+
+TEST(MoverHold, WithReverseItBacksAwayFromAMoverAheadWhileNothingIsBehind) {
+  const double reverse_v_m_s = -0.1;
+  for (const ReverseCase c : {ReverseCase{1.0, false, reverse_v_m_s}, ReverseCase{1.0, true, 0.0},
+                              ReverseCase{-1.0, false, 0.0}}) {
+    ControllerParams p = with_hold(3.0);
+    p.mover_hold.reverse_v_m_s = reverse_v_m_s;
+    LayeredController held(table1_layout(6), PolarGrid{}, p);
+    LayeredController twin(table1_layout(6), PolarGrid{}, with_hold(0.0));
+    const std::string what = std::string(c.walker_sign > 0 ? "ahead" : "behind") + (c.post_behind ? ", post behind" : "");
+    double x_m = 1.40;  // distance of the walker's near side from the robot's centre
+    int holds = 0;
+    for (int k = 0; k < 60; ++k) {
+      if (k > 0 && x_m > 0.80 + 1e-9) x_m -= 0.05;
+      std::vector<test::Reflector> scene = {{c.walker_sign * x_m, 0.0, 0.3}};
+      if (c.post_behind) scene.push_back({-0.60, 0.0, 0.3});
+      const auto images = render_scene(held.layout(), held.grid(), scene, 1e-3);
+      held.set_odometry(0.0, 0.0);
+      twin.set_odometry(0.0, 0.0);
+      const ControllerOutput h = held.step(images.data(), 0.3, 0.0);
+      const ControllerOutput t = twin.step(images.data(), 0.3, 0.0);
+      EXPECT_DOUBLE_EQ(h.omega_rad_s, t.omega_rad_s) << what << ", tick " << k;
+      if (c.post_behind) {
+        EXPECT_TRUE(t.ca_rear.active) << what << ", tick " << k << ": the rear guard sees the post";
+      }
+      if (h.mover_hold) {
+        ++holds;
+        EXPECT_DOUBLE_EQ(h.v_m_s, std::min(t.v_m_s, c.expected_v_max_m_s)) << what << ", tick " << k;
+      } else {
+        EXPECT_DOUBLE_EQ(h.v_m_s, t.v_m_s) << what << ", tick " << k;
+      }
+    }
+    EXPECT_GE(holds, 30) << what << ": held from the walker's last step on";
+  }
+}
+
 TEST(MoverHold, ParamsValidateNameTheField) {
   MoverHoldParams p;
   EXPECT_NO_THROW(p.validate());
@@ -98,6 +145,16 @@ TEST(MoverHold, ParamsValidateNameTheField) {
   p = MoverHoldParams{};
   p.min_ticks = 0;
   EXPECT_THROW(p.validate(), InvalidArgument);
+  for (double bad : {0.05, -1.5, std::nan("")}) {
+    p = MoverHoldParams{};
+    p.reverse_v_m_s = bad;
+    try {
+      p.validate();
+      FAIL() << bad;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("reverse_v_m_s"), std::string::npos) << e.what();
+    }
+  }
   ControllerParams c = with_hold(3.0);
   c.memory.horizon_s = 0.0;  // no memory: nothing measures the closing speeds
   try {

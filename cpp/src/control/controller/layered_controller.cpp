@@ -108,6 +108,7 @@ void LayeredController::reset() {
   ticks_since_ca_ = 1 << 30;
   follow_through_left_ = 0;
   mover_hold_ticks_left_ = 0;
+  mover_hold_ahead_ = false;
   has_d_p_ = false;
   d_p_m_ = 0.0;
   memory_.clear();
@@ -315,15 +316,24 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     // restarts the hold; while it lasts, V is at most 0.
     const MoverHoldParams& h = p.mover_hold;
     const double r2 = h.radius_m * h.radius_m;
+    bool started = false, ahead = false;
     for (const RememberedEcho& e : memory_.echoes())
       if (e.age_s <= 0.f && e.closing_ticks >= h.min_ticks && e.closing_m_s >= h.min_closing_m_s &&
-          e.position_m.squaredNorm() <= r2)
-        mover_hold_ticks_left_ = std::max(1, static_cast<int>(std::lround(h.hold_s / p.memory.tick_period_s)));
+          e.position_m.squaredNorm() <= r2) {
+        started = true;
+        ahead = ahead || e.position_m.x() > 0.0;
+      }
+    if (started) {
+      mover_hold_ticks_left_ = std::max(1, static_cast<int>(std::lround(h.hold_s / p.memory.tick_period_s)));
+      mover_hold_ahead_ = ahead;
+    }
     if (mover_hold_ticks_left_ > 0) {
       --mover_hold_ticks_left_;
       if (out.n_sensors_used > 0) {
         out.mover_hold = true;
-        limited.command.v_m_s = std::min(limited.command.v_m_s, 0.0);
+        // Backing away from a mover ahead while nothing is seen behind (reverse_v_m_s < 0).
+        const double v_max = mover_hold_ahead_ && !out.ca_rear.active ? h.reverse_v_m_s : 0.0;
+        limited.command.v_m_s = std::min(limited.command.v_m_s, v_max);
       }
     }
   }

@@ -132,6 +132,8 @@ void MoverHoldParams::validate() const {
   require_positive(where, "radius_m", radius_m);
   require_non_negative(where, "min_closing_m_s", min_closing_m_s);
   if (min_ticks < 1 || min_ticks > 100) fail_argument(where, "min_ticks", min_ticks, "must be in [1, 100]");
+  if (!(reverse_v_m_s >= -1.0 && reverse_v_m_s <= 0.0))
+    fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be in [-1, 0]");
 }
 
 void ControllerParams::validate() const {
@@ -158,6 +160,9 @@ void ControllerParams::validate() const {
                   "must be <= limits.omega_max_rad_s = " + detail::to_text(limits.omega_max_rad_s));
   if (ca.reverse_v_m_s < limits.v_min_m_s)
     fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
+                  "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
+  if (mover_hold.reverse_v_m_s < limits.v_min_m_s)
+    fail_argument(where, "mover_hold.reverse_v_m_s", mover_hold.reverse_v_m_s,
                   "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
   if (mover_hold.hold_s > 0.0 && !(memory.horizon_s > 0.0))
     fail_argument(where, "mover_hold.hold_s", mover_hold.hold_s,

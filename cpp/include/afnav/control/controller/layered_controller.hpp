@@ -103,6 +103,7 @@ class LayeredController {
   int ticks_since_ca_ = 1 << 30;  // ticks since CA last acted (turn memory)
   int follow_through_left_ = 0;   // ticks of follow-through still allowed
   int mover_hold_ticks_left_ = 0;  // ticks V is still held at most 0 for an approaching mover (this one included)
+  bool mover_hold_ahead_ = false;  // the echo that last started the hold lay ahead of the centre (x > 0)
   bool has_d_p_ = false;
   double d_p_m_ = 0.0;
 };
