@@ -8,18 +8,12 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/error.hpp"
+#include "validation_error.hpp"
 
 namespace afnav {
 namespace {
 
-std::string message_of(const ControllerParams& p) {
-  try {
-    p.validate();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string message_of(const ControllerParams& p) { return test::validation_error(p); }
 
 TEST(ControllerParams, DefaultsAreValidAndThePapersWhereItGivesThem) {
   const ControllerParams p;

@@ -14,11 +14,13 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
 #include "test_controller_scene.hpp"
+#include "validation_error.hpp"
 
 namespace afnav {
 namespace {
 using test::render_scene;
 using test::table1_layout;
+using test::validation_error;
 
 ControllerParams with_hold(double hold_s) {
   ControllerParams p;
@@ -127,43 +129,29 @@ TEST(MoverHold, WithReverseItBacksAwayFromAMoverAheadWhileNothingIsBehind) {
 }
 
 TEST(MoverHold, ParamsValidateNameTheField) {
+  EXPECT_EQ(validation_error(MoverHoldParams{}), "");
   MoverHoldParams p;
-  EXPECT_NO_THROW(p.validate());
   for (double bad : {-0.1, std::nan("")}) {
     p = MoverHoldParams{};
     p.hold_s = bad;
-    try {
-      p.validate();
-      FAIL() << bad;
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find("hold_s"), std::string::npos) << e.what();
-    }
+    EXPECT_NE(validation_error(p).find("hold_s"), std::string::npos) << bad << ": " << validation_error(p);
   }
   p = MoverHoldParams{};
   p.radius_m = 0.0;
-  EXPECT_THROW(p.validate(), InvalidArgument);
+  EXPECT_NE(validation_error(p).find("radius_m"), std::string::npos) << validation_error(p);
   p = MoverHoldParams{};
   p.min_ticks = 0;
-  EXPECT_THROW(p.validate(), InvalidArgument);
+  EXPECT_NE(validation_error(p).find("min_ticks"), std::string::npos) << validation_error(p);
   for (double bad : {0.05, -1.5, std::nan("")}) {
     p = MoverHoldParams{};
     p.reverse_v_m_s = bad;
-    try {
-      p.validate();
-      FAIL() << bad;
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find("reverse_v_m_s"), std::string::npos) << e.what();
-    }
+    EXPECT_NE(validation_error(p).find("reverse_v_m_s"), std::string::npos) << bad << ": " << validation_error(p);
   }
   ControllerParams c = with_hold(3.0);
   c.memory.horizon_s = 0.0;  // no memory: nothing measures the closing speeds
-  try {
-    c.validate();
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("mover_hold.hold_s"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("memory.horizon_s"), std::string::npos) << e.what();
-  }
+  const std::string message = validation_error(c);
+  EXPECT_NE(message.find("mover_hold.hold_s"), std::string::npos) << message;
+  EXPECT_NE(message.find("memory.horizon_s"), std::string::npos) << message;
 }
 
 }  // namespace
