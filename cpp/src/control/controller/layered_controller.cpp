@@ -313,7 +313,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   }
   if (p.mover_hold.hold_s > 0.0) {
     // Holding for a mover (MoverHoldParams): a new echo near the robot closing on its sensor
-    // restarts the hold; while it lasts, V is at most 0.
+    // restarts the hold; while it lasts, V is at most 0 (at most reverse_v_m_s for a mover ahead).
     const MoverHoldParams& h = p.mover_hold;
     const double r2 = h.radius_m * h.radius_m;
     bool started = false, ahead = false;

@@ -212,7 +212,7 @@ struct MoverHoldParams {
   double radius_m = 0.9;          // [m], > 0; echoes are remembered within memory.record_radius_m only
   double min_closing_m_s = 0.3;   // [m/s], >= 0
   int min_ticks = 2;              // closing on this many ticks in a row, in [1, 100]
-  // Backing away instead of standing (in [-1, 0] m/s; 0: stand): while the hold lasts and the echo
+  // Backing away instead of standing ([m/s], in [limits.v_min_m_s, 0]; 0: stand): while the hold lasts and the echo
   // that last started it lay ahead of the robot's centre (x > 0), V is at most this, unless CA's
   // rear guard sees something behind. Made so that the mover comes out of the blind range again.
   double reverse_v_m_s = 0.0;
