@@ -140,6 +140,12 @@ void bind_control(py::module_& parent) {
                      "unobservable echoes this close to the robot's centre are kept near_horizon_s [m]")
       .def_readwrite("guard_near_horizon_s", &EchoMemoryParams::guard_near_horizon_s,
                      "unobservable echoes within near_radius_m are kept this long for the arc guard alone [s]; 0: off")
+      .def_readwrite("confirmed_horizon_s", &EchoMemoryParams::confirmed_horizon_s,
+                     "a parallax-confirmed echo within near_radius_m is kept this long [s]; 0: off")
+      .def_readwrite("confirm_radius_m", &EchoMemoryParams::confirm_radius_m,
+                     "an echo heard again this close to where it was first heard confirms it [m]")
+      .def_readwrite("confirm_motion_m", &EchoMemoryParams::confirm_motion_m,
+                     "an echo confirms only once the robot moved this much since its place was first heard (path + 0.5 m x |turn| [rad]) [m]")
       .def_readwrite("near_horizon_s", &EchoMemoryParams::near_horizon_s,
                      "how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)")
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")

@@ -217,6 +217,30 @@ class EchoMemoryParams:
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def confirm_motion_m(self) -> float:
+        """
+        an echo confirms only once the robot moved this much since its place was first heard (path + 0.5 m x |turn| [rad]) [m]
+        """
+    @confirm_motion_m.setter
+    def confirm_motion_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confirm_radius_m(self) -> float:
+        """
+        an echo heard again this close to where it was first heard confirms it [m]
+        """
+    @confirm_radius_m.setter
+    def confirm_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confirmed_horizon_s(self) -> float:
+        """
+        a parallax-confirmed echo within near_radius_m is kept this long [s]; 0: off
+        """
+    @confirmed_horizon_s.setter
+    def confirmed_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def edge_approach_guard_only(self) -> bool:
         """
         an echo so moved is for the arc guard alone

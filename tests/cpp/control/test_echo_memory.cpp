@@ -438,6 +438,64 @@ TEST(EchoMemory, TheGuardsNearHorizonKeepsANearEchoForTheGuardAlone) {
   EXPECT_FALSE(both.guard_only(both.echoes()[0]));
 }
 
+// confirmed_horizon_s: a fixed reflector heard from poses 0.1 m apart is confirmed and kept near
+// the robot past the 3 s horizon; a "ghost" that moves with the robot (as a sidelobe at one range
+// beside a strong echo does) and a fixed reflector heard only while the robot stood are not. Truth:
+// world-frame geometry of a robot driving straight along x.
+TEST(EchoMemory, AParallaxConfirmedEchoOutlivesTheHorizonNearTheRobot) {
+  EchoMemoryParams p = on(3.0);
+  p.near_radius_m = 0.7;
+  p.confirmed_horizon_s = 10.0;
+  p.confirm_radius_m = 0.05;
+  p.confirm_motion_m = 0.1;
+  EchoMemory mem(p);
+  const Eigen::Vector2d post_world(0.8, -0.1), still_world(-0.3, 0.5);
+  double x = 0.0;  // the robot's position on the world's x axis, heading 0
+  // 8 ticks at 0.2 m/s: 0.14 m driven between the first and the last echo heard.
+  for (int tick = 0; tick < 8; ++tick) {
+    if (tick > 0) {
+      mem.predict(0.2, 0.0, 0.1);
+      x += 0.02;
+    }
+    mem.add(post_world - Eigen::Vector2d(x, 0.0), 0.4f);  // fixed in the world
+    mem.add({0.55, 0.3}, 0.4f);                           // fixed in the robot frame: a ghost
+  }
+  // Standing now: the reflector beside the robot is heard on 8 ticks without parallax.
+  for (int tick = 0; tick < 8; ++tick) {
+    mem.predict(0.0, 0.0, 0.1);
+    mem.add(still_world - Eigen::Vector2d(x, 0.0), 0.4f);
+  }
+  auto count = [&](auto pred) {
+    return std::count_if(mem.echoes().begin(), mem.echoes().end(), pred);
+  };
+  auto at = [&](const Eigen::Vector2d& world) {
+    return [&, world](const RememberedEcho& e) { return (e.position_m + Eigen::Vector2d(x, 0.0) - world).norm() < 1e-9; };
+  };
+  // The post's echoes after 0.1 m of motion since the first are confirmed (ticks 5-7: 0.1, 0.12,
+  // 0.14 m), the earlier ones not; no ghost and no echo of the standing robot is.
+  EXPECT_EQ(count([](const RememberedEcho& e) { return e.confirmed; }), 3);
+  for (const RememberedEcho& e : mem.echoes()) {
+    if (!e.confirmed) continue;
+    EXPECT_NEAR((e.anchor_m + Eigen::Vector2d(x, 0.0) - post_world).norm(), 0.0, 1e-9)
+        << "a confirmed echo's anchor is where the post was first heard";
+  }
+  // 4 s later (the 3 s horizon passed for all): only the confirmed post echoes within 0.7 m stay.
+  for (int tick = 0; tick < 40; ++tick) mem.predict(0.0, 0.0, 0.1);
+  EXPECT_EQ(mem.size(), 3u);
+  EXPECT_EQ(count(at(post_world)), 3);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_FALSE(mem.guard_only(e)) << "every layer reads them";
+  // ... until the confirmed horizon.
+  for (int tick = 0; tick < 65; ++tick) mem.predict(0.0, 0.0, 0.1);  // 10.5 s after the last was heard
+  EXPECT_EQ(mem.size(), 0u);
+
+  // Off (confirmed_horizon_s = 0, the default): nothing is confirmed, and all go at 3 s.
+  EchoMemory off(on(3.0));
+  off.add(post_world, 0.4f);
+  off.predict(0.3, 0.0, 0.5);
+  off.add(post_world - Eigen::Vector2d(0.15, 0.0), 0.4f);
+  EXPECT_FALSE(off.echoes().back().confirmed);
+}
+
 TEST(EchoMemory, ParamsValidateNameTheField) {
   EchoMemoryParams p;
   p.horizon_s = -1.0;
@@ -462,6 +520,20 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   p = EchoMemoryParams{};
   p.capacity = 0;
   EXPECT_THROW(p.validate(), InvalidArgument);
+  for (double EchoMemoryParams::*field : {&EchoMemoryParams::confirm_radius_m, &EchoMemoryParams::confirm_motion_m,
+                                           &EchoMemoryParams::confirmed_horizon_s}) {
+    p = EchoMemoryParams{};
+    p.*field = -0.1;
+    EXPECT_THROW(p.validate(), InvalidArgument);
+  }
+  p = EchoMemoryParams{};
+  p.confirm_radius_m = 0.0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("confirm_radius_m = 0"), std::string::npos) << e.what();
+  }
 }
 
 // A weak echo (a face at grazing incidence): 0.08 at its peak, 0.03 above the 0.05 clutter floor,

@@ -27,15 +27,20 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
   const float horizon = static_cast<float>(params_.horizon_s);
   const float near_horizon =
       static_cast<float>(std::max({params_.horizon_s, params_.near_horizon_s, params_.guard_near_horizon_s}));
+  const float confirmed_horizon = std::max(near_horizon, static_cast<float>(params_.confirmed_horizon_s));
   const double near_r2 = params_.near_radius_m * params_.near_radius_m;
+  motion_m_ += std::abs(v_m_s) * dt_s + 0.5 * std::abs(dtheta);
   auto keep = echoes_.begin();
   for (RememberedEcho& e : echoes_) {
     const Eigen::Vector2d q = e.position_m - t;
     e.position_m = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};  // R(-dtheta) q
     e.look = Eigen::Vector2d(c * e.look.x() + s * e.look.y(), -s * e.look.x() + c * e.look.y());
+    const Eigen::Vector2d qa = e.anchor_m - t;
+    e.anchor_m = {c * qa.x() + s * qa.y(), -s * qa.x() + c * qa.y()};
     e.age_s += dt;
     const double r2 = e.position_m.squaredNorm();
-    if (r2 <= max_d2 && e.age_s <= (r2 <= near_r2 ? near_horizon : horizon)) *keep++ = e;
+    const float limit = r2 <= near_r2 ? (e.confirmed ? confirmed_horizon : near_horizon) : horizon;
+    if (r2 <= max_d2 && e.age_s <= limit) *keep++ = e;
   }
   echoes_.erase(keep, echoes_.end());
 }
@@ -159,6 +164,21 @@ void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float s
     const Eigen::Vector2d d = position_m - sensor_m;
     if (d.norm() > 1e-9) e.look = d / d.norm();
   }
+  e.anchor_m = position_m;
+  e.anchor_motion_m = motion_m_;
+  if (params_.confirmed_horizon_s > 0.0) {
+    // The oldest chain heard at this place: an older echo whose reflector was first heard here.
+    const double r2 = params_.confirm_radius_m * params_.confirm_radius_m;
+    for (const RememberedEcho& old : echoes_) {
+      if (!(old.age_s > 0.f) || (old.anchor_m - position_m).squaredNorm() > r2) continue;
+      if (old.anchor_motion_m < e.anchor_motion_m) {
+        e.anchor_m = old.anchor_m;
+        e.anchor_motion_m = old.anchor_motion_m;
+      }
+      e.confirmed = e.confirmed || old.confirmed;
+    }
+    e.confirmed = e.confirmed || motion_m_ - e.anchor_motion_m >= params_.confirm_motion_m;
+  }
   if (echoes_.size() < static_cast<std::size_t>(params_.capacity)) {
     echoes_.push_back(e);
     return;
@@ -177,7 +197,8 @@ double EchoMemory::approach_gain(const RememberedEcho& e) const {
 
 bool EchoMemory::guard_only(const RememberedEcho& e) const {
   return e.weak || (e.walked && params_.edge_approach_guard_only) ||
-         e.age_s > static_cast<float>(std::max(params_.horizon_s, params_.near_horizon_s));
+         e.age_s > static_cast<float>(std::max({params_.horizon_s, params_.near_horizon_s,
+                                                e.confirmed ? params_.confirmed_horizon_s : 0.0}));
 }
 
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {

@@ -78,6 +78,9 @@ void EchoMemoryParams::validate() const {
   require_non_negative(where, "near_radius_m", near_radius_m);
   require_non_negative(where, "near_horizon_s", near_horizon_s);
   require_non_negative(where, "guard_near_horizon_s", guard_near_horizon_s);
+  require_non_negative(where, "confirmed_horizon_s", confirmed_horizon_s);
+  require_positive(where, "confirm_radius_m", confirm_radius_m);
+  require_positive(where, "confirm_motion_m", confirm_motion_m);
   require_positive(where, "tick_period_s", tick_period_s);
   require_positive(where, "record_radius_m", record_radius_m);
   require_positive(where, "max_distance_m", max_distance_m);

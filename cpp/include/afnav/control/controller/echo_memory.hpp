@@ -45,6 +45,12 @@ struct RememberedEcho {
   bool walked = false;                   // moved by the measured approach (edge_approach_measured)
   bool band_kept = false;                // the edge band kept it once: its column was empty there
   bool weak = false;                     // below T_OA when seen (EchoMemoryParams::guard_record_threshold): for the arc guard alone
+  // Parallax confirmation (EchoMemoryParams::confirmed_horizon_s): where its reflector was first
+  // heard (robot frame, moved by predict() as a fixed reflector), the memory's motion then, and
+  // whether an echo was heard there again after the robot had moved confirm_motion_m since.
+  Eigen::Vector2d anchor_m{0.0, 0.0};
+  double anchor_motion_m = 0.0;
+  bool confirmed = false;
 };
 
 class EchoMemory {
@@ -67,7 +73,9 @@ class EchoMemory {
   // forget_observable_by() for every sensor flagged in `used`, without their images.
   void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
   // Remembers an echo seen now, at seen_range_m from a sensor at sensor_m (robot frame; 0: unknown,
-  // no approach gain); when full, it replaces the oldest.
+  // no approach gain); when full, it replaces the oldest. With confirmed_horizon_s > 0 it takes the
+  // anchor of the oldest remembered chain whose anchor lies within confirm_radius_m of it, and is
+  // confirmed once the robot moved confirm_motion_m since that anchor was heard.
   void add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m = 0.f,
            const Eigen::Vector2d& sensor_m = Eigen::Vector2d::Zero(), bool weak = false);
   // The factor an echo's amplitude counts with now: (seen range / range now from the same sensor,
@@ -93,6 +101,7 @@ class EchoMemory {
   EchoMemoryParams params_;
   bool measure_closing_ = false;  // params_.edge_approach_measured, or asked for by the constructor
   std::vector<RememberedEcho> echoes_;  // capacity reserved once: no allocation per tick
+  double motion_m_ = 0.0;  // path length + 0.5 m x |turn| driven so far (confirmed_horizon_s) [m]
   struct ColumnMatch {
     float drop_m = 0.f;      // last tick's echo's range now - this tick's first echo's range [m]
     float closing_m_s = 0.f;  // that echo's closing speed, and its ticks

@@ -102,6 +102,18 @@ struct EchoMemoryParams {
   // driving into its place, not turn or hold it (a person standing in the blind range beside the
   // robot, whose points age out while the robot turns on the spot; docs/controller.md).
   double guard_near_horizon_s = 0.0;  // [s], >= 0; 0: off
+  // Parallax-confirmed echoes: an echo heard again within confirm_radius_m of where its reflector
+  // was first heard (that place moved as a fixed reflector moves) while the robot moved at least
+  // confirm_motion_m (path length + 0.5 m x |turn| [rad] since then) is confirmed
+  // (RememberedEcho::confirmed). A fixed reflector stays where it was heard from every pose; a
+  // sidelobe ghost (at one range from its sonar, beside a strong echo) and a walking reflector do
+  // not. A confirmed echo within near_radius_m is kept up to confirmed_horizon_s (if longer than
+  // the other horizons) for every reader: a person standing in the blind range beside the robot,
+  // heard from two poses before it went out of sight, without the near horizon's ghosts
+  // (docs/controller.md, "Parallax-confirmed echoes"). confirmed_horizon_s = 0: off.
+  double confirmed_horizon_s = 0.0;   // [s], >= 0
+  double confirm_radius_m = 0.05;     // [m], > 0
+  double confirm_motion_m = 0.1;      // [m], > 0
   double tick_period_s = 0.1;       // time between ticks: the previous command moved the robot this long [s]
   double record_radius_m = 0.9;     // echoes this close to the robot's centre and above T_OA are remembered [m]
   // In (0, T_OA): a column's first cell this far above its floor is remembered too, flagged weak
