@@ -19,6 +19,7 @@
 #include "afnav/control/error.hpp"
 #include "test_controller_scene.hpp"
 #include "test_run_masks.hpp"
+#include "validation_error.hpp"
 
 namespace afnav {
 namespace {
@@ -528,12 +529,8 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   }
   p = EchoMemoryParams{};
   p.confirm_radius_m = 0.0;
-  try {
-    p.validate();
-    FAIL();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("confirm_radius_m = 0"), std::string::npos) << e.what();
-  }
+  const std::string message = test::validation_error(p);
+  EXPECT_NE(message.find("confirm_radius_m = 0"), std::string::npos) << message;
 }
 
 // A weak echo (a face at grazing incidence): 0.08 at its peak, 0.03 above the 0.05 clutter floor,
