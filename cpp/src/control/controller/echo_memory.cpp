@@ -28,15 +28,18 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
   const float near_horizon =
       static_cast<float>(std::max({params_.horizon_s, params_.near_horizon_s, params_.guard_near_horizon_s}));
   const float confirmed_horizon = std::max(near_horizon, static_cast<float>(params_.confirmed_horizon_s));
+  const bool confirming = params_.confirmed_horizon_s > 0.0;  // anchors and motion only matter then
   const double near_r2 = params_.near_radius_m * params_.near_radius_m;
-  motion_m_ += std::abs(v_m_s) * dt_s + 0.5 * std::abs(dtheta);
+  if (confirming) motion_m_ += std::abs(v_m_s) * dt_s + 0.5 * std::abs(dtheta);
   auto keep = echoes_.begin();
   for (RememberedEcho& e : echoes_) {
     const Eigen::Vector2d q = e.position_m - t;
     e.position_m = {c * q.x() + s * q.y(), -s * q.x() + c * q.y()};  // R(-dtheta) q
     e.look = Eigen::Vector2d(c * e.look.x() + s * e.look.y(), -s * e.look.x() + c * e.look.y());
-    const Eigen::Vector2d qa = e.anchor_m - t;
-    e.anchor_m = {c * qa.x() + s * qa.y(), -s * qa.x() + c * qa.y()};
+    if (confirming) {
+      const Eigen::Vector2d qa = e.anchor_m - t;
+      e.anchor_m = {c * qa.x() + s * qa.y(), -s * qa.x() + c * qa.y()};
+    }
     e.age_s += dt;
     const double r2 = e.position_m.squaredNorm();
     const float limit = r2 <= near_r2 ? (e.confirmed ? confirmed_horizon : near_horizon) : horizon;
