@@ -170,7 +170,7 @@ _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_a
 _GUIDANCE_FLAGS = ("detour_follows_slide", "detour_leaves_when_free")
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
-             "sonar", "controller"}
+             "sonar", "controller", "floor"}
 
 
 # --- the scenario object -----------------------------------------------------------------------------------------
@@ -445,7 +445,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     except ValueError as e:
         raise ScenarioError(f"{source}: start = {data['start']!r}: {e}") from None
     sc.sensors()
-    for k in ("sonar", "controller"):
+    for k in ("sonar", "controller", "floor"):  # floor: a generated floor's record (afnav.floors), not read
         rd.table(data, k, k)
     _sonar_settings(rd, data.get("sonar", {}))
     rd.no_unknown(data.get("run", {}), _RUN_KEYS, "run")
