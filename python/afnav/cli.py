@@ -1,8 +1,8 @@
-"""The ``afnav`` command: run, experiment, plot, bench.
+"""The ``afnav`` command: run, experiment, scenario, plot, bench.
 
 ``plot`` and ``bench`` find their kinds as modules of ``afnav.plots`` and ``afnav.bench``: each
 module has a docstring (its help), ``add_arguments(parser)`` and ``main(args) -> int``.
-``run`` and ``experiment`` live in ``afnav.commands``, with the same two functions.
+``run``, ``experiment`` and ``scenario`` live in ``afnav.commands``, with the same two functions.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ def _add_kinds(sub, package: str, dest: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="afnav", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in ("run", "experiment"):
+    for name in ("run", "experiment", "scenario"):
         try:
             mod = importlib.import_module(f"afnav.commands.{name}")
         except ModuleNotFoundError:

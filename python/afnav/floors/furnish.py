@@ -28,6 +28,7 @@ AGAINST_WALL = {
     "rack": ((1.8, 2.7), (0.6, 0.9), 1.0, 1.5),
 }
 CHAIR_M = 0.45
+CHAIR_GAP_M = 0.15  # a chair stands this far from its desk or table [m]
 
 
 @dataclass
@@ -81,7 +82,7 @@ def _against_wall(rng, room: Space):
     c = np.array([cx, cy])
     pieces = [_box(c, length, depth, heading, label, refl, rough)]
     if label == "desk":
-        chair = c + inward * (depth / 2 + 0.1 + CHAIR_M / 2)
+        chair = c + inward * (depth / 2 + CHAIR_GAP_M + CHAIR_M / 2)
         pieces.append(_box(chair, CHAIR_M, CHAIR_M, heading, "chair", 0.5, 1.0))
     return pieces, []
 
@@ -97,7 +98,7 @@ def _table(rng, room: Space):
     for k in range(int(rng.integers(2, 5))):
         along = (-0.25 if k < 2 else 0.25) * length
         side = 1.0 if k % 2 == 0 else -1.0
-        pieces.append(_box(c + along * u + side * (width / 2 + 0.05 + CHAIR_M / 2) * n, CHAIR_M, CHAIR_M, heading,
+        pieces.append(_box(c + along * u + side * (width / 2 + CHAIR_GAP_M + CHAIR_M / 2) * n, CHAIR_M, CHAIR_M, heading,
                            "chair", 0.5, 1.0))
     return pieces, []
 

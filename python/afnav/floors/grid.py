@@ -41,17 +41,22 @@ class Grid:
     clearance_m: np.ndarray
 
     @classmethod
-    def of(cls, static: StaticMap, cell_m: float = 0.05) -> "Grid":
+    def of(cls, static: StaticMap, cell_m: float = 0.05, line_reach_cells: float = 0.75,
+           margin_cells: int = 1) -> "Grid":
+        """``static`` on a grid of ``cell_m`` cells reaching ``margin_cells`` beyond its extent (the
+        outermost ring of cells blocked); a wall occupies the cells whose centres lie within
+        ``line_reach_cells`` cells of it."""
         if not cell_m > 0:
             raise ValueError(f"Grid: cell_m = {cell_m!r}: must be > 0")
         x_min, y_min, x_max, y_max = static.bounds_m()
-        x0, y0 = x_min - cell_m, y_min - cell_m
+        x0, y0 = x_min - margin_cells * cell_m, y_min - margin_cells * cell_m
+        x_max, y_max = x_max + (margin_cells - 1) * cell_m, y_max + (margin_cells - 1) * cell_m
         nx = int(np.ceil((x_max - x0) / cell_m)) + 1
         ny = int(np.ceil((y_max - y0) / cell_m)) + 1
         occ = np.zeros((ny, nx), bool)
         occ[[0, -1], :] = True
         occ[:, [0, -1]] = True
-        reach = 0.75 * cell_m
+        reach = line_reach_cells * cell_m
         for ax, ay, bx, by in static.segments_m:
             j0, j1 = (int(np.floor((min(ax, bx) - reach - x0) / cell_m)), int(np.ceil((max(ax, bx) + reach - x0) / cell_m)))
             i0, i1 = (int(np.floor((min(ay, by) - reach - y0) / cell_m)), int(np.ceil((max(ay, by) + reach - y0) / cell_m)))

@@ -73,9 +73,13 @@ def waypoints(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: L
     return None
 
 
-def _agent_path(rng, space: Space, body_m: float, geom, start_m) -> list | None:
+AGENT_LANES_APART_M = 1.0  # agents' paths at least this far apart (they walk through each other) [m]
+
+
+def _agent_path(rng, space: Space, body_m: float, geom, start_m, others: list) -> list | None:
     """Two points along ``space``'s long axis that its body can walk between, clear of the static
-    map by 0.05 m, starting at least 2 m from the robot's start."""
+    map by 0.05 m and of the other agents' paths by AGENT_LANES_APART_M, starting at least 2 m
+    from the robot's start."""
     x0, y0, x1, y1 = space.rect
     w, h = space.size_m
     along_x = w >= h
@@ -93,6 +97,8 @@ def _agent_path(rng, space: Space, body_m: float, geom, start_m) -> list | None:
             continue
         if min(np.hypot(*(np.array(p) - start_m)), np.hypot(*(np.array(q) - start_m))) < 2.0:
             continue
+        if any(LineString([p, q]).distance(LineString(o["waypoints"])) < AGENT_LANES_APART_M for o in others):
+            continue
         return [[_r(p[0]), _r(p[1])], [_r(q[0]), _r(q[1])]]
     return None
 
@@ -104,7 +110,7 @@ def agents(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: Leve
     walkable = layout.of_kind("corridor", "hall")
     for k in range(int(rng.integers(lv.people[0], lv.people[1] + 1))):
         space = walkable[int(rng.integers(len(walkable)))]
-        path = _agent_path(rng, space, 0.25, geom, start_m)
+        path = _agent_path(rng, space, 0.25, geom, start_m, out)
         if path is None:
             continue
         yields = rng.uniform() >= lv.non_yielding_share
@@ -117,7 +123,7 @@ def agents(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: Leve
         if not wide:
             break
         space = wide[int(rng.integers(len(wide)))]
-        path = _agent_path(rng, space, 0.5 * math.hypot(0.8, 0.5), geom, start_m)
+        path = _agent_path(rng, space, 0.5 * math.hypot(0.8, 0.5), geom, start_m, out)
         if path is None:
             continue
         out.append({"label": f"AGV {k + 1} ({space.name})", "shape": "box", "length_m": 0.8, "width_m": 0.5,
