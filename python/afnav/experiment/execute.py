@@ -37,11 +37,31 @@ AGENT_SERIES = ("agent_x_m", "agent_y_m", "agent_heading_rad", "agent_memory_gap
                 "agent_memory_clearance_m")
 
 
+def scenario_of(spec: RunSpec, scenario):
+    """The scenario ``spec`` runs: ``scenario`` itself, or for a suite's spec (``spec.floor``) its
+    floor's entry of the mapping floor name -> scenario."""
+    if not spec.floor:
+        return scenario
+    if not isinstance(scenario, dict) or spec.floor not in scenario:
+        raise ValueError(f"{spec.key}: floor {spec.floor!r} is not among the suite's floors")
+    return scenario[spec.floor]
+
+
+def contacts_by_kind(collisions: list) -> dict:
+    """Contacts with walls (and furniture, free walls: every static segment), round objects
+    (pillars, bins) and agents."""
+    kinds = [e.get("kind", "?") for e in collisions]
+    return {"contacts_wall": kinds.count("wall"), "contacts_round": kinds.count("circle"),
+            "contacts_agent": kinds.count("agent")}
+
+
 def simulate(spec: RunSpec, scenario):
-    """One closed-loop run of ``scenario`` for ``spec``: returns (series dict, summary dict, agents
-    dict of AGENT_SERIES as (ticks, agents) arrays)."""
+    """One closed-loop run of ``scenario`` (or, for a suite's spec, of its floor's entry) for
+    ``spec``: returns (series dict, summary dict, agents dict of AGENT_SERIES as (ticks, agents)
+    arrays)."""
     from ..scenario import run_scenario
 
+    scenario = scenario_of(spec, scenario)
     result = run_scenario(scenario, seed=spec.seed, layout=None if spec.variant == GUIDANCE_ONLY else spec.layout,
                           fast=spec.fast, reactive=spec.variant != GUIDANCE_ONLY)
     agents = {k: result.raw[k] for k in AGENT_SERIES}
@@ -71,7 +91,8 @@ def run_one(spec: RunSpec, scenario, out_dir: str, rule: DeadlockRule = Deadlock
     reached_t_s = [w["t_s"] for w in summary["reached_waypoints"]]
     metrics = run_metrics(series, reached_t_s, summary["waypoints_total"], len(summary["collisions"]),
                           summary["outcome"], rule)
-    record = {"spec": spec.as_dict(), "key": spec.key, **metrics, "collision_events": summary["collisions"],
+    record = {"spec": spec.as_dict(), "key": spec.key, **metrics, **contacts_by_kind(summary["collisions"]),
+              "collision_events": summary["collisions"],
               "reached_waypoints": summary["reached_waypoints"], "series": str(series_path.relative_to(out_dir)),
               "contact_details": contact_details(series, agents, summary["collisions"]),
               "deadlock_details": deadlock_details(series, agents, metrics["deadlock_episodes"]),

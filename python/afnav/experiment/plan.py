@@ -21,6 +21,7 @@ class RunSpec:
     layout: str
     seed: int
     fast: bool = False  # fast sonar path instead of the full chain
+    floor: str = ""     # the suite's floor (its scenario's name); "" in a one-scenario experiment
 
     def validate(self) -> None:
         if self.variant not in VARIANTS:
@@ -30,11 +31,13 @@ class RunSpec:
 
     @property
     def key(self) -> str:
-        return f"{self.variant}/layout-{self.layout}/seed-{self.seed:04d}"
+        floor = f"{self.floor}/" if self.floor else ""
+        return f"{self.variant}/{floor}layout-{self.layout}/seed-{self.seed:04d}"
 
     def paths(self, out_dir: Path) -> tuple[Path, Path]:
         """(time series parquet, per-run JSON) under out_dir/runs/."""
-        base = Path(out_dir) / "runs" / self.variant / f"layout-{self.layout}"
+        base = Path(out_dir) / "runs" / self.variant
+        base = (base / self.floor if self.floor else base) / f"layout-{self.layout}"
         return base / f"seed-{self.seed:04d}.parquet", base / f"seed-{self.seed:04d}.json"
 
     def as_dict(self) -> dict:

@@ -34,7 +34,7 @@ INDEX_TERMS = (
 )
 
 # Level -> [low, high) of the index.
-LEVELS = {"easy": (0.0, 0.4), "medium": (0.4, 0.6), "hard": (0.6, 1.01)}
+LEVELS = {"easy": (0.0, 0.3), "medium": (0.3, 0.5), "hard": (0.5, 1.01)}
 
 
 @dataclass

@@ -25,6 +25,7 @@ class LevelDraw:
     agvs: tuple[int, int]
     non_yielding_share: float              # chance that a person does not stop for the robot [0..1]
     waypoints: tuple[int, int]
+    room_waypoints: tuple[int, int]        # of the waypoints, how many lie in a room or the hall (behind a doorway)
     max_route_m: float                     # longest route through the waypoints (keeps runs short) [m]
 
     def validate(self) -> None:
@@ -33,7 +34,7 @@ class LevelDraw:
             if not 0 < lo <= hi:
                 raise ValueError(f"LevelDraw.{name} = {(lo, hi)!r}: must be 0 < min <= max")
         for name in ("rooms", "furniture_per_room", "round_objects", "free_walls", "recesses", "people", "agvs",
-                     "waypoints"):
+                     "waypoints", "room_waypoints"):
             lo, hi = getattr(self, name)
             if not 0 <= lo <= hi:
                 raise ValueError(f"LevelDraw.{name} = {(lo, hi)!r}: must be 0 <= min <= max")
@@ -52,13 +53,13 @@ DRAWS = {
     "easy": LevelDraw(corridor_width_m=(2.0, 3.0), door_width_m=(1.0, 1.2), hall_chance=0.5, rooms=(1, 2),
                       furniture_per_room=(0, 2), gap_m=1.2, round_objects=(1, 2), free_walls=(0, 1),
                       recesses=(0, 2), people=(0, 1), agvs=(0, 1), non_yielding_share=0.0, waypoints=(4, 5),
-                      max_route_m=40.0),
+                      room_waypoints=(0, 1), max_route_m=40.0),
     "medium": LevelDraw(corridor_width_m=(1.5, 2.4), door_width_m=(0.9, 1.2), hall_chance=0.6, rooms=(2, 3),
                         furniture_per_room=(1, 3), gap_m=0.9, round_objects=(2, 3), free_walls=(1, 1),
                         recesses=(1, 3), people=(1, 2), agvs=(0, 1), non_yielding_share=0.3, waypoints=(5, 6),
-                        max_route_m=50.0),
+                        room_waypoints=(1, 2), max_route_m=50.0),
     "hard": LevelDraw(corridor_width_m=(1.2, 1.8), door_width_m=(0.8, 1.0), hall_chance=0.7, rooms=(3, 4),
                       furniture_per_room=(2, 4), gap_m=0.7, round_objects=(2, 4), free_walls=(1, 1),
                       recesses=(1, 3), people=(2, 3), agvs=(1, 1), non_yielding_share=0.5, waypoints=(6, 8),
-                      max_route_m=60.0),
+                      room_waypoints=(2, 3), max_route_m=60.0),
 }

@@ -41,17 +41,17 @@ def start_zone(rng, layout: Layout, static: StaticMap):
 
 
 def waypoints(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: LevelDraw):
-    """4-8 waypoints, each in a different room or corridor where there are enough, visited as a
-    round from the start (always on to the nearest waypoint not yet visited that lies at least
-    WAYPOINT_SPACING_M away, straight-line): an (n, 2) array, or None."""
+    """4-8 waypoints, the level's number of them in distinct rooms (or the hall), the rest in the
+    corridors, visited as a round from the start (always on to the nearest waypoint not yet
+    visited that lies at least WAYPOINT_SPACING_M away, straight-line): an (n, 2) array, or None."""
     n = int(rng.integers(lv.waypoints[0], lv.waypoints[1] + 1))
-    places = layout.of_kind("hall", "room", "corridor")
+    rooms, corridors = layout.of_kind("hall", "room"), layout.of_kind("corridor")
+    n_rooms = min(int(rng.integers(lv.room_waypoints[0], lv.room_waypoints[1] + 1)), len(rooms), n)
     for _ in range(30):
-        order = [places[int(k)] for k in rng.permutation(len(places))]
-        while len(order) < n:
-            order.append(places[int(rng.integers(len(places)))])
+        order = [rooms[int(k)] for k in rng.permutation(len(rooms))[:n_rooms]]
+        order += [corridors[int(rng.integers(len(corridors)))] for _ in range(n - n_rooms)]
         picked = []
-        for space in order[:n]:
+        for space in order:
             cand = _points_in(rng, space, 24)
             ok = np.flatnonzero(static.clearance_m(cand) >= WAYPOINT_CLEARANCE_M)
             if ok.size == 0:
@@ -73,6 +73,7 @@ def waypoints(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: L
     return None
 
 
+NON_YIELDING_MIN_WIDTH_M = 2.4  # a person who does not yield walks only in spaces this wide [m]
 AGENT_LANES_APART_M = 1.0  # agents' paths at least this far apart (they walk through each other) [m]
 
 
@@ -113,7 +114,9 @@ def agents(rng, layout: Layout, static: StaticMap, start_m: np.ndarray, lv: Leve
         path = _agent_path(rng, space, 0.25, geom, start_m, out)
         if path is None:
             continue
-        yields = rng.uniform() >= lv.non_yielding_share
+        # A person who does not stop for the robot walks only where the robot can get out of its
+        # way: a space at least NON_YIELDING_MIN_WIDTH_M wide.
+        yields = rng.uniform() >= lv.non_yielding_share or min(space.size_m) < NON_YIELDING_MIN_WIDTH_M
         out.append({"label": f"person {len(out) + 1} ({space.name}{'' if yields else ', not yielding'})",
                     "shape": "circle", "radius_m": 0.25, "speed_m_s": _r(rng.uniform(0.3, 1.3)),
                     "start_delay_s": _r(rng.uniform(0.0, 20.0)), "waypoints": path, "reflectivity": 0.6,

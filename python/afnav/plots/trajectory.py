@@ -21,8 +21,10 @@ LAYER_COLOURS = {"input": "0.35", "CA": "tab:red", "OA": "tab:orange", "RCF": "t
                  "AFF_single": "tab:cyan", "AFF_corridor": "tab:blue", "blind": "k"}
 
 
-def draw_map(ax, scenario, agents: bool = True, waypoints: bool = True, start_zone: bool = True) -> None:
-    """The scenario's static world, agents' paths (dotted), start zone (dashed) and numbered waypoints."""
+def draw_map(ax, scenario, agents: bool = True, waypoints: bool = True, start_zone: bool = True,
+             agent_labels: bool = True) -> None:
+    """The scenario's static world, agents' paths (dotted, labelled unless agent_labels is False),
+    start zone (dashed) and numbered waypoints."""
     spec = scenario.world_spec()
     walls = spec.walls_m
     labels = spec.wall_labels
@@ -36,8 +38,9 @@ def draw_map(ax, scenario, agents: bool = True, waypoints: bool = True, start_zo
             w = a.waypoints_m
             ax.plot(w[:, 0], w[:, 1], ":", color="tab:purple", lw=1.0, zorder=2)
             ax.plot(w[0, 0], w[0, 1], "o", color="tab:purple", ms=4, zorder=2)
-            ax.annotate(a.label, (w[0, 0], w[0, 1]), fontsize=7, color="tab:purple", xytext=(3, 3),
-                        textcoords="offset points")
+            if agent_labels:
+                ax.annotate(a.label, (w[0, 0], w[0, 1]), fontsize=7, color="tab:purple", xytext=(3, 3),
+                            textcoords="offset points")
     if start_zone:
         z = scenario.start_zone()
         ax.add_patch(Rectangle((z.x_min_m, z.y_min_m), max(z.x_max_m - z.x_min_m, 0.02),
