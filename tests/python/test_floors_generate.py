@@ -84,3 +84,18 @@ def test_a_generated_floor_runs_from_its_file(tmp_path):
     assert r.duration_s == pytest.approx(15.0, abs=0.11) or r.outcome == "reached"
     # It moved from its start zone into the floor.
     assert np.hypot(r.x_m[-1] - r.x_m[0], r.y_m[-1] - r.y_m[0]) > 1.0
+
+
+def test_the_scenario_commands_write_and_check_a_floor(tmp_path, capsys):
+    from afnav.cli import main
+
+    out = tmp_path / "f.toml"
+    assert main(["scenario", "generate", "--seed", "5", "--difficulty", "hard", "--out", str(out)]) == 0
+    assert out.read_text() == to_toml(generate(5, "hard"))
+    assert main(["scenario", "check", str(out)]) == 0
+    assert '"level": "hard"' in capsys.readouterr().out
+    bad = tmp_path / "bad.toml"
+    bad.write_text(out.read_text().replace(f"waypoints = {load_scenario(out).data['waypoints']}".replace("'", ""),
+                                           "waypoints = [[1000.0, 1000.0]]", 1))
+    assert main(["scenario", "check", str(bad)]) == 1
+    assert "infeasible: waypoints[0] = [1000.0, 1000.0]: outside the map" in capsys.readouterr().out
