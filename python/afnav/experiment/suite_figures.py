@@ -74,7 +74,8 @@ def metrics_by_difficulty(summary: dict, path: Path) -> Path:
               ("waypoints_reached_fraction", "waypoints reached", False), ("contacts", "contacts per run, by kind", None)]
     splits = list(summary["splits"])
     levels = ["easy", "medium", "hard"]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 4.0), layout="constrained")
+    fig, axes = plt.subplots(2, 3, figsize=(13.0, 7.5), layout="constrained")
+    axes = axes.ravel()
     width = 0.8 / max(len(splits), 1)
     for ax, (key, title, per_run) in zip(axes, panels):
         for i, split in enumerate(splits):
