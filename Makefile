@@ -9,7 +9,8 @@ OUT ?= out
 JOBS ?= $(shell nproc)
 APT_PACKAGES := g++ make libeigen3-dev libbox2d-dev libfcl-dev libgtest-dev libgmock-dev libkissfft-dev
 PY_PACKAGES := numpy matplotlib tqdm pytest hypothesis "dask[distributed]" pyarrow \
-               "scikit-build-core>=0.10" "pybind11>=2.12" pybind11-stubgen cmake ninja
+               "scikit-build-core>=0.10" "pybind11>=2.12" pybind11-stubgen cmake ninja \
+               mcap mcap-ros2-support rosbags h5py imageio-ffmpeg duckdb
 SOURCES := $(shell find cpp bindings python tests/cpp tests/consumer examples -type f 2>/dev/null) \
            CMakeLists.txt pyproject.toml $(wildcard cmake/*) tests/CMakeLists.txt
 

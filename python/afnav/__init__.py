@@ -27,7 +27,8 @@ from ._core import (  # noqa: E402
 from . import flow, layouts  # noqa: E402
 from .masks import ternary_mask  # noqa: E402
 
-_LAZY_MODULES = {"sonar", "control", "world", "scenario", "experiment", "plots", "bench", "commands"}
+_LAZY_MODULES = {"sonar", "control", "world", "scenario", "experiment", "plots", "bench", "commands", "export",
+                 "recordings"}
 
 
 def __getattr__(name: str):

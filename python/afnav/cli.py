@@ -29,7 +29,7 @@ def _add_kinds(sub, package: str, dest: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="afnav", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in ("run", "experiment"):
+    for name in ("run", "experiment", "export", "replay"):
         try:
             mod = importlib.import_module(f"afnav.commands.{name}")
         except ModuleNotFoundError:

@@ -1,6 +1,7 @@
 """The video of a run (``afnav run ... --video``): the map with the robot, its sensors' fields of
 view, the agents and the trail coloured by the acting layer, and beside it every sonar's energyscape
-(theta across, range up) of the same tick. GIF through Pillow (ffmpeg is not needed)."""
+(theta across, range up) of the same tick. MP4 (H.264) through the ffmpeg that imageio-ffmpeg ships,
+or GIF through Pillow when the path ends in .gif."""
 
 from __future__ import annotations
 
@@ -29,7 +30,8 @@ def _agent_patch(a, x, y, h):
 
 
 def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> Path:
-    """Write ``result`` (a RunResult with recorded frames, or none: map only) as an animated GIF."""
+    """Write ``result`` (a RunResult with recorded frames, or none: map only) as a video: MP4 (H.264,
+    yuv420p) unless ``path`` ends in .gif (animated GIF)."""
     path = Path(path)
     s = result.series()
     frames = np.asarray(result.raw["frames"])
@@ -108,8 +110,23 @@ def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> P
     s_agents = (np.asarray(result.raw["agent_x_m"]), np.asarray(result.raw["agent_y_m"]),
                 np.asarray(result.raw["agent_heading_rad"]))
     fig.tight_layout()
-    anim = FuncAnimation(fig, draw, frames=len(ticks), blit=False)
     path.parent.mkdir(parents=True, exist_ok=True)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    anim = FuncAnimation(fig, draw, frames=len(ticks), blit=False)
+    if path.suffix.lower() == ".gif":
+        anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    else:
+        _write_mp4(anim, path, fps, dpi)
     plt.close(fig)
     return path
+
+
+def _write_mp4(anim, path: Path, fps: int, dpi: int) -> None:
+    """matplotlib's ffmpeg writer, pointed at the ffmpeg binary that imageio-ffmpeg ships (no system
+    ffmpeg needed): H.264 in yuv420p, which every player shows; matplotlib rounds the picture to
+    even width and height, which yuv420p needs."""
+    import imageio_ffmpeg
+    from matplotlib.animation import FFMpegWriter
+
+    with matplotlib.rc_context({"animation.ffmpeg_path": imageio_ffmpeg.get_ffmpeg_exe()}):
+        anim.save(path, writer=FFMpegWriter(fps=fps, codec="h264", bitrate=-1,
+                                            extra_args=["-pix_fmt", "yuv420p", "-crf", "28"]), dpi=dpi)
