@@ -29,9 +29,10 @@ def _agent_patch(a, x, y, h):
     return Polygon([c - hl - hw, c + hl - hw, c + hl + hw, c - hl + hw], fc="tab:purple", ec="k", alpha=0.8, zorder=7)
 
 
-def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> Path:
+def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90, extent_m=None) -> Path:
     """Write ``result`` (a RunResult with recorded frames, or none: map only) as a video: MP4 (H.264,
-    yuv420p) unless ``path`` ends in .gif (animated GIF)."""
+    yuv420p) unless ``path`` ends in .gif (animated GIF). ``extent_m``: (x_min, x_max, y_min, y_max)
+    of the map panel (default: the walls' extent)."""
     path = Path(path)
     s = result.series()
     frames = np.asarray(result.raw["frames"])
@@ -52,7 +53,10 @@ def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> P
     gs = fig.add_gridspec(max(1, math.ceil(n_sensors / 3)), 1 + min(cols, 3), width_ratios=[map_w] + [2.6] * min(cols, 3))
     ax = fig.add_subplot(gs[:, 0])
     trajectory.draw_map(ax, scenario)
-    if len(walls):
+    if extent_m is not None:
+        ax.set_xlim(extent_m[0], extent_m[1])
+        ax.set_ylim(extent_m[2], extent_m[3])
+    elif len(walls):
         ax.set_xlim(walls[:, [0, 2]].min() - 0.5, walls[:, [0, 2]].max() + 0.5)
         ax.set_ylim(walls[:, [1, 3]].min() - 0.5, walls[:, [1, 3]].max() + 0.5)
     # No legend over the map (it hid the start): the title names the acting layer every frame.
