@@ -107,6 +107,10 @@ def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path
         w = csv.DictWriter(fh, fieldnames=RUN_COLUMNS)
         w.writeheader()
         w.writerows(rows)
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    pq.write_table(pa.Table.from_pylist(rows), out_dir / "runs.parquet")  # the same table, typed
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=1))
     md = ["# Per-layout results\n", markdown_table(summary["per_layout"], LAYOUT_COLUMNS)]
     if summary["baselines"]:
@@ -115,4 +119,5 @@ def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path
     md += ["\n# All paper-variant runs\n", markdown_table([r for r in rows if r["variant"] == PAPER], RUN_COLUMNS)]
     (out_dir / "per_layout.md").write_text("".join(md))
     (out_dir / "failures.md").write_text(failures_markdown([r for r in records if r["spec"]["variant"] == PAPER]))
-    return [out_dir / "runs.csv", out_dir / "summary.json", out_dir / "per_layout.md", out_dir / "failures.md"]
+    return [out_dir / "runs.csv", out_dir / "runs.parquet", out_dir / "summary.json", out_dir / "per_layout.md",
+            out_dir / "failures.md"]
