@@ -1,7 +1,8 @@
 """The figure of a replayed recording (``afnav replay``): where the robot went (its odometry,
-coloured by the layer that acted), what the controller made of the input over time, and the
-energyscape (dB) of the frame at which the reactive layers first took over from the input (else the
-strongest frame), with its echoes above T_OA marked."""
+coloured by the layer that acted) with every echo above T_OA placed in the odometry frame (the
+sonar's own map of the place), what the controller made of the input over time, and the
+energyscape (dB) of the frame at which collision or obstacle avoidance first acted (else the first
+frame another layer than the input acted, else the strongest frame), its echoes above T_OA marked."""
 
 from __future__ import annotations
 
@@ -17,12 +18,32 @@ import numpy as np  # noqa: E402
 from . import trajectory  # noqa: E402
 
 
+def echo_map(series: dict, frames, mounts: list, max_points: int = 60_000):
+    """Every recorded cell above the echo threshold, placed in the odometry frame with its tick's
+    pose and its sensor's mount: (x_m, y_m) arrays (evenly thinned to at most max_points)."""
+    xs, ys = [], []
+    for f, k in enumerate(frames.ticks):
+        x, y, h = series["x_m"][k], series["y_m"][k], series["heading_rad"][k]
+        for j, (alpha, beta, l_m) in enumerate(mounts):
+            ri, ai = np.nonzero(frames.images[f, j] > frames.echo_threshold)
+            r, th = frames.ranges_m[ri], frames.azimuths_rad[ai]
+            sx, sy, sh = x + l_m * math.cos(h + alpha), y + l_m * math.sin(h + alpha), h + alpha + beta
+            xs.append(sx + r * np.cos(sh + th))
+            ys.append(sy + r * np.sin(sh + th))
+    ex, ey = (np.concatenate(xs), np.concatenate(ys)) if xs else (np.zeros(0), np.zeros(0))
+    step = max(1, len(ex) // max_points)
+    return ex[::step], ey[::step]
+
+
 def figure(series: dict, frames, mounts: list, path: Path, title: str) -> Path:
     path = Path(path)
     fig = plt.figure(figsize=(13, 5.2))
     gs = fig.add_gridspec(2, 3, width_ratios=[1.1, 1.3, 1.0], height_ratios=[1, 1])
     ax = fig.add_subplot(gs[:, 0])
     x, y, layer = series["x_m"], series["y_m"], np.asarray(series["layer"]).astype(str)
+    if frames is not None and len(frames.ticks):
+        ex, ey = echo_map(series, frames, mounts)
+        ax.scatter(ex, ey, s=1.5, color="0.45", alpha=0.35, lw=0, label="echoes > T_OA", zorder=2)
     if np.ptp(x) + np.ptp(y) > 1e-6:
         trajectory.draw_path(ax, x, y, layer)
         ax.plot(x[0], y[0], "o", color="k", ms=6, zorder=9)
@@ -45,6 +66,8 @@ def figure(series: dict, frames, mounts: list, path: Path, title: str) -> Path:
     av.plot(t, series["v_in_m_s"], color="0.55", lw=1.5, label="input")
     av.plot(t, series["v_cmd_m_s"], color="tab:blue", lw=1.5, label="controller")
     av.set_ylabel("V [m/s]")
+    top = max(float(np.max(series["v_in_m_s"])), float(np.max(series["v_cmd_m_s"])), 0.05)
+    av.set_ylim(min(0.0, float(np.min(series["v_cmd_m_s"]))) - 0.02, 1.15 * top)
     av.legend(fontsize=8, loc="upper right")
     av.set_title("what the controller made of the input", fontsize=10)
     aw = fig.add_subplot(gs[1, 1], sharex=av)
@@ -60,7 +83,10 @@ def figure(series: dict, frames, mounts: list, path: Path, title: str) -> Path:
 
     ae = fig.add_subplot(gs[:, 2])
     if frames is not None and len(frames.ticks):
-        took_over = np.nonzero(layer[frames.ticks] != "input")[0]
+        at = layer[frames.ticks]
+        took_over = np.nonzero(np.isin(at, ("CA", "OA")))[0]
+        if not len(took_over):
+            took_over = np.nonzero(at != "input")[0]
         f = int(took_over[0]) if len(took_over) else int(np.argmax(frames.images.max(axis=(1, 2, 3))))
         j = int(np.argmax(frames.images[f].max(axis=(1, 2))))
         img = frames.images[f, j]
