@@ -219,3 +219,11 @@ def test_demo_recording_replays_into_corridor_following(tmp_path):
     rep = replay(h5)
     assert list(rep.series["layer"]) == ["AFF_corridor"] * 3
     np.testing.assert_allclose(rep.series["omega_cmd_rad_s"], 0.6, atol=0.08)
+
+
+def test_replay_set_takes_controller_values_only():
+    from afnav.commands.replay import _controller_table
+
+    assert _controller_table(["controller.oa.threshold=0.08"]) == {"oa": {"threshold": 0.08}}
+    with pytest.raises(ValueError, match="replay takes controller.\\* values only"):
+        _controller_table(["sonar.noise_std=0.1"])
