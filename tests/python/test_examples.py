@@ -76,3 +76,50 @@ def test_contact_diagnosis_says_so_when_a_run_touches_no_agent(tmp_path):
 @pytest.mark.parametrize("name", sorted(d.name for d in EXAMPLES.iterdir() if (d / f"{d.name}.py").exists()))
 def test_every_python_example_is_tested_here(name):
     assert f'"{name}"' in Path(__file__).read_text(), f"examples/{name} has no test in {Path(__file__).name}"
+
+
+def test_replay_demo_recording_replays_into_corridor_following(tmp_path):
+    """replay_demo: a robot 0.3 m right of the middle of a 2 m corridor, in the CHIRP layout. Replayed,
+    the corridor law omega = lambda (d_l - d_r) = 1 x (1.3 - 0.7) = 0.6 rad/s turns it back to the middle."""
+    h5 = tmp_path / "demo.h5"
+    out = run_example("replay_demo", "--out", str(h5), "--frames", "3").stdout
+    assert "3 captures of 32 channels" in out
+    from afnav import recordings
+    from afnav.recordings.replay import replay
+
+    with recordings.open(h5) as rec:
+        assert len(rec) == 3 and rec.odometry is not None
+        np.testing.assert_allclose(np.diff(rec.odometry.x_m), 0.05)  # 0.25 m/s x 0.2 s
+    rep = replay(h5)
+    assert list(rep.series["layer"]) == ["AFF_corridor"] * 3
+    np.testing.assert_allclose(rep.series["omega_cmd_rad_s"], 0.6, atol=0.08)
+
+
+def test_experiment_query_counts_every_tick_of_every_run(tmp_path):
+    """experiment_query: one DuckDB query over a small experiment's series, against the files' own row
+    counts; the guidance-only baseline has no layers, so its command is its input at every tick."""
+    import csv
+
+    pytest.importorskip("duckdb")
+    import pyarrow.parquet as pq
+
+    from afnav.cli import main
+
+    exp = tmp_path / "exp"
+    assert main(["experiment", "paper", "--out", str(exp), "--scenario", "straight_corridor", "--layouts", "1,2",
+                 "--runs", "2", "--fast", "--workers", "2", "--no-figures", "--set", "run.timeout_s=8"]) == 0
+    lines = run_example("experiment_query", str(exp)).stdout.strip().splitlines()
+    cols = [c.strip() for c in lines[0].split("|")]
+    rows = {(r[0], r[1]): dict(zip(cols, r)) for r in ([c.strip() for c in ln.split("|")] for ln in lines[1:])}
+    assert set(rows) == {("paper", "1"), ("paper", "2"), ("single-sensor", "single-forward"), ("guidance-only", "none")}
+    for (variant, layout), r in rows.items():
+        files = sorted((exp / "runs" / variant / f"layout-{layout}").glob("*.parquet"))
+        assert int(r["runs"]) == len(files) == 2
+        assert int(r["ticks"]) == sum(pq.read_metadata(f).num_rows for f in files)
+        shares = sum(float(r[k]) for k in ("share_CA", "share_OA", "share_RCF", "share_AFF"))
+        assert 0.0 <= shares <= 1.0 + 1e-9
+    g = rows[("guidance-only", "none")]
+    assert float(g["mean_turn_change_rad_s"]) == 0.0 and float(g["share_OA"]) == 0.0
+    with open(exp / "runs.csv") as fh:
+        reached = sum(row["outcome"] == "reached" for row in csv.DictReader(fh) if row["variant"] == "paper")
+    assert int(rows[("paper", "1")]["runs_reached"]) + int(rows[("paper", "2")]["runs_reached"]) == reached

@@ -187,3 +187,14 @@ def test_export_of_a_run_folder_equals_the_runs_own_file(simulated_run, tmp_path
     assert cli.main(["export", str(out), "--mcap", str(tmp_path / "again.mcap")]) == 0
     again = read_all(tmp_path / "again.mcap")
     assert {t: len(v) for t, v in again.items()} == {t: len(v) for t, v in msgs.items()}
+
+
+def test_a_run_without_mcap_drops_an_earlier_runs_energyscapes(tmp_path):
+    """afnav export reads the folder: energyscapes left by an earlier run there must not join a new run."""
+    assert cli.main(["run", "straight_corridor", "--seed", "1", "--fast", "--timeout", "1", "--out", str(tmp_path),
+                     "--mcap"]) == 0
+    assert (tmp_path / "energyscapes.npz").exists()
+    assert cli.main(["run", "straight_corridor", "--seed", "2", "--fast", "--timeout", "1", "--out", str(tmp_path)]) == 0
+    assert not (tmp_path / "energyscapes.npz").exists()
+    assert cli.main(["run", "straight_corridor", "--fast", "--timeout", "1", "--out", str(tmp_path), "--mcap",
+                     "--energyscapes-every", "-1"]) == 2

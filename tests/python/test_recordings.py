@@ -200,27 +200,6 @@ def test_replay_layout_must_match_the_sensors(tmp_path):
         replay(path, layout="2")
 
 
-def test_demo_recording_replays_into_corridor_following(tmp_path):
-    """examples/replay_demo: a robot 0.3 m right of the middle of a 2 m corridor. Replayed, the
-    corridor law omega = lambda (d_l - d_r) = 1 x (1.3 - 0.7) = 0.6 rad/s turns it back to the middle."""
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    script = Path(__file__).resolve().parents[2] / "examples" / "replay_demo" / "replay_demo.py"
-    h5 = tmp_path / "demo.h5"
-    subprocess.run([sys.executable, str(script), "--out", str(h5), "--frames", "3"], check=True, capture_output=True,
-                   timeout=300)
-    with recordings.open(h5) as rec:
-        assert len(rec) == 3 and rec.odometry is not None
-        np.testing.assert_allclose(np.diff(rec.odometry.x_m), 0.05)
-    from afnav.recordings.replay import replay
-
-    rep = replay(h5)
-    assert list(rep.series["layer"]) == ["AFF_corridor"] * 3
-    np.testing.assert_allclose(rep.series["omega_cmd_rad_s"], 0.6, atol=0.08)
-
-
 def test_replay_set_takes_controller_values_only():
     from afnav.commands.replay import _controller_table
 

@@ -68,10 +68,10 @@ def main(args) -> int:
     from ..plots import trajectory
     from ..scenario import load_scenario, run_scenario
 
-    for name in ("video_every", "energyscapes_every"):
-        if getattr(args, name) < 0 or (name == "video_every" and args.video and args.video_every < 1):
-            raise ValueError(f"--{name.replace('_', '-')} = {getattr(args, name)}: must be >= 1 (0 allowed for "
-                             "--energyscapes-every)")
+    if args.video and args.video_every < 1:
+        raise ValueError(f"--video-every = {args.video_every}: must be >= 1")
+    if args.energyscapes_every < 0:
+        raise ValueError(f"--energyscapes-every = {args.energyscapes_every}: must be >= 0 (0: no sonar topics)")
     sc = load_scenario(args.scenario, args.overrides)
     es_every = args.energyscapes_every if args.mcap else 0
     record_every = math.gcd(args.video_every if args.video else 0, es_every)
@@ -100,17 +100,17 @@ def main(args) -> int:
         ticks, frames = _frames_every(result, args.video_every)
         view = dataclasses.replace(result, raw={**result.raw, "frame_ticks": ticks, "frames": frames})
         written.append(write_video(sc, view, out / f"run.{args.video_format}"))
+    if args.mcap and es_every and result.sensors:
+        ticks, frames = _frames_every(result, es_every)
+        grid = sonar_grid(sc)
+        written.append(run_dir.write_frames(out, run_dir.Frames(
+            ticks=ticks, images=frames, ranges_m=run_dir.pooled_ranges_m(grid.ranges_m, pool),
+            azimuths_rad=np.asarray(grid.azimuths_rad), echo_threshold=echo_threshold(sc), range_pool=pool)))
+    else:
+        (out / run_dir.ENERGYSCAPES).unlink(missing_ok=True)  # an earlier run's: afnav export must not use it
     if args.mcap:
         from ..export.mcap_writer import write_mcap
 
-        if es_every and result.sensors:
-            ticks, frames = _frames_every(result, es_every)
-            grid = sonar_grid(sc)
-            written.append(run_dir.write_frames(out, run_dir.Frames(
-                ticks=ticks, images=frames, ranges_m=run_dir.pooled_ranges_m(grid.ranges_m, pool),
-                azimuths_rad=np.asarray(grid.azimuths_rad), echo_threshold=echo_threshold(sc), range_pool=pool)))
-        elif (out / run_dir.ENERGYSCAPES).exists():
-            (out / run_dir.ENERGYSCAPES).unlink()  # not this run's
         counts = write_mcap(out / "run.mcap", run_dir.load_run(out), energyscapes=not args.mcap_no_energyscapes)
         written.append(out / "run.mcap")
         print(f"run.mcap: {sum(counts.values())} messages on {len(counts)} topics, "
