@@ -75,10 +75,12 @@ def figure(series: dict, frames, mounts: list, path: Path, title: str) -> Path:
     aw.plot(t, series["omega_cmd_rad_s"], color="tab:blue", lw=1.5)
     aw.set_ylabel("omega [rad/s] (+ left)")
     aw.set_xlabel("t [s]")
-    for a in (av, aw):  # the acting layer as a colour band under the curves
+    starts = np.concatenate([[0], np.nonzero(layer[1:] != layer[:-1])[0] + 1])  # runs of one acting layer
+    ends = np.append(starts[1:], len(t) - 1)
+    for a in (av, aw):  # the acting layer as a colour band under the curves, one span per run
         lo, hi = a.get_ylim()
-        for k in range(len(t) - 1):
-            a.axvspan(t[k], t[k + 1], ymin=0, ymax=0.06, color=trajectory.LAYER_COLOURS.get(layer[k], "m"), lw=0)
+        for k0, k1 in zip(starts, ends):
+            a.axvspan(t[k0], t[k1], ymin=0, ymax=0.06, color=trajectory.LAYER_COLOURS.get(layer[k0], "m"), lw=0)
         a.set_ylim(lo, hi)
 
     ae = fig.add_subplot(gs[:, 2])
