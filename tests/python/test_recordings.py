@@ -206,3 +206,54 @@ def test_replay_set_takes_controller_values_only():
     assert _controller_table(["controller.oa.threshold=0.08"]) == {"oa": {"threshold": 0.08}}
     with pytest.raises(ValueError, match="replay takes controller.\\* values only"):
         _controller_table(["sonar.noise_std=0.1"])
+
+
+def test_two_sonars_each_on_its_own_mount(tmp_path):
+    """Two acoustic sensors: 0 at (0.1, 0) m looking ahead, 1 at (0, 0.1) m looking left (their
+    calibration/to_origin). A pole 1.6 m ahead of the robot and one 1.1 m to its left: each sonar
+    images its own 1.5 m / 1.0 m straight ahead, and placed with its mount both land where they are."""
+    from afnav.plots._replay import echo_map
+    from afnav.recordings.replay import mount_from_pose, replay
+
+    assert mount_from_pose(0.0, 0.1, math.pi / 2) == pytest.approx((math.pi / 2, 0.0, 0.1))
+    sim = afnav.sonar.ErtisSimulator(noise_std=0.002)
+    mics = afnav.sonar.load_microphones()
+    ahead = np.stack([sim.mic_signals(positions_m=[polar(1.5, 0.0)], noise_seed=k).T for k in range(2)])
+    left = np.stack([sim.mic_signals(positions_m=[polar(1.0, 0.0)], noise_seed=10 + k).T for k in range(2)])
+    T0, T1 = np.eye(4), np.eye(4)
+    T0[0, 3] = 0.1
+    T1[:3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # yaw +90 deg
+    T1[1, 3] = 0.1
+    t = [100.0, 100.1]
+    path = recordings.write_chirp(tmp_path / "two.h5", ahead, t, mics, sim.call, FS, to_origin=T0)
+    with h5py.File(path, "a") as f:
+        g = f.create_group("sensors/acoustic_sensor_01")
+        g.attrs.update({"sensor_type": "acoustic_sensor", "sample_rate_hz": FS, "num_channels": 32})
+        g.create_dataset("data/signals", data=left.astype(np.float32))
+        g.create_dataset("data/timestamps", data=np.asarray(t))
+        g.create_dataset("calibration/receiver_relative_translations", data=mics)
+        g.create_dataset("calibration/to_origin", data=T1)
+    rep = replay(path)
+    assert rep.sensors == ["acoustic_sensor_00", "acoustic_sensor_01"]
+    assert rep.mounts[0] == pytest.approx((0.0, 0.0, 0.1)) and rep.mounts[1] == pytest.approx((math.pi / 2, 0.0, 0.1))
+    fr = rep.frames
+    for j, r0 in ((0, 1.5), (1, 1.0)):
+        i, k = np.unravel_index(np.argmax(fr.images[1, j]), fr.images.shape[2:])
+        assert abs(fr.ranges_m[i] - r0) <= 0.03 and abs(fr.azimuths_rad[k]) <= math.radians(2)
+    # the strongest cells of each sonar, placed in the robot frame (pose 0: no odometry)
+    only = rd_frames_of(fr, 1)
+    for j, (x0, y0) in ((0, (1.6, 0.0)), (1, (0.0, 1.1))):
+        keep = rd_frames_of(fr, 1)
+        keep.images = np.zeros_like(only.images)
+        keep.images[0, j] = np.where(only.images[0, j] >= 0.9 * only.images[0, j].max(), 1.0, 0.0)
+        keep.echo_threshold = 0.5
+        ex, ey = echo_map(rep.series, keep, rep.mounts)
+        assert np.median(ex) == pytest.approx(x0, abs=0.04) and np.median(ey) == pytest.approx(y0, abs=0.04)
+
+
+def rd_frames_of(frames, f):
+    """Frames holding only frame f (as tick 0)."""
+    from afnav.export.run_dir import Frames
+
+    return Frames(ticks=np.array([0]), images=frames.images[f:f + 1].copy(), ranges_m=frames.ranges_m,
+                  azimuths_rad=frames.azimuths_rad, echo_threshold=frames.echo_threshold)

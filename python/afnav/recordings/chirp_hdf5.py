@@ -38,11 +38,16 @@ class RecordingError(ValueError):
 
 @dataclass(frozen=True)
 class Frame:
-    """One capture: ``signals`` (enabled channels, samples) float32, sample 0 at the emission."""
+    """One capture: ``signals`` (enabled channels, samples) float32, sample 0 at the emission, with
+    what processing it needs: the enabled microphones' positions [m, sensor frame], the emitted
+    call and the sample rate (the recording's, shared by every frame)."""
 
     index: int
     timestamp_s: float
     signals: np.ndarray
+    mic_positions_m: np.ndarray
+    call: np.ndarray
+    sample_rate_hz: float
 
 
 @dataclass(frozen=True)
@@ -245,7 +250,8 @@ class ChirpRecording:
             c, s = np.argwhere(bad)[0]
             self._fail(f"/sensors/{self.sensor_name}/data/signals",
                        f"{float(sig[c, s])} in frame {i}, channel {int(self.channels[c])}, sample {int(s)}: must be finite")
-        return Frame(index=i, timestamp_s=float(self.timestamps_s[i]), signals=sig)
+        return Frame(index=i, timestamp_s=float(self.timestamps_s[i]), signals=sig, mic_positions_m=self.mic_positions_m,
+                     call=self.call, sample_rate_hz=self.sample_rate_hz)
 
     def __iter__(self):
         for i in range(len(self)):
