@@ -60,7 +60,9 @@ def _frames_every(result, every: int):
     ticks = np.asarray(result.raw["frame_ticks"], dtype=np.int64)
     frames = np.asarray(result.raw["frames"])
     keep = ticks % every == 0 if len(ticks) else np.zeros(0, bool)
-    return ticks[keep], frames[keep] if len(ticks) else frames
+    if keep.all():
+        return ticks, frames  # no copy: the frames are the bulk of a run's memory
+    return ticks[keep], frames[keep]
 
 
 def main(args) -> int:
@@ -100,18 +102,22 @@ def main(args) -> int:
         ticks, frames = _frames_every(result, args.video_every)
         view = dataclasses.replace(result, raw={**result.raw, "frame_ticks": ticks, "frames": frames})
         written.append(write_video(sc, view, out / f"run.{args.video_format}"))
+    recorded = None
     if args.mcap and es_every and result.sensors:
         ticks, frames = _frames_every(result, es_every)
         grid = sonar_grid(sc)
-        written.append(run_dir.write_frames(out, run_dir.Frames(
-            ticks=ticks, images=frames, ranges_m=run_dir.pooled_ranges_m(grid.ranges_m, pool),
-            azimuths_rad=np.asarray(grid.azimuths_rad), echo_threshold=echo_threshold(sc), range_pool=pool)))
+        recorded = run_dir.Frames(ticks=ticks, images=frames, ranges_m=run_dir.pooled_ranges_m(grid.ranges_m, pool),
+                                  azimuths_rad=np.asarray(grid.azimuths_rad), echo_threshold=echo_threshold(sc),
+                                  range_pool=pool)
+        written.append(run_dir.write_frames(out, recorded))
     else:
         (out / run_dir.ENERGYSCAPES).unlink(missing_ok=True)  # an earlier run's: afnav export must not use it
     if args.mcap:
         from ..export.mcap_writer import write_mcap
 
-        counts = write_mcap(out / "run.mcap", run_dir.load_run(out), energyscapes=not args.mcap_no_energyscapes)
+        run = run_dir.load_run(out, frames=False)  # the frames are in memory already: not read again
+        run.frames = recorded
+        counts = write_mcap(out / "run.mcap", run, energyscapes=not args.mcap_no_energyscapes)
         written.append(out / "run.mcap")
         print(f"run.mcap: {sum(counts.values())} messages on {len(counts)} topics, "
               f"{(out / 'run.mcap').stat().st_size / 1e6:.1f} MB")

@@ -99,8 +99,9 @@ def read_frames(path: Path) -> Frames:
                       range_pool=int(z["range_pool"]))
 
 
-def load_run(run_dir) -> RunData:
-    """A run folder as :class:`RunData`; a missing series or summary is an error naming the file."""
+def load_run(run_dir, frames: bool = True) -> RunData:
+    """A run folder as :class:`RunData` (``frames=False``: without its energyscapes); a missing
+    series or summary is an error naming the file."""
     import pyarrow.parquet as pq
 
     d = Path(run_dir)
@@ -130,6 +131,6 @@ def load_run(run_dir) -> RunData:
                                     for i in range(n_agents)], axis=1)
     else:
         run.agents = []
-    if (d / ENERGYSCAPES).is_file():
+    if frames and (d / ENERGYSCAPES).is_file():
         run.frames = read_frames(d / ENERGYSCAPES)
     return run
