@@ -115,7 +115,9 @@ def main(args) -> int:
     if args.mcap:
         from ..export.mcap_writer import write_mcap
 
-        counts = write_mcap(out / "run.mcap", run_dir.load_run(out), energyscapes=not args.mcap_no_energyscapes)
+        run = run_dir.load_run(out, frames=False)  # the frames are in memory already
+        run.frames = rep.frames
+        counts = write_mcap(out / "run.mcap", run, energyscapes=not args.mcap_no_energyscapes)
         written.append(out / "run.mcap")
         print(f"run.mcap: {sum(counts.values())} messages on {len(counts)} topics")
     print(f"{args.recording.name}: {summary['frames']} frames replayed in {wall_s:.1f} s; layers "
