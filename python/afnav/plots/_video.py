@@ -1,6 +1,7 @@
 """The video of a run (``afnav run ... --video``): the map with the robot, its sensors' fields of
 view, the agents and the trail coloured by the acting layer, and beside it every sonar's energyscape
-(theta across, range up) of the same tick. GIF through Pillow (ffmpeg is not needed)."""
+(theta across, range up) of the same tick. MP4 (H.264) through the ffmpeg that imageio-ffmpeg ships,
+or GIF through Pillow when the path ends in .gif."""
 
 from __future__ import annotations
 
@@ -28,8 +29,10 @@ def _agent_patch(a, x, y, h):
     return Polygon([c - hl - hw, c + hl - hw, c + hl + hw, c - hl + hw], fc="tab:purple", ec="k", alpha=0.8, zorder=7)
 
 
-def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> Path:
-    """Write ``result`` (a RunResult with recorded frames, or none: map only) as an animated GIF."""
+def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90, extent_m=None) -> Path:
+    """Write ``result`` (a RunResult with recorded frames, or none: map only) as a video: MP4 (H.264,
+    yuv420p) unless ``path`` ends in .gif (animated GIF). ``extent_m``: (x_min, x_max, y_min, y_max)
+    of the map panel (default: the walls' extent)."""
     path = Path(path)
     s = result.series()
     frames = np.asarray(result.raw["frames"])
@@ -50,7 +53,10 @@ def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> P
     gs = fig.add_gridspec(max(1, math.ceil(n_sensors / 3)), 1 + min(cols, 3), width_ratios=[map_w] + [2.6] * min(cols, 3))
     ax = fig.add_subplot(gs[:, 0])
     trajectory.draw_map(ax, scenario)
-    if len(walls):
+    if extent_m is not None:
+        ax.set_xlim(extent_m[0], extent_m[1])
+        ax.set_ylim(extent_m[2], extent_m[3])
+    elif len(walls):
         ax.set_xlim(walls[:, [0, 2]].min() - 0.5, walls[:, [0, 2]].max() + 0.5)
         ax.set_ylim(walls[:, [1, 3]].min() - 0.5, walls[:, [1, 3]].max() + 0.5)
     # No legend over the map (it hid the start): the title names the acting layer every frame.
@@ -108,8 +114,23 @@ def write_video(scenario, result, path: Path, fps: int = 10, dpi: int = 90) -> P
     s_agents = (np.asarray(result.raw["agent_x_m"]), np.asarray(result.raw["agent_y_m"]),
                 np.asarray(result.raw["agent_heading_rad"]))
     fig.tight_layout()
-    anim = FuncAnimation(fig, draw, frames=len(ticks), blit=False)
     path.parent.mkdir(parents=True, exist_ok=True)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    anim = FuncAnimation(fig, draw, frames=len(ticks), blit=False)
+    if path.suffix.lower() == ".gif":
+        anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    else:
+        _write_mp4(anim, path, fps, dpi)
     plt.close(fig)
     return path
+
+
+def _write_mp4(anim, path: Path, fps: int, dpi: int) -> None:
+    """matplotlib's ffmpeg writer, pointed at the ffmpeg binary that imageio-ffmpeg ships (no system
+    ffmpeg needed): H.264 in yuv420p, which every player shows; matplotlib rounds the picture to
+    even width and height, which yuv420p needs."""
+    import imageio_ffmpeg
+    from matplotlib.animation import FFMpegWriter
+
+    with matplotlib.rc_context({"animation.ffmpeg_path": imageio_ffmpeg.get_ffmpeg_exe()}):
+        anim.save(path, writer=FFMpegWriter(fps=fps, codec="h264", bitrate=-1,
+                                            extra_args=["-pix_fmt", "yuv420p", "-crf", "28"]), dpi=dpi)
