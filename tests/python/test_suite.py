@@ -67,7 +67,7 @@ def test_suite_command_writes_every_output(tmp_path, capsys):
     rc = main(["experiment", "suite", "--out", str(out), "--floors", "1", "--layouts", "1", "--fast", "--workers", "2",
                "--set", "run.timeout_s=10"])
     assert rc == 0
-    for name in ("runs.csv", "summary.json", "per_floor.md", "per_layout.md", "failures.md",
+    for name in ("runs.csv", "runs.parquet", "summary.json", "per_floor.md", "per_layout.md", "failures.md",
                  "floors/train-1000-easy.toml", "floors/test-2000-easy.toml", "figures/floors_train.png",
                  "figures/floors_test.png", "figures/by_difficulty.png"):
         assert (out / name).exists(), name

@@ -100,17 +100,23 @@ LAYOUT_COLUMNS = ["layout", "runs", "runs_with_collision", "collisions", "deadlo
                   "mean_share_input", "mean_share_blind"]
 
 
-def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path]:
-    out_dir = Path(out_dir)
-    rows = run_rows(records)
-    with open(out_dir / "runs.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=RUN_COLUMNS)
-        w.writeheader()
-        w.writerows(rows)
+def write_run_table(rows: list[dict], columns: list[str], out_dir: Path) -> list[Path]:
+    """The per-run table as runs.csv and, the same table typed, runs.parquet."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    pq.write_table(pa.Table.from_pylist(rows), out_dir / "runs.parquet")  # the same table, typed
+    with open(out_dir / "runs.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=columns)
+        w.writeheader()
+        w.writerows(rows)
+    pq.write_table(pa.Table.from_pylist(rows), out_dir / "runs.parquet")
+    return [out_dir / "runs.csv", out_dir / "runs.parquet"]
+
+
+def write_tables(records: list[dict], summary: dict, out_dir: Path) -> list[Path]:
+    out_dir = Path(out_dir)
+    rows = run_rows(records)
+    write_run_table(rows, RUN_COLUMNS, out_dir)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=1))
     md = ["# Per-layout results\n", markdown_table(summary["per_layout"], LAYOUT_COLUMNS)]
     if summary["baselines"]:

@@ -1,14 +1,13 @@
-"""Tables and summary of a suite: runs.csv, per_floor.md, per_layout.md, failures.md, summary.json
+"""Tables and summary of a suite: runs.csv and runs.parquet, per_floor.md, per_layout.md, failures.md, summary.json
 (the same totals as ``experiment paper``, per split, per difficulty level and per layout)."""
 
 from __future__ import annotations
 
-import csv
 import json
 from pathlib import Path
 
 from .failures import explain, failures_markdown
-from .report import LAYOUT_COLUMNS, group_figures, markdown_table
+from .report import LAYOUT_COLUMNS, group_figures, markdown_table, write_run_table
 
 SUITE_COLUMNS = ["split", "floor", "level", "layout", "seed", "outcome", "collisions", "contacts_wall",
                  "contacts_round", "contacts_agent", "deadlock", "waypoints_reached", "waypoints_total",
@@ -73,10 +72,7 @@ def run_rows(records: list[dict], floors: dict) -> list[dict]:
 
 def write_suite_tables(records: list[dict], floors: dict, summary: dict, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
-    with open(out_dir / "runs.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=SUITE_COLUMNS)
-        w.writeheader()
-        w.writerows(run_rows(records, floors))
+    tables = write_run_table(run_rows(records, floors), SUITE_COLUMNS, out_dir)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=1))
     floor_md, layout_md = [], []
     level_cols = ["level"] + [c for c in LAYOUT_COLUMNS[1:7]] + ["contacts_wall", "contacts_round", "contacts_agent"]
@@ -91,4 +87,4 @@ def write_suite_tables(records: list[dict], floors: dict, summary: dict, out_dir
     (out_dir / "per_floor.md").write_text("".join(floor_md))
     (out_dir / "per_layout.md").write_text("".join(layout_md))
     (out_dir / "failures.md").write_text(failures_markdown(records))
-    return [out_dir / n for n in ("runs.csv", "summary.json", "per_floor.md", "per_layout.md", "failures.md")]
+    return tables + [out_dir / n for n in ("summary.json", "per_floor.md", "per_layout.md", "failures.md")]
