@@ -456,7 +456,23 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     except ValueError as e:
         raise ScenarioError(f"{source}: {e}") from None
     del wps
+    _check_placement(sc)
     return sc
+
+
+def _check_placement(sc: Scenario) -> None:
+    """The start zone and every waypoint inside the map and at least the robot's radius from every
+    obstacle, and no agent's path through a wall or solid (afnav.floors.feasibility; an agent may
+    brush a round object). Whether a route exists is ``afnav scenario check``'s question."""
+    from .floors.feasibility import placement_problems
+    from .floors.geometry import StaticMap
+
+    static = StaticMap.from_scenario(sc)
+    if not len(static.segments_m) and not len(static.circles_m):
+        return  # an open floor: nothing to be inside of or too near to
+    problems = placement_problems(sc, static, margin_m=0.0, agents_vs_round_objects=False)
+    if problems:
+        raise ScenarioError(f"{sc.source}: " + "; ".join(problems))
 
 
 def parse_override(text: str) -> tuple[list[str], object]:

@@ -47,38 +47,59 @@ def test_a_feasible_map_has_a_route_and_its_difficulty_is_its_geometry():
 def test_a_waypoint_in_a_wall_is_refused_naming_it():
     data = room_and_corridor(waypoints=((2.0, 0.0), (3.0, 2.0), (5.0, 0.88)),
                              thick_walls=[{"a": [1.0, 2.0], "b": [5.0, 2.0], "thickness_m": 0.6}])
-    res = check(parse_scenario(data, "wall.toml"))
-    assert any(p.startswith("waypoints[1] = [3.0, 2.0]: 0.000 m") for p in res.problems), res.problems
-    # waypoints[2] sits in the 0.25 m between corridor and room: 0.12 m from both walls.
-    assert any(p.startswith("waypoints[2] = [5.0, 0.88]: 0.120 m") for p in res.problems), res.problems
-    with pytest.raises(ScenarioError, match=r"wall.toml: infeasible: .*waypoints\[1\]"):
-        require_feasible(parse_scenario(data, "wall.toml"))
+    # Inside a solid, and in the 0.25 m between corridor and room (0.12 m from both walls): the
+    # scenario reader refuses both, before anything runs.
+    with pytest.raises(ScenarioError, match=r"wall.toml: waypoints\[1\] = \[3.0, 2.0\]: 0.000 m from the nearest "
+                                            r"obstacle; .*; waypoints\[2\] = \[5.0, 0.88\]: 0.120 m"):
+        parse_scenario(data, "wall.toml")
+    # 0.22 m clear: enough for the robot's disc (0.2 m), not for the margin the check keeps.
+    data = room_and_corridor(waypoints=((2.0, 0.0), (5.0, 0.53)))
+    res = check(parse_scenario(data, "near.toml"))
+    assert res.problems == ["waypoints[1] = [5.0, 0.53]: 0.220 m from the nearest obstacle; the robot needs "
+                            "0.250 m (radius + margin 0.05 m)"]
+    with pytest.raises(ScenarioError, match=r"near.toml: infeasible: waypoints\[1\]"):
+        require_feasible(parse_scenario(data, "near.toml"))
 
 
-def test_a_door_narrower_than_the_robot_leaves_no_route():
+def test_a_door_narrower_than_the_robot_leaves_no_route(tmp_path, capsys):
     # A 0.45 m door: the robot's disc (radius 0.2 m) needs 0.5 m with the 0.05 m margin.
     res = check(parse_scenario(room_and_corridor(door_width_m=0.45), "narrow.toml"))
     assert res.problems == [res.problems[0]] and "waypoints[1] = [2.0, 3.0]: no route" in res.problems[0]
     # 0.65 m passes (the grid's clearance is within about a cell, 0.05 m, of the exact one).
     assert check(parse_scenario(room_and_corridor(door_width_m=0.65), "ok.toml")).ok
+    # `afnav scenario check` says so and fails.
+    import tomlkit
+
+    from afnav.cli import main
+
+    path = tmp_path / "narrow.toml"
+    path.write_text(tomlkit.dumps(room_and_corridor(door_width_m=0.45)))
+    assert main(["scenario", "check", str(path)]) == 1
+    assert "infeasible: waypoints[1] = [2.0, 3.0]: no route" in capsys.readouterr().out
 
 
 def test_a_start_zone_in_a_pillar_or_outside_the_map_is_refused():
     pillar = {"center": [1.4, 0.0], "radius_m": 0.3}
-    res = check(parse_scenario(room_and_corridor(circles=[pillar], start={"x_m": [0.5, 1.2], "y_m": [-0.3, 0.3]}),
-                               "pillar.toml"))
-    assert len(res.problems) == 1 and res.problems[0].startswith("start = {x_m = [0.5, 1.2]")
-    assert "0.000 m from the nearest obstacle" in res.problems[0]
-    res = check(parse_scenario(room_and_corridor(start={"x_m": [-3.0, -2.0], "y_m": [0.0, 0.5]}), "out.toml"))
-    assert len(res.problems) == 1 and "outside the map" in res.problems[0]
+    with pytest.raises(ScenarioError, match=r"pillar.toml: start = \{x_m = \[0.5, 1.2\], y_m = \[-0.3, 0.3\]\}: "
+                                            r"0.000 m from the nearest obstacle"):
+        parse_scenario(room_and_corridor(circles=[pillar], start={"x_m": [0.5, 1.2], "y_m": [-0.3, 0.3]}),
+                       "pillar.toml")
+    with pytest.raises(ScenarioError, match=r"out.toml: start = \{x_m = \[-3.0, -2.0\].*outside the map"):
+        parse_scenario(room_and_corridor(start={"x_m": [-3.0, -2.0], "y_m": [0.0, 0.5]}), "out.toml")
 
 
 def test_an_agent_walking_through_a_wall_is_refused():
     person = {"label": "p", "waypoints": [[1.0, 0.0], [1.0, 3.0]], "radius_m": 0.25}
-    res = check(parse_scenario(room_and_corridor(agents=[person]), "agent.toml"))
-    assert res.problems and all(p.startswith("agents[0].waypoints = [[1.0, 0.0], [1.0, 3.0]]") for p in res.problems)
+    with pytest.raises(ScenarioError, match=r"agent.toml: agents\[0\].waypoints = \[\[1.0, 0.0\], \[1.0, 3.0\]\]: "
+                                            r"the leg \[1.0, 0.0\] -> \[1.0, 3.0\] passes 0.000 m"):
+        parse_scenario(room_and_corridor(agents=[person]), "agent.toml")
     person["waypoints"] = [[1.0, 0.0], [5.0, 0.0]]  # along the corridor: 0.75 m from its walls
     assert check(parse_scenario(room_and_corridor(agents=[person]), "agent.toml")).ok
+    # Brushing a round object is the reader's to accept (the office's person 3 passes a bin), the
+    # generator's check refuses it.
+    bin_ = {"center": [3.0, 0.3], "radius_m": 0.2}
+    res = check(parse_scenario(room_and_corridor(agents=[person], circles=[bin_]), "bin.toml"))
+    assert len(res.problems) == 2 and all(p.startswith("agents[0].waypoints") for p in res.problems)
 
 
 def test_static_map_clearance_is_the_exact_distance():

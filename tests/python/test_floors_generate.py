@@ -97,5 +97,5 @@ def test_the_scenario_commands_write_and_check_a_floor(tmp_path, capsys):
     bad = tmp_path / "bad.toml"
     bad.write_text(out.read_text().replace(f"waypoints = {load_scenario(out).data['waypoints']}".replace("'", ""),
                                            "waypoints = [[1000.0, 1000.0]]", 1))
-    assert main(["scenario", "check", str(bad)]) == 1
-    assert "infeasible: waypoints[0] = [1000.0, 1000.0]: outside the map" in capsys.readouterr().out
+    assert main(["scenario", "check", str(bad)]) == 2  # the reader refuses it: nothing can run
+    assert "bad.toml: waypoints[0] = [1000.0, 1000.0]: outside the map" in capsys.readouterr().err

@@ -125,7 +125,7 @@ def test_broken_maps_are_refused_naming_the_file_and_field(tmp_path):
     # Without a start zone or waypoints the import says which is missing.
     with pytest.raises(ScenarioError, match="no start zone"):
         import_map(_map(tmp_path, room))
-    with pytest.raises(ScenarioError, match=r"infeasible: waypoints\[0\] = \[5.0, 5.0\]: outside the map"):
+    with pytest.raises(ScenarioError, match=r"m.yaml: waypoints\[0\] = \[5.0, 5.0\]: outside the map"):
         import_map(_map(tmp_path, room), start={"x_m": [0.8, 1.0], "y_m": [0.8, 1.0]}, waypoints=[[5.0, 5.0]])
 
 

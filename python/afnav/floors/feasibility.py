@@ -54,7 +54,7 @@ def _doors(sc) -> int:
     return sum(len(c.get("doors", [])) for c in sc.data.get("world", {}).get("corridors", []))
 
 
-def _agent_problems(sc, static: StaticMap, geom) -> list:
+def _agent_problems(sc, geom) -> list:
     out = []
     for i, a in enumerate(sc.data.get("agents", [])):
         # The reader's defaults (afnav.scenario): a person of radius 0.25 m, an AGV of 0.8 x 0.5 m, looping.
@@ -64,7 +64,7 @@ def _agent_problems(sc, static: StaticMap, geom) -> list:
             body_m = 0.5 * math.hypot(float(a.get("length_m", 0.8)), float(a.get("width_m", 0.5)))
         wps = np.asarray(a["waypoints"], float)
         legs = list(zip(wps[:-1], wps[1:])) + ([(wps[-1], wps[0])] if a.get("loop", True) else [])
-        for j, (p, q) in enumerate(legs):
+        for p, q in legs:
             d = geom.distance(LineString([p, q]))
             if d < body_m:
                 out.append(f"agents[{i}].waypoints = {wps.round(3).tolist()}: the leg {p.round(3).tolist()} -> "
@@ -73,32 +73,44 @@ def _agent_problems(sc, static: StaticMap, geom) -> list:
     return out
 
 
-def check(sc, params: FeasibilityParams = FeasibilityParams()) -> Feasibility:
-    """Every problem of scenario ``sc`` (an ``afnav.scenario.Scenario``), its routes and its difficulty."""
-    params.validate()
-    static = StaticMap.from_scenario(sc)
+def placement_problems(sc, static: StaticMap, margin_m: float, agents_vs_round_objects: bool = True) -> list:
+    """What is placed wrong, exact distances: the start zone (its whole rectangle) and the
+    waypoints outside the map or nearer than the robot's radius + ``margin_m`` to an obstacle, and
+    agents' paths through the static map (through walls and solids only, unless
+    ``agents_vs_round_objects``). One message per problem, naming the key and the value."""
     geom = static.geometry()
-    need = sc.robot_params().radius_m + params.margin_m
+    need = sc.robot_params().radius_m + margin_m
     x_min, y_min, x_max, y_max = static.bounds_m()
-    res = Feasibility()
+    extent = f"(x {x_min:g}..{x_max:g}, y {y_min:g}..{y_max:g} m)"
+    out = []
     zone = sc.start_zone()
     rect = box(zone.x_min_m, zone.y_min_m, zone.x_max_m, zone.y_max_m)
     where = f"start = {{x_m = {[zone.x_min_m, zone.x_max_m]}, y_m = {[zone.y_min_m, zone.y_max_m]}}}"
     if not (x_min <= zone.x_min_m and zone.x_max_m <= x_max and y_min <= zone.y_min_m and zone.y_max_m <= y_max):
-        res.problems.append(f"{where}: outside the map (x {x_min:g}..{x_max:g}, y {y_min:g}..{y_max:g} m)")
+        out.append(f"{where}: outside the map {extent}")
     elif (d := geom.distance(rect)) < need:
-        res.problems.append(f"{where}: {d:.3f} m from the nearest obstacle; the robot needs {need:.3f} m "
-                            f"(radius + margin {params.margin_m:g} m) everywhere in the zone")
+        out.append(f"{where}: {d:.3f} m from the nearest obstacle; the robot needs {need:.3f} m "
+                   f"(radius + margin {margin_m:g} m) everywhere in the zone")
     wps = sc.waypoints_m
-    clear = static.clearance_m(wps)
-    for k, (p, d) in enumerate(zip(wps, clear)):
+    for k, (p, d) in enumerate(zip(wps, static.clearance_m(wps))):
         if not (x_min <= p[0] <= x_max and y_min <= p[1] <= y_max):
-            res.problems.append(f"waypoints[{k}] = {p.round(3).tolist()}: outside the map "
-                                f"(x {x_min:g}..{x_max:g}, y {y_min:g}..{y_max:g} m)")
+            out.append(f"waypoints[{k}] = {p.round(3).tolist()}: outside the map {extent}")
         elif d < need:
-            res.problems.append(f"waypoints[{k}] = {p.round(3).tolist()}: {d:.3f} m from the nearest obstacle; "
-                                f"the robot needs {need:.3f} m (radius + margin {params.margin_m:g} m)")
-    res.problems += _agent_problems(sc, static, geom)
+            out.append(f"waypoints[{k}] = {p.round(3).tolist()}: {d:.3f} m from the nearest obstacle; "
+                       f"the robot needs {need:.3f} m (radius + margin {margin_m:g} m)")
+    walls = geom if agents_vs_round_objects else \
+        StaticMap(static.segments_m, np.zeros((0, 3)), static.solids, static.segment_labels, []).geometry()
+    return out + _agent_problems(sc, walls)
+
+
+def check(sc, params: FeasibilityParams = FeasibilityParams()) -> Feasibility:
+    """Every problem of scenario ``sc`` (an ``afnav.scenario.Scenario``), its routes and its difficulty."""
+    params.validate()
+    static = StaticMap.from_scenario(sc)
+    need = sc.robot_params().radius_m + params.margin_m
+    res = Feasibility(problems=placement_problems(sc, static, params.margin_m))
+    wps = sc.waypoints_m
+    zone = sc.start_zone()
     if res.problems:
         return res
     grid = Grid.of(static, params.cell_m)

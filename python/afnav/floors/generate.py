@@ -149,7 +149,7 @@ def _draw(seed: int, level: str, draw: int) -> dict | None:
 def generate(seed: int, difficulty: str = "medium", feasibility: FeasibilityParams = FeasibilityParams()) -> dict:
     """The scenario table of the floor of ``seed`` at level ``difficulty`` (easy, medium, hard),
     checked feasible, with its measured difficulty in ``floor.measured``."""
-    from ..scenario import parse_scenario
+    from ..scenario import ScenarioError, parse_scenario
 
     if difficulty not in LEVELS:
         raise ValueError(f"difficulty = {difficulty!r}: must be one of {', '.join(LEVELS)}")
@@ -159,7 +159,11 @@ def generate(seed: int, difficulty: str = "medium", feasibility: FeasibilityPara
         data = _draw(int(seed), difficulty, draw)
         if data is None:
             continue
-        res = check(parse_scenario(data, f"generated floor (seed {seed}, draw {draw})"), feasibility)
+        try:
+            sc = parse_scenario(data, f"generated floor (seed {seed}, draw {draw})")
+        except ScenarioError:
+            continue  # placed wrong: drawn again
+        res = check(sc, feasibility)
         if not res.ok or res.difficulty.level != difficulty or \
                 res.difficulty.route_length_m > DRAWS[difficulty].max_route_m:
             continue
