@@ -88,3 +88,20 @@ def test_suite_command_writes_every_output(tmp_path, capsys):
     capsys.readouterr()
     assert main(["experiment", "suite", "--out", str(out), "--seeds", "1,2"]) == 2
     assert "--scenario, --seeds" in capsys.readouterr().err
+
+
+def test_an_imported_map_joins_a_suite(tmp_path, capsys):
+    from pathlib import Path
+
+    lab = tmp_path / "lab.toml"
+    example = Path(__file__).parents[2] / "examples" / "ros_map" / "lab_floor.yaml"
+    assert main(["scenario", "import-map", str(example), "--out", str(lab)]) == 0
+    out = tmp_path / "suite"
+    assert main(["experiment", "suite", "--out", str(out), "--split", "added", "--add", str(lab), "--layouts", "9",
+                 "--fast", "--set", "run.timeout_s=8", "--no-figures"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert list(s["splits"]) == ["added"] and s["runs"] == 1
+    assert s["splits"]["added"]["per_floor"][0]["floor"] == "added-lab"
+    assert (out / "runs" / "paper" / "added-lab" / "layout-9" / "seed-0001.json").exists()
+    assert main(["experiment", "suite", "--out", str(out), "--split", "added"]) == 2
+    assert "--split added needs --add" in capsys.readouterr().err

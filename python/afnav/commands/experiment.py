@@ -25,8 +25,12 @@ def add_arguments(p) -> None:
     p.add_argument("name", nargs="?", default="paper", choices=["paper", "suite"], help="which experiment [paper]")
     p.add_argument("--out", required=True, type=Path, help="output folder (resumable)")
     p.add_argument("--scenario", default="office", help="paper: scenario name or TOML path [office]")
-    p.add_argument("--split", default="all", choices=["train", "test", "all"], help="suite: which floors [all]")
+    p.add_argument("--split", default="all", choices=["train", "test", "all", "added"],
+                   help="suite: which generated floors [all: train and test]")
     p.add_argument("--floors", type=int, default=None, help="suite: floors per split [8]")
+    p.add_argument("--add", action="append", default=[], metavar="FILE.toml",
+                   help="suite: a scenario file (an imported map, a hand-made floor) to run as split 'added'; "
+                        "repeatable; with --split added, only these")
     p.add_argument("--layouts", default="1,2,3,4,5,6,7,8,9,10", help="comma-separated layout names [Table I]")
     p.add_argument("--runs", type=int, default=None, help="runs per layout (paper) [15] or per floor and layout (suite) [1]")
     p.add_argument("--first-seed", type=int, default=1, help="seed of the first run; run k uses first-seed + k [1]")
@@ -72,7 +76,7 @@ def _run(plan, scenario, args, t0) -> tuple[list, list, float, int]:
 
 def suite_main(args) -> int:
     from ..experiment.report import bar_verdict
-    from ..experiment.suite import DEFAULT_FLOORS, build_floors, make_suite_plan, suite_floors
+    from ..experiment.suite import ADDED, DEFAULT_FLOORS, build_floors, load_added, make_suite_plan, suite_floors
     from ..experiment.suite_figures import write_suite_figures
     from ..experiment.suite_report import summarise_suite, write_suite_tables
 
@@ -80,10 +84,15 @@ def suite_main(args) -> int:
         raise ValueError("experiment suite: --scenario, --seeds, --first-seed and --no-baselines are for "
                          "experiment paper (the suite's runs use seeds 1..--runs on every floor, no baselines)")
     t0 = time.perf_counter()
-    splits = ("train", "test") if args.split == "all" else (args.split,)
-    floors = suite_floors(splits, args.floors or DEFAULT_FLOORS)
+    if args.split == "added" and not args.add:
+        raise ValueError("experiment suite: --split added needs --add FILE.toml")
+    splits = {"all": ("train", "test"), "added": ()}.get(args.split, (args.split,))
+    floors = suite_floors(splits, args.floors or DEFAULT_FLOORS) if splits else []
     args.out.mkdir(parents=True, exist_ok=True)
     scenarios = build_floors(floors, args.out, args.overrides)
+    added, added_scenarios = load_added(args.add, args.overrides)
+    floors, scenarios = floors + added, {**scenarios, **added_scenarios}
+    splits = tuple(splits) + ((ADDED,) if added else ())
     plan = make_suite_plan(floors, [s.strip() for s in args.layouts.split(",") if s.strip()], args.runs or 1,
                            fast=args.fast)
     plan, records, wall_s, n_run = _run(plan, scenarios, args, t0)
@@ -115,8 +124,8 @@ def main(args) -> int:
     from ..experiment.report import bar_verdict, summarise, write_tables
     from ..scenario import load_scenario
 
-    if args.split != "all" or args.floors is not None:
-        raise ValueError("experiment paper: --split and --floors are for experiment suite")
+    if args.split != "all" or args.floors is not None or args.add:
+        raise ValueError("experiment paper: --split, --floors and --add are for experiment suite")
     seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else None
     plan = make_plan(layouts=[s.strip() for s in args.layouts.split(",") if s.strip()], runs_per_layout=args.runs or 15,
                      first_seed=args.first_seed, seeds=seeds, baselines=not args.no_baselines, fast=args.fast)

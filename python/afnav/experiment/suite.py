@@ -3,6 +3,7 @@
 Floor k (k = 0, 1, ...) of a split is the generated floor of seed ``SPLIT_FIRST_SEED[split] + k``
 at level ``LEVEL_CYCLE[k % 3]``: ``train`` floors come from seeds 1000-1999, ``test`` floors from
 2000-2999, so the two never share a floor. Tune on ``train``; measure on ``test`` (docs/suite.md).
+Scenario files (imported floor plans, hand-made floors) join a suite as the split ``added``.
 """
 
 from __future__ import annotations
@@ -24,9 +25,11 @@ class Floor:
     seed: int   # the generator's seed
     level: str  # easy, medium, hard
 
+    path: str = ""  # a floor added as a file (split ADDED): its path
+
     @property
     def name(self) -> str:
-        return f"{self.split}-{self.seed:04d}-{self.level}"
+        return f"{ADDED}-{Path(self.path).stem}" if self.path else f"{self.split}-{self.seed:04d}-{self.level}"
 
 
 def suite_floors(splits=("train", "test"), floors_per_split: int = DEFAULT_FLOORS) -> list[Floor]:
@@ -57,6 +60,28 @@ def build_floors(floors: list[Floor], out_dir: Path, overrides=()) -> dict:
         path.write_text(to_toml(data))
         out[f.name] = load_scenario(path, overrides)
     return out
+
+
+ADDED = "added"  # the split of floors given as files (--add): imported maps, hand-made floors
+
+
+def load_added(paths, overrides=()) -> tuple[list[Floor], dict]:
+    """Scenario files added to a suite (``--add``), each checked feasible and measured: (floors of
+    split ``added``, floor name -> Scenario). A file's floor is named ``added-<file stem>``."""
+    from ..floors.feasibility import require_feasible
+    from ..scenario import load_scenario, parse_scenario
+
+    floors, scenarios = [], {}
+    for k, path in enumerate(paths):
+        sc = load_scenario(path, overrides)
+        diff = require_feasible(sc).difficulty
+        name = f"{ADDED}-{Path(path).stem}"
+        if name in scenarios:
+            raise ValueError(f"--add {path}: a floor named {name!r} is added already")
+        data = dict(sc.data, name=name, floor={**sc.data.get("floor", {}), "measured": diff.as_dict()})
+        floors.append(Floor(ADDED, k, diff.level, str(path)))
+        scenarios[name] = parse_scenario(data, sc.source)
+    return floors, scenarios
 
 
 def make_suite_plan(floors: list[Floor], layouts=TABLE1, runs_per_floor: int = 1, first_seed: int = 1,

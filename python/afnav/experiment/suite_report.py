@@ -36,7 +36,8 @@ def summarise_suite(records: list[dict], floors: dict, meta: dict) -> dict:
         return [r for r in rs if floors[r["spec"]["floor"]][key] == value]
 
     splits = {}
-    for split in sorted({f["split"] for f in floors.values()}, key=lambda s: (s != "train", s)):
+    order = ("train", "test", "added")
+    for split in sorted({f["split"] for f in floors.values()}, key=lambda s: (order.index(s) if s in order else 9, s)):
         rs = of(records, "split", split)
         if not rs:
             continue
