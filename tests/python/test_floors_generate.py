@@ -99,3 +99,16 @@ def test_the_scenario_commands_write_and_check_a_floor(tmp_path, capsys):
                                            "waypoints = [[1000.0, 1000.0]]", 1))
     assert main(["scenario", "check", str(bad)]) == 2  # the reader refuses it: nothing can run
     assert "bad.toml: waypoints[0] = [1000.0, 1000.0]: outside the map" in capsys.readouterr().err
+
+
+def test_level_draws_are_validated():
+    from afnav.floors.levels import DRAWS
+
+    for lv in DRAWS.values():
+        lv.validate()
+    with pytest.raises(ValueError, match=r"LevelDraw.door_width_m = \(1.2, 0.8\): must be 0 < min <= max"):
+        dataclasses.replace(DRAWS["easy"], door_width_m=(1.2, 0.8)).validate()
+    with pytest.raises(ValueError, match=r"LevelDraw.waypoints = \(2, 3\): must lie in 4..8"):
+        dataclasses.replace(DRAWS["easy"], waypoints=(2, 3)).validate()
+    with pytest.raises(ValueError, match=r"LevelDraw.non_yielding_share = 1.5"):
+        dataclasses.replace(DRAWS["hard"], non_yielding_share=1.5).validate()

@@ -155,6 +155,7 @@ def generate(seed: int, difficulty: str = "medium", feasibility: FeasibilityPara
         raise ValueError(f"difficulty = {difficulty!r}: must be one of {', '.join(LEVELS)}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed = {seed!r}: must be an integer >= 0")
+    DRAWS[difficulty].validate()
     for draw in range(MAX_DRAWS):
         data = _draw(int(seed), difficulty, draw)
         if data is None:
