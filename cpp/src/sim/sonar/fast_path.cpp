@@ -4,18 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__GNUC__) && defined(__x86_64__)
-#include <immintrin.h>
-#endif
-
 #include "afnav/sim/sonar/echo_model.hpp"
 #include "afnav/sim/sonar/echo_synthesis.hpp"
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define AFNAV_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define AFNAV_CLONES
-#endif
+#include "simd_dispatch.hpp"
 
 namespace afnav::sim {
 namespace {

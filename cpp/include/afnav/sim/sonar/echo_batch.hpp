@@ -14,8 +14,8 @@
 
 #include "afnav/sim/sonar/array.hpp"
 #include "afnav/sim/sonar/echo_model.hpp"
-#include "afnav/sim/sonar/echo_synthesis.hpp"
 #include "afnav/sim/sonar/medium.hpp"
+#include "afnav/sim/sonar/polyphase_pulses.hpp"
 #include "afnav/sim/sonar/pulse_table.hpp"
 #include "afnav/sim/sonar/reflector.hpp"
 
