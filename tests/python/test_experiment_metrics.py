@@ -97,7 +97,7 @@ def _record(layout, seed, contacts=(), deadlocks=(), missed=None, reached=6):
 
 
 def test_failure_events_place_each_failure_where_its_record_says(tmp_path):
-    from afnav.experiment.figures import failure_events, failure_map
+    from afnav.plots._failure_map import failure_events, failure_map
     from afnav.scenario import load_scenario
 
     records = [
@@ -116,7 +116,7 @@ def test_failure_events_place_each_failure_where_its_record_says(tmp_path):
 
 
 def test_a_run_failing_at_two_places_is_labelled_at_both():
-    from afnav.experiment.figures import failure_events, labelled_events
+    from afnav.plots._failure_map import failure_events, labelled_events
 
     records = [
         # Two contacts 0.28 m apart: one place, one label.

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..plots.trajectory import draw_map  # noqa: E402
-from .figures import failure_events  # noqa: E402
+from ..plots._failure_map import failure_events  # noqa: E402
 from .suite_report import failed  # noqa: E402
 
 LEVEL_COLOURS = {"easy": "tab:green", "medium": "tab:orange", "hard": "tab:red"}

@@ -3,7 +3,7 @@
     afnav plot failures out/paper out/paper-16 --out figures/failures.png
 
 The paper variant's records of every folder (their runs/paper/*/*.json) drawn by
-afnav.experiment.figures.failure_map: every contact by what was touched, where every deadlock
+afnav.plots._failure_map.failure_map: every contact by what was touched, where every deadlock
 episode began, where every run that missed a waypoint ended. The folders must be of one scenario
 (their summary.json says which, with its --set changes); a run in several folders counts once.
 """
@@ -41,7 +41,7 @@ def read_records(dirs) -> tuple[list[dict], str, list[str]]:
 
 
 def main(args) -> int:
-    from ..experiment.figures import failure_map
+    from ._failure_map import failure_map
     from ..scenario import load_scenario
 
     records, name, overrides = read_records(args.dirs)

@@ -4,7 +4,6 @@ region's mask in that sensor's (theta, r) image (+1 left blue, -1 right red) and
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import matplotlib.pyplot as plt

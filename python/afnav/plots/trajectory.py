@@ -59,6 +59,19 @@ def draw_map(ax, scenario, agents: bool = True, waypoints: bool = True, start_zo
     ax.set_ylabel("y [m]")
 
 
+def map_bounds(scenario):
+    """(x0, x1, y0, y1) [m]: the walls' extent and half a metre round it."""
+    w = scenario.world_spec().walls_m
+    return w[:, [0, 2]].min() - 0.5, w[:, [0, 2]].max() + 0.5, w[:, [1, 3]].min() - 0.5, w[:, [1, 3]].max() + 0.5
+
+
+def map_axes(scenario, width_in: float = 11.0):
+    """A figure and axes shaped like the map: (fig, ax, (x0, x1, y0, y1))."""
+    x0, x1, y0, y1 = map_bounds(scenario)
+    fig, ax = plt.subplots(figsize=(width_in, width_in * (y1 - y0) / (x1 - x0) + 0.8))
+    return fig, ax, (x0, x1, y0, y1)
+
+
 def draw_path(ax, x, y, layer, lw: float = 2.0) -> None:
     """The robot's path, each piece coloured by the layer acting there."""
     x, y = np.asarray(x, float), np.asarray(y, float)
