@@ -292,6 +292,11 @@ void bind_control(py::module_& parent) {
       .value("ok", StepStatus::ok)
       .value("degraded", StepStatus::degraded)
       .value("blind", StepStatus::blind);
+  py::enum_<SensorState>(m, "SensorState", "What became of one sensor's frame in a tick.")
+      .value("used", SensorState::used)
+      .value("missing", SensorState::missing)
+      .value("stale", SensorState::stale)
+      .value("invalid", SensorState::invalid);
 
   py::class_<RegionSums>(m, "RegionSums", "A region layer's sums, fused over the sensors used.")
       .def_readonly("peak", &RegionSums::peak, "largest cell amplitude")
@@ -345,6 +350,17 @@ void bind_control(py::module_& parent) {
       .def_readonly("n_sensors_used", &ControllerOutput::n_sensors_used)
       .def_readonly("n_sensors_missing", &ControllerOutput::n_sensors_missing)
       .def_readonly("sanitised_cells", &ControllerOutput::sanitised_cells)
+      .def_property_readonly("sensor_state", [](const ControllerOutput& o) {
+            // one per sensor used or not this tick (the layout's sensor count: n_sensors_used + n_sensors_missing)
+            std::vector<SensorState> v(o.sensor_state.begin(), o.sensor_state.begin() + (o.n_sensors_used + o.n_sensors_missing));
+            return v;
+          }, "per sensor: used, missing, stale or invalid (a NaN or inf in a cell the tick reads)")
+      .def_readonly("sensors_invalid", &ControllerOutput::sensors_invalid, "bit j: sensor j's frame was invalid")
+      .def_readonly("n_sensors_invalid", &ControllerOutput::n_sensors_invalid)
+      .def_readonly("non_finite_cells", &ControllerOutput::non_finite_cells,
+                    "NaN or infinite cells among those read, over the invalid frames")
+      .def_readonly("negative_cells", &ControllerOutput::negative_cells,
+                    "negative cells among those read of the used frames (read as 0)")
       .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds")
       .def_readonly("arc_guarded", &ControllerOutput::arc_guarded, "the arc guard lowered V")
       .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]")

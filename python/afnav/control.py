@@ -127,7 +127,7 @@ class LayerState:
     signed_sum: float       # sum E M (+ left)
     signed_inv_r2: float    # sum E M / r^2 [1/m^2]
     cells: int              # mask cells read
-    sanitised: int          # of those, NaN, negative or above the cap
+    sanitised: int          # of those, negative or above the cap (clamped)
     remembered: int = 0     # echoes from the echo memory counted in
 
 
@@ -138,7 +138,7 @@ class StepResult:
     omega_rad_s: float              # commanded angular velocity [rad/s], + left
     layer: str                      # input, collision_avoidance, obstacle_avoidance, reactive_corridor,
                                     # flow_single_wall, flow_corridor or blind
-    status: str                     # ok, degraded (some sensors missing/stale) or blind
+    status: str                     # ok, degraded (some sensors missing, stale or invalid) or blind
     layers: dict                    # "ca", "ca_rear", "oa", "rcf" -> LayerState
     gamma: np.ndarray               # fused Gamma(d) [amplitude sqrt(m)]
     lateral_distances_m: np.ndarray  # the d of gamma [m], ascending (right < 0 < left)
@@ -151,8 +151,8 @@ class StepResult:
     ca_consecutive: int             # consecutive CA ticks, this one included
     ca_turn_sign: int               # CA's turn direction (+1 left, -1 right), 0 when idle
     sensors_used: tuple             # indices of the sensors that contributed
-    n_sensors_missing: int
-    sanitised_cells: int            # masked cell reads that were NaN, negative or above the cap
+    n_sensors_missing: int          # not used: missing, stale or invalid
+    sanitised_cells: int            # masked cell reads of the used frames that were negative or above the cap
     input_sanitised: bool           # v_in or omega_in was not finite (used as 0)
     remembered_echoes: int          # echoes the echo memory holds after this tick (0: memory off)
     v_limited: bool                 # the layer's V was clamped into [v_min, v_max]
@@ -160,6 +160,10 @@ class StepResult:
     arc_guarded: bool               # the arc guard lowered V (docs/controller.md "The arc guard")
     v_unguarded_m_s: float          # V before the arc guard [m/s]
     mover_hold: bool = False        # V held at most 0 for an approaching mover (docs/controller.md "Holding for a mover")
+    sensor_state: tuple = ()        # per sensor: "used", "missing", "stale" or "invalid"
+    sensors_invalid: tuple = ()     # indices of the sensors whose frame was invalid (NaN or inf in a cell read)
+    non_finite_cells: int = 0       # NaN or infinite cells among those read, over the invalid frames
+    negative_cells: int = 0         # negative cells among those read of the used frames (read as 0)
 
 
 def _layer_state(report) -> LayerState:
@@ -201,7 +205,9 @@ class LayeredController:
         """One tick. ``energyscapes``: one entry per sensor, each a (n_ranges, n_azimuths) array
         (converted to float32) or None when that sensor is missing this tick. ``v_in_m_s`` [m/s] and
         ``omega_in_rad_s`` [rad/s] are the input velocities (non-finite values count as 0).
-        Cells that are NaN or negative count as 0, above ``params.energy_cap`` (and +inf) as the cap."""
+        A frame with a NaN or infinite value in a cell the tick reads is invalid: that sensor counts
+        as missing this tick (``sensor_state``, ``sensors_invalid``; no sensor left: ``blind``).
+        Negative cells count as 0, cells above ``params.energy_cap`` as the cap."""
         o = self._c.step(energyscapes=list(energyscapes), v_in_m_s=float(v_in_m_s),
                          omega_in_rad_s=float(omega_in_rad_s))
         return StepResult(
@@ -217,7 +223,9 @@ class LayeredController:
             n_sensors_missing=o.n_sensors_missing, sanitised_cells=o.sanitised_cells,
             input_sanitised=o.input_sanitised, v_limited=o.v_limited, omega_limited=o.omega_limited,
             remembered_echoes=o.remembered_echoes, arc_guarded=o.arc_guarded, v_unguarded_m_s=o.v_unguarded_m_s,
-            mover_hold=o.mover_hold)
+            mover_hold=o.mover_hold, sensor_state=tuple(st.name for st in o.sensor_state),
+            sensors_invalid=tuple(j for j in range(self._c.sensor_count) if o.sensors_invalid >> j & 1),
+            non_finite_cells=o.non_finite_cells, negative_cells=o.negative_cells)
 
     def mark_stale(self, sensor: int, stale: bool = True) -> None:
         """Ignore sensor ``sensor`` (index into the layout) from now on, or use it again."""

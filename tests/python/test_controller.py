@@ -158,3 +158,30 @@ def test_gamma_and_lateral_distances():
     assert r.peak_left[0] == pytest.approx(0.9, abs=0.03) and r.d_s_m == pytest.approx(0.9, abs=0.03)
     stats = c.mask_statistics(sensor=0)
     assert stats["aff_lines_seen"] == 70 and stats["oa_cells"] > 0
+
+
+def test_invalid_frames_count_as_missing_and_say_so():
+    """A NaN or inf in a cell the tick reads: that sensor is missing for the tick (the same command as
+    None for it), named in sensor_state / sensors_invalid; every sensor invalid: blind, stopped."""
+    c = control.LayeredController(layout="4")
+    twin = control.LayeredController(layout="4")
+    frames = scene(c, [(1.2, 0.1, 1.0)])  # ahead-left: only the front sensor sees it
+    nan = np.full_like(frames[0], np.nan)
+    r = c.step(energyscapes=[nan, nan, nan], v_in_m_s=0.3, omega_in_rad_s=0.0)
+    assert (r.status, r.layer, r.v_m_s, r.omega_rad_s) == ("blind", "blind", 0.0, 0.0)
+    assert r.sensor_state == ("invalid",) * 3 and r.sensors_invalid == (0, 1, 2)
+    assert r.non_finite_cells == sum(len(c._c.cells_read(sensor=j)) for j in range(3))
+    c.reset()
+    broken = frames[1].copy()
+    broken[tuple(np.unravel_index(c._c.cells_read(sensor=1)[100], broken.shape))] = np.inf
+    r = c.step(energyscapes=[frames[0], broken, frames[2]], v_in_m_s=0.3, omega_in_rad_s=0.0)
+    m = twin.step(energyscapes=[frames[0], None, frames[2]], v_in_m_s=0.3, omega_in_rad_s=0.0)
+    assert r.sensor_state == ("used", "invalid", "used") and m.sensor_state == ("used", "missing", "used")
+    assert (r.status, r.layer, r.v_m_s, r.omega_rad_s, r.sensors_used) == \
+        ("degraded", "obstacle_avoidance", m.v_m_s, m.omega_rad_s, (0, 2))
+    assert r.n_sensors_missing == 1 and r.non_finite_cells == 1 and r.sensors_invalid == (1,)
+    # Negative cells are valid, read as 0 and counted (each cell read once).
+    c.reset()
+    r = c.step(energyscapes=[np.full_like(frames[0], -2.0)] * 3, v_in_m_s=0.3, omega_in_rad_s=0.0)
+    assert (r.status, r.layer, r.v_m_s) == ("ok", "input", 0.3)
+    assert r.negative_cells == sum(len(c._c.cells_read(sensor=j)) for j in range(3))

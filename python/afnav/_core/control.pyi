@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'MoverHoldParams', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'MoverHoldParams', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -938,6 +938,59 @@ class StepStatus:
     @property
     def value(self) -> int:
         ...
+class SensorState:
+    """
+    What became of one sensor's frame in a tick.
+    
+    Members:
+    
+      used
+    
+      missing
+    
+      stale
+    
+      invalid
+    """
+    __members__: typing.ClassVar[dict[str, SensorState]]
+    invalid: typing.ClassVar[SensorState]
+    missing: typing.ClassVar[SensorState]
+    stale: typing.ClassVar[SensorState]
+    used: typing.ClassVar[SensorState]
+    @typing.overload
+    def __eq__(self, other: SensorState) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SensorState) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class RegionSums:
     """
     A region layer's sums, fused over the sensors used.
@@ -1058,11 +1111,24 @@ class ControllerOutput:
         V held at most 0 for an approaching mover
         """
     @property
+    def n_sensors_invalid(self) -> int:
+        ...
+    @property
     def n_sensors_missing(self) -> int:
         ...
     @property
     def n_sensors_used(self) -> int:
         ...
+    @property
+    def negative_cells(self) -> int:
+        """
+        negative cells among those read of the used frames (read as 0)
+        """
+    @property
+    def non_finite_cells(self) -> int:
+        """
+        NaN or infinite cells among those read, over the invalid frames
+        """
     @property
     def oa(self) -> LayerReport:
         ...
@@ -1092,6 +1158,16 @@ class ControllerOutput:
     @property
     def sanitised_cells(self) -> int:
         ...
+    @property
+    def sensor_state(self) -> list[SensorState]:
+        """
+        per sensor: used, missing, stale or invalid (a NaN or inf in a cell the tick reads)
+        """
+    @property
+    def sensors_invalid(self) -> int:
+        """
+        bit j: sensor j's frame was invalid
+        """
     @property
     def sensors_used(self) -> int:
         ...

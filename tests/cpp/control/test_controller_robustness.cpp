@@ -71,31 +71,33 @@ TEST(ControllerRobustness, RandomGarbageNeverLeavesTheLimits) {
   }
 }
 
-TEST(ControllerRobustness, SanitisedCellsAreCountedAndTreatedAsDocumented) {
+TEST(ControllerRobustness, ClampedCellsAreCountedAndTreatedAsDocumented) {
   const LayeredController proto(test::table1_layout(1));
   LayeredController c = proto;
   const PolarGrid& g = c.grid();
   const std::vector<float> zero(g.size(), 0.f);
-  // NaN and negative cells count as 0: same decision as an empty scape.
-  std::vector<float> nan(g.size(), kNaN), negative(g.size(), -3.f);
-  for (const auto* s : {&nan, &negative}) {
-    const float* p[1] = {s->data()};
-    const ControllerOutput o = c.step(p, 0.2, 0.1);
-    EXPECT_EQ(o.layer, ActiveLayer::input);
-    EXPECT_DOUBLE_EQ(o.v_m_s, 0.2);
-    EXPECT_DOUBLE_EQ(o.omega_rad_s, 0.1);
-    EXPECT_GT(o.sanitised_cells, 1000u);
-  }
-  // +inf counts as the cap (less the clutter floor, as every cell): one +inf cell in the CA region is a
-  // collision.
-  std::vector<float> one_inf = zero;
+  // Negative cells count as 0: the same decision as an empty scape; the frame is valid.
+  const std::vector<float> negative(g.size(), -3.f);
+  const float* n[1] = {negative.data()};
+  ControllerOutput o = c.step(n, 0.2, 0.1);
+  EXPECT_EQ(o.status, StepStatus::ok);
+  EXPECT_EQ(o.layer, ActiveLayer::input);
+  EXPECT_DOUBLE_EQ(o.v_m_s, 0.2);
+  EXPECT_DOUBLE_EQ(o.omega_rad_s, 0.1);
+  EXPECT_GT(o.sanitised_cells, 1000u);
+  EXPECT_EQ(o.negative_cells, c.cells_read(0).size()) << "every cell read was negative, each counted once";
+  // A huge finite cell counts as the cap (less the clutter floor, as every cell): one in the CA
+  // region is a collision.
+  std::vector<float> one_huge = zero;
   const int i = g.nearest_range_index(0.55), k = g.nearest_azimuth_index(0.1);
-  one_inf[g.index(i, k)] = kInf;
-  const float* p[1] = {one_inf.data()};
-  const ControllerOutput o = c.step(p, 0.2, 0.0);
+  one_huge[g.index(i, k)] = 3.0e38f;
+  const float* p[1] = {one_huge.data()};
+  o = c.step(p, 0.2, 0.0);
+  EXPECT_EQ(o.status, StepStatus::ok);
   EXPECT_EQ(o.layer, ActiveLayer::collision_avoidance);
   EXPECT_NEAR(o.ca.sums.peak, c.params().energy_cap - c.params().clutter_floor, 1e-3);
   EXPECT_GE(o.sanitised_cells, 1u);
+  EXPECT_EQ(o.negative_cells, 0u);
 }
 
 TEST(ControllerRobustness, MissingAndStaleSensorsAreSkippedAndReported) {

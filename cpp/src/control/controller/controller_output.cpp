@@ -24,4 +24,14 @@ const char* to_string(StepStatus status) {
   return "unknown";
 }
 
+const char* to_string(SensorState state) {
+  switch (state) {
+    case SensorState::used: return "used";
+    case SensorState::missing: return "missing";
+    case SensorState::stale: return "stale";
+    case SensorState::invalid: return "invalid";
+  }
+  return "unknown";
+}
+
 }  // namespace afnav

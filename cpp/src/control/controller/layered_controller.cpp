@@ -73,6 +73,24 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   for (const SensorMount& mount : layout_)
     masks_.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_, aff,
                                         remember ? &record : nullptr));
+  read_runs_.reserve(layout_.size());
+  unscanned_runs_.reserve(layout_.size());
+  for (int j = 0; j < sensor_count(); ++j) {
+    const std::vector<std::uint32_t> read = cells_read(j);
+    read_runs_.push_back(CellRuns::from_sorted(read));
+    // The cells no region or flow-line scan reads (the echo memory's record disc, the rows of a
+    // row-relative floor): a frame whose scans clamped nothing needs only these checked.
+    const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
+    std::vector<unsigned char> scanned(grid_.size(), 0);
+    for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf})
+      for (const MaskRun& run : r->runs)
+        for (std::uint32_t c = 0; c < run.length; ++c) scanned[run.start + c] = 1;
+    for (std::uint32_t c : m.aff.cell) scanned[c] = 1;
+    std::vector<std::uint32_t> rest;
+    for (std::uint32_t c : read)
+      if (!scanned[c]) rest.push_back(c);
+    unscanned_runs_.push_back(CellRuns::from_sorted(rest));
+  }
   row_floor_.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
   first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
   first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
@@ -156,13 +174,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   out.v_in_m_s = input.v_m_s;
   out.omega_in_rad_s = input.omega_rad_s;
 
-  // Region sums, fused over the sensors used (the paper's sum over j).
+  // Region sums and Gamma_j(d), fused over the sensors used (the paper's sum over j).
   const auto t0 = Clock::now();
+  double lines_us = 0.0;  // of the sensor loop, the flow lines' part (for the profile)
   const int n_sensors = sensor_count();
   std::array<bool, kMaxSensors> use{};
-  for (int j = 0; j < n_sensors; ++j)
-    use[static_cast<std::size_t>(j)] =
-        energyscapes != nullptr && energyscapes[j] != nullptr && !stale_[static_cast<std::size_t>(j)];
   // Echo memory (echo_memory.hpp): move what it holds by the last command; below, each used sensor
   // adds this tick's echoes and drops the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
@@ -170,30 +186,62 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     const Command& moved = has_odometry_ ? odometry_ : last_command_;
     memory_.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
   }
+  std::array<double, kMaxLateralDistances> gamma_j{};
+  std::array<bool, kMaxLateralDistances> visible_j{};
+  std::uint32_t line_sanitised = 0;
   for (int j = 0; j < n_sensors; ++j) {
-    if (!use[static_cast<std::size_t>(j)]) {
+    const std::size_t sj = static_cast<std::size_t>(j);
+    const float* e = energyscapes != nullptr ? energyscapes[j] : nullptr;
+    SensorState state = e == nullptr ? SensorState::missing : stale_[sj] ? SensorState::stale : SensorState::used;
+    RegionSums sums[4];
+    std::uint32_t sensor_line_sanitised = 0;
+    const SensorMasks& m = masks_[sj];
+    float* row_floor = row_floor_.data();  // the absolute floor everywhere unless row-relative
+    if (state == SensorState::used) {
+      if (row_fraction > 0.f) row_clutter_floors(e, m.region_rows, grid_.n_azimuths, cap, floor, row_fraction, row_floor);
+      const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
+      for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, cap, row_floor);
+      const auto l0 = Clock::now();
+      scan_flow_lines(m.aff, e, cap, gamma_j.data(), visible_j.data(), &sensor_line_sanitised);
+      lines_us += Clock::micros(l0, Clock::now());
+      // Is the frame valid? A NaN or inf in any cell the tick reads makes it unusable: a broken
+      // sensor must not read as free space. The region and line scans count every cell they had to
+      // clamp; a frame with none there needs only its other cells (the echo memory's, the rows of a
+      // row-relative floor) checked, otherwise every cell read is (and its negatives counted).
+      const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
+                                    sensor_line_sanitised;
+      const FrameCheck c = check_frame(clamped > 0 ? read_runs_[sj] : unscanned_runs_[sj], e);
+      if (!c.valid()) {
+        state = SensorState::invalid;
+        out.sensors_invalid |= 1u << j;
+        ++out.n_sensors_invalid;
+        out.non_finite_cells += c.non_finite;
+      } else {
+        out.negative_cells += c.negative;
+      }
+    }
+    out.sensor_state[sj] = state;
+    use[sj] = state == SensorState::used;
+    if (!use[sj]) {
       ++out.n_sensors_missing;
       continue;
     }
     ++out.n_sensors_used;
     out.sensors_used |= 1u << j;
-    const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
-    const float* e = energyscapes[j];
-    float* row_floor = row_floor_.data();  // the absolute floor everywhere unless row-relative
-    if (row_fraction > 0.f) row_clutter_floors(e, m.region_rows, grid_.n_azimuths, cap, floor, row_fraction, row_floor);
-    const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
     LayerReport* reports[4] = {&out.ca, &out.ca_rear, &out.oa, &out.rcf};
-    for (int q = 0; q < 4; ++q) reports[q]->sums.add(scan_region(*region_masks[q], e, cap, row_floor));
+    for (int q = 0; q < 4; ++q) reports[q]->sums.add(sums[q]);
+    line_sanitised += sensor_line_sanitised;
+    for (int n = 0; n < n_lateral_; ++n) out.gamma[static_cast<std::size_t>(n)] += gamma_j[static_cast<std::size_t>(n)];
     if (remember)
       remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
-                             layout_[static_cast<std::size_t>(j)], grid_, first_row_.data(), first_amplitude_.data(),
+                             layout_[sj], grid_, first_row_.data(), first_amplitude_.data(),
                              memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
                              record_peak_rows_, &ghosts_, static_cast<float>(p.memory.guard_record_threshold),
                              weak_row_.data(), p.memory.ghost_window_m,
                              p.memory.edge_band_any_cell ? raw_first_row_.data() : nullptr);
     // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
     if (remember)
-      memory_.forget_observable_by(layout_[static_cast<std::size_t>(j)], grid_,
+      memory_.forget_observable_by(layout_[sj], grid_,
                                    p.memory.edge_band_any_cell ? raw_first_row_.data() : first_row_.data());
   }
   const auto t1 = Clock::now();
@@ -207,17 +255,6 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     memory_.add_to(regions_.oa, out.oa.sums);
   }
   out.remembered_echoes = static_cast<int>(memory_.size());
-
-  // Gamma(d) = sum_j Gamma_j(d).
-  std::array<double, kMaxLateralDistances> gamma_j{};
-  std::array<bool, kMaxLateralDistances> visible_j{};
-  std::uint32_t line_sanitised = 0;
-  for (int j = 0; j < n_sensors; ++j) {
-    if (!use[static_cast<std::size_t>(j)]) continue;
-    scan_flow_lines(masks_[static_cast<std::size_t>(j)].aff, energyscapes[j], cap, gamma_j.data(),
-                    visible_j.data(), &line_sanitised);
-    for (int n = 0; n < n_lateral_; ++n) out.gamma[static_cast<std::size_t>(n)] += gamma_j[static_cast<std::size_t>(n)];
-  }
   const auto t2 = Clock::now();
 
   out.sanitised_cells = out.ca.sums.sanitised + out.ca_rear.sums.sanitised + out.oa.sums.sanitised +
@@ -345,8 +382,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   out.omega_limited = limited.omega_limited;
   const auto t3 = Clock::now();
   if (profile != nullptr) {
-    profile->regions_us += Clock::micros(t0, t1);
-    profile->lines_us += Clock::micros(t1, t2);
+    profile->regions_us += Clock::micros(t0, t1) - lines_us;
+    profile->lines_us += lines_us + Clock::micros(t1, t2);
     profile->decide_us += Clock::micros(t2, t3);
   }
   return out;

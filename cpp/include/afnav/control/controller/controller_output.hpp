@@ -24,10 +24,19 @@ const char* to_string(ActiveLayer layer);
 // The firmware's result code of a tick.
 enum class StepStatus : std::uint8_t {
   ok = 0,    // every sensor used
-  degraded,  // some sensors missing or stale; the others were used
+  degraded,  // some sensors missing, stale or invalid; the others were used
   blind,     // no sensor usable: stopped (or input passed through, see stop_when_blind)
 };
 const char* to_string(StepStatus status);
+
+// What became of one sensor's frame this tick (ControllerOutput::sensor_state).
+enum class SensorState : std::uint8_t {
+  used = 0,  // read and fused
+  missing,   // no frame (nullptr)
+  stale,     // marked stale (LayeredController::set_stale)
+  invalid,   // a cell the tick reads was NaN or infinite: the frame was not used
+};
+const char* to_string(SensorState state);
 
 struct LayerReport {
   bool active = false;  // peak > threshold (for the AFF layers: see peaks)
@@ -69,8 +78,13 @@ struct ControllerOutput {
 
   std::uint32_t sensors_used = 0;  // bit j set: sensor j contributed
   int n_sensors_used = 0;
-  int n_sensors_missing = 0;       // nullptr or marked stale
-  std::uint32_t sanitised_cells = 0;  // masked cell reads that were NaN, negative, or above the cap
+  int n_sensors_missing = 0;       // not used: nullptr, marked stale or an invalid frame
+  std::array<SensorState, kMaxSensors> sensor_state{};  // [j], j < sensor_count(): why it was (not) used
+  std::uint32_t sensors_invalid = 0;  // bit j set: sensor j's frame was invalid (NaN or inf in a cell read)
+  int n_sensors_invalid = 0;          // of n_sensors_missing
+  std::uint32_t non_finite_cells = 0; // NaN or infinite cells among those read, summed over the invalid frames
+  std::uint32_t negative_cells = 0;   // negative cells among those read of the used frames (read as 0)
+  std::uint32_t sanitised_cells = 0;  // masked cell reads of the used frames that were negative or above the cap
   int remembered_echoes = 0;       // echoes the echo memory holds after this tick (0 when it is off)
 };
 

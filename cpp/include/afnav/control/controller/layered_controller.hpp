@@ -14,6 +14,7 @@
 
 #include "afnav/control/controller/controller_output.hpp"
 #include "afnav/control/controller/echo_memory.hpp"
+#include "afnav/control/controller/frame_check.hpp"
 #include "afnav/control/controller/layer_laws.hpp"
 #include "afnav/control/controller/params.hpp"
 #include "afnav/control/controller/sparse_mask.hpp"
@@ -35,7 +36,9 @@ class LayeredController {
   LayeredController(std::vector<SensorMount> layout, PolarGrid grid = {}, ControllerParams params = {});
 
   // One tick. energyscapes[j] for j < sensor_count(): sensor j's energyscape, or nullptr when it is
-  // missing this tick. v_in / omega_in: the input velocities [m/s], [rad/s].
+  // missing this tick. v_in / omega_in: the input velocities [m/s], [rad/s]. A frame with a NaN or
+  // infinite value in a cell the tick reads (cells_read) is invalid: that sensor counts as missing
+  // (ControllerOutput::sensor_state, sensors_invalid); with no usable sensor the tick is blind.
   ControllerOutput step(const float* const* energyscapes, double v_in_m_s, double omega_in_rad_s);
   // The same, also timing its parts.
   ControllerOutput step_profiled(const float* const* energyscapes, double v_in_m_s,
@@ -81,6 +84,8 @@ class LayeredController {
   PolarGrid grid_;
   ControllerParams params_;
   std::vector<SensorMasks> masks_;
+  std::vector<CellRuns> read_runs_;       // per sensor: cells_read() as runs (the frame check)
+  std::vector<CellRuns> unscanned_runs_;  // per sensor: those of them no region or flow-line scan reads
   ControllerRegions regions_;     // the regions in effect (the echo memory tests its echoes against them)
   std::vector<float> row_floor_;  // clutter floor per range row of the sensor being read (row_floor.hpp)
   std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
