@@ -232,6 +232,8 @@ void bind_sonar(py::module_& parent) {
       .def_property_readonly("n_mics", &ErtisSimulator::n_mics)
       .def_property_readonly("recording_samples", &ErtisSimulator::recording_samples)
       .def_property_readonly("calibration", &ErtisSimulator::calibration)
+      .def_property("noise_scale", &ErtisSimulator::noise_scale, &ErtisSimulator::set_noise_scale,
+                    "factor on params.noise_std of the energyscapes that follow (1: as built)")
       .def_property_readonly("memory_bytes", &ErtisSimulator::memory_bytes)
       .def_property_readonly("params", &ErtisSimulator::params)
       .def("sidelobe_envelope",

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -106,6 +107,7 @@ py::dict result_dict(const RunResult& r) {
   d["stalled_turn"] = to_int_array(r.stalled_turn);
   d["arc_guarded"] = to_int_array(r.arc_guarded);
   d["mover_hold"] = to_int_array(r.mover_hold);
+  d["sensors_used"] = to_int_array(r.sensors_used);
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
@@ -290,6 +292,35 @@ void bind_world(py::module_& parent) {
                      "Keep every tick's obstacle points the guidance slides on (the echo memory).")
       .def("validate", &LoopParams::validate);
 
+  py::class_<SensorFault>(m, "SensorFault",
+                          "A sensor fault from from_s to to_s: dead, nan, stale, noise (x factor) or delay (delay_ticks).")
+      .def(py::init([](int sensor, const std::string& kind, double from_s, double to_s, double factor, int delay_ticks) {
+             SensorFault f;
+             f.sensor = sensor;
+             f.kind = fault_kind_from_string(kind);
+             f.from_s = from_s;
+             f.to_s = to_s;
+             f.factor = factor;
+             f.delay_ticks = delay_ticks;
+             f.validate();
+             return f;
+           }),
+           py::arg("sensor"), py::arg("kind"), py::arg("from_s") = 0.0,
+           py::arg("to_s") = std::numeric_limits<double>::infinity(), py::arg("factor") = 1.0, py::arg("delay_ticks") = 1)
+      .def_readonly("sensor", &SensorFault::sensor)
+      .def_property_readonly("kind", [](const SensorFault& f) { return std::string(to_string(f.kind)); })
+      .def_readonly("from_s", &SensorFault::from_s)
+      .def_readonly("to_s", &SensorFault::to_s)
+      .def_readonly("factor", &SensorFault::factor)
+      .def_readonly("delay_ticks", &SensorFault::delay_ticks)
+      .def("active", &SensorFault::active, py::arg("t_s"), "Active at the tick that starts at t_s.")
+      .def("__repr__", [](const SensorFault& f) {
+            return "SensorFault(sensor=" + std::to_string(f.sensor) + ", kind='" + to_string(f.kind) + "', from_s=" +
+                   afnav::detail::to_text(f.from_s) + ", to_s=" + afnav::detail::to_text(f.to_s) + ", factor=" + afnav::detail::to_text(f.factor) +
+                   ", delay_ticks=" + std::to_string(f.delay_ticks) + ")";
+          });
+  m.attr("SensorFault").attr("MAX_DELAY_TICKS") = SensorFault::kMaxDelayTicks;
+
   py::class_<AgentSpec>(m, "AgentSpec", "A person (circle) or AGV (box) walking its own waypoint loop.")
       .def(py::init([](const std::string& label, const std::string& shape, const DoubleArray& waypoints_m,
                        double speed_m_s, double radius_m, double length_m, double width_m, double turn_rate_rad_s,
@@ -450,7 +481,7 @@ void bind_world(py::module_& parent) {
         [](const WorldSpec& world, const RobotParams& robot, const StartZone& zone, const DoubleArray& waypoints_m,
            const GuidanceParams& guidance, const std::vector<SensorMount>& sensors, const LoopParams& loop,
            std::uint64_t seed, bool reactive, const std::string& sonar_mode, const std::string& mic_csv,
-           py::object sonar, py::object controller) {
+           py::object sonar, py::object controller, const std::vector<SensorFault>& faults) {
           LoopSetup setup;
           setup.world = world;
           setup.robot = robot;
@@ -459,7 +490,8 @@ void bind_world(py::module_& parent) {
           setup.guidance = guidance;
           setup.sensors = sensors;
           setup.loop = loop;
-          if (!reactive) setup.sensors.clear();  // the guidance law alone: no sonar is rendered
+          setup.faults = faults;
+          if (!reactive) setup.sensors.clear(), setup.faults.clear();  // the guidance law alone: no sonar is rendered
           ReactiveParts parts = make_parts(reactive, setup.sensors, sonar_mode, mic_csv, sonar, controller);
           RunResult r;
           {
@@ -471,8 +503,9 @@ void bind_world(py::module_& parent) {
         py::arg("world"), py::arg("robot"), py::arg("start_zone"), py::arg("waypoints_m"), py::arg("guidance"),
         py::arg("sensors"), py::arg("loop"), py::arg("seed"), py::arg("reactive") = true,
         py::arg("sonar_mode") = "full", py::arg("mic_csv") = "", py::arg("sonar") = py::none(),
-        py::arg("controller") = py::none(),
-        "One closed-loop run in C++ (the GIL is released). reactive=False: the guidance input alone (no "
+        py::arg("controller") = py::none(), py::arg("faults") = std::vector<SensorFault>{},
+        "One closed-loop run in C++ (the GIL is released). faults: SensorFaults of the sensors (ignored with "
+        "reactive=False). reactive=False: the guidance input alone (no "
         "sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or "
         "'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file "
         "mic_csv) and the layered controller (`controller`, or None for default parameters) commands the "

@@ -170,7 +170,7 @@ _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_a
 _GUIDANCE_FLAGS = ("detour_follows_slide", "detour_leaves_when_free")
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
-             "sonar", "controller"}
+             "sonar", "controller", "faults"}
 
 
 # --- the scenario object -----------------------------------------------------------------------------------------
@@ -248,6 +248,11 @@ class Scenario:
                 return []
             return _layouts.load(str(layout))
         return _sensors(_Reader(self.source), self.data)
+
+    def faults(self, n_sensors: int | None = None) -> list:
+        """The [[faults]] entries as ``afnav.world.SensorFault``s; ``n_sensors``: the run's sensor
+        count (a layout may replace the file's), every fault's sensor must be below it."""
+        return _faults(_Reader(self.source), self.data, n_sensors)
 
     @property
     def sonar_params(self) -> dict:
@@ -417,6 +422,47 @@ def _sensors(rd: _Reader, data: dict) -> list:
         raise ScenarioError(f"{rd.source}: {e}") from None
 
 
+FAULT_KINDS = ("dead", "nan", "stale", "noise", "delay")
+
+
+def _faults(rd: _Reader, data: dict, n_sensors: int | None) -> list:
+    """[[faults]]: sensor (index in the layout), kind, from_s, to_s (optional), factor (noise),
+    delay_ticks (delay); docs/world.md "Sensor faults"."""
+    out = []
+    for i, t in enumerate(rd.array(data, "faults", "faults")):
+        p = f"faults[{i}]"
+        if not isinstance(t, dict):
+            rd.fail(p, t, "must be a table")
+        rd.no_unknown(t, {"sensor", "kind", "from_s", "to_s", "factor", "delay_ticks"}, p)
+        if "sensor" not in t:
+            rd.fail(f"{p}.sensor", _MISSING, "missing")
+        sensor = rd.integer(t, "sensor", f"{p}.sensor", minimum=0)
+        if n_sensors is not None and sensor >= n_sensors:
+            rd.fail(f"{p}.sensor", t["sensor"], f"must be < the number of sensors ({n_sensors})")
+        kind = rd.string(t, "kind", f"{p}.kind", required=True, choices=FAULT_KINDS)
+        from_s = rd.number(t, "from_s", f"{p}.from_s", 0.0, non_negative=True)
+        to_s = rd.number(t, "to_s", f"{p}.to_s", math.inf)
+        if not to_s > from_s:
+            rd.fail(f"{p}.to_s", t["to_s"], f"must be > from_s ({from_s:g})")
+        for key, only in (("factor", "noise"), ("delay_ticks", "delay")):
+            if key in t and kind != only:
+                rd.fail(f"{p}.{key}", t[key], f"is only for kind = {only!r}")
+        if kind == "noise" and "factor" not in t:
+            rd.fail(f"{p}.factor", _MISSING, "missing (kind = 'noise': the noise's factor)")
+        if kind == "delay" and "delay_ticks" not in t:
+            rd.fail(f"{p}.delay_ticks", _MISSING, "missing (kind = 'delay': how many ticks late)")
+        factor = rd.number(t, "factor", f"{p}.factor", 1.0, non_negative=True)
+        delay = rd.integer(t, "delay_ticks", f"{p}.delay_ticks", 1, minimum=1)
+        if delay > _world.SensorFault.MAX_DELAY_TICKS:
+            rd.fail(f"{p}.delay_ticks", delay, f"must be <= {_world.SensorFault.MAX_DELAY_TICKS}")
+        for k, f in enumerate(out):
+            if f.sensor == sensor and f.from_s < to_s and from_s < f.to_s:
+                rd.fail(f"{p}.from_s", from_s, f"overlaps faults[{k}] of the same sensor in time")
+        out.append(_world.SensorFault(sensor=sensor, kind=kind, from_s=from_s, to_s=to_s, factor=factor,
+                                      delay_ticks=delay))
+    return out
+
+
 # --- loading -----------------------------------------------------------------------------------------------------
 
 def names() -> list[str]:
@@ -444,7 +490,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
         _world.draw_start_pose(zone, spec, sc.robot_params().radius_m, 0)
     except ValueError as e:
         raise ScenarioError(f"{source}: start = {data['start']!r}: {e}") from None
-    sc.sensors()
+    _faults(rd, data, len(sc.sensors()))
     for k in ("sonar", "controller"):
         rd.table(data, k, k)
     _sonar_settings(rd, data.get("sonar", {}))
@@ -731,10 +777,12 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
     loop.record_obstacle_points = bool(record_obstacle_points)
     mode = ("fast" if fast else "full") if fast is not None else sc.sonar_mode
     run_sensors = sensors if (reactive and sensors) else []
+    faults = sc.faults(len(run_sensors)) if run_sensors else []  # the guidance alone has no sensor to fail
     sonar, controller = _reactive_parts(sc, run_sensors) if run_sensors else (None, None)
     raw = _world.run_closed_loop(sc.world_spec(), sc.robot_params(), sc.start_zone(), sc.waypoints_m,
                                  sc.guidance_params(), run_sensors, loop, int(seed), reactive=bool(run_sensors),
-                                 sonar_mode=mode, mic_csv=_mic_csv(), sonar=sonar, controller=controller)
+                                 sonar_mode=mode, mic_csv=_mic_csv(), sonar=sonar, controller=controller,
+                                 faults=faults)
     if layout is None:
         layout_name = sc.layout_name
     elif isinstance(layout, (list, tuple)):

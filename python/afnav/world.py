@@ -18,6 +18,7 @@ AgentSpec = _w.AgentSpec
 GuidanceParams = _w.GuidanceParams
 LoopParams = _w.LoopParams
 RobotParams = _w.RobotParams
+SensorFault = _w.SensorFault
 StartZone = _w.StartZone
 WaypointGuidance = _w.WaypointGuidance
 World = _w.World
@@ -25,7 +26,8 @@ WorldSpec = _w.WorldSpec
 draw_start_pose = _w.draw_start_pose
 run_closed_loop = _w.run_closed_loop
 
-__all__ = ["AgentSpec", "Door", "GuidanceParams", "LoopParams", "RobotParams", "StartZone", "WaypointGuidance",
+__all__ = ["AgentSpec", "Door", "GuidanceParams", "LoopParams", "RobotParams", "SensorFault", "StartZone",
+           "WaypointGuidance",
            "World", "WorldSpec", "corridor", "draw_start_pose", "run_closed_loop"]
 
 

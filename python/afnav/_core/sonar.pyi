@@ -422,6 +422,14 @@ class ErtisSimulator:
     def n_mics(self) -> int:
         ...
     @property
+    def noise_scale(self) -> float:
+        """
+        factor on params.noise_std of the energyscapes that follow (1: as built)
+        """
+    @noise_scale.setter
+    def noise_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def params(self) -> ErtisParams:
         ...
     @property

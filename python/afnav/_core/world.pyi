@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AgentSpec', 'GuidanceParams', 'LoopParams', 'RobotParams', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
+__all__: list[str] = ['AgentSpec', 'GuidanceParams', 'LoopParams', 'RobotParams', 'SensorFault', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
 class RobotParams:
     """
     Differential-drive robot: a disc with speed, turn-rate and acceleration limits.
@@ -337,6 +337,37 @@ class LoopParams:
     @timeout_s.setter
     def timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class SensorFault:
+    """
+    A sensor fault from from_s to to_s: dead, nan, stale, noise (x factor) or delay (delay_ticks).
+    """
+    MAX_DELAY_TICKS: typing.ClassVar[int] = 100
+    def __init__(self, sensor: typing.SupportsInt | typing.SupportsIndex, kind: str, from_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, to_s: typing.SupportsFloat | typing.SupportsIndex = ..., factor: typing.SupportsFloat | typing.SupportsIndex = 1.0, delay_ticks: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def active(self, t_s: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        """
+        Active at the tick that starts at t_s.
+        """
+    @property
+    def delay_ticks(self) -> int:
+        ...
+    @property
+    def factor(self) -> float:
+        ...
+    @property
+    def from_s(self) -> float:
+        ...
+    @property
+    def kind(self) -> str:
+        ...
+    @property
+    def sensor(self) -> int:
+        ...
+    @property
+    def to_s(self) -> float:
+        ...
 class AgentSpec:
     """
     A person (circle) or AGV (box) walking its own waypoint loop.
@@ -462,7 +493,7 @@ class World:
         ...
 def draw_start_pose(zone: StartZone, world: WorldSpec, robot_radius_m: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float, float]:
     ...
-def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], guidance: GuidanceParams, sensors: collections.abc.Sequence[afnav._core.SensorMount], loop: LoopParams, seed: typing.SupportsInt | typing.SupportsIndex, reactive: bool = True, sonar_mode: str = 'full', mic_csv: str = '', sonar: typing.Any = None, controller: typing.Any = None) -> dict:
+def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], guidance: GuidanceParams, sensors: collections.abc.Sequence[afnav._core.SensorMount], loop: LoopParams, seed: typing.SupportsInt | typing.SupportsIndex, reactive: bool = True, sonar_mode: str = 'full', mic_csv: str = '', sonar: typing.Any = None, controller: typing.Any = None, faults: collections.abc.Sequence[SensorFault] = []) -> dict:
     """
-    One closed-loop run in C++ (the GIL is released). reactive=False: the guidance input alone (no sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or 'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file mic_csv) and the layered controller (`controller`, or None for default parameters) commands the robot. Returns a dict of per-tick arrays, collisions, reached waypoints and the outcome.
+    One closed-loop run in C++ (the GIL is released). faults: SensorFaults of the sensors (ignored with reactive=False). reactive=False: the guidance input alone (no sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or 'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file mic_csv) and the layered controller (`controller`, or None for default parameters) commands the robot. Returns a dict of per-tick arrays, collisions, reached waypoints and the outcome.
     """

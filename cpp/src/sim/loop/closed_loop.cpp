@@ -72,6 +72,75 @@ void record_frame(RunResult& r, int tick, const std::vector<const float*>& image
     }
   }
 }
+
+// The sensor faults of a run (sensor_fault.hpp): which frame the policy gets from each sensor at a
+// tick, and where each sensor's render goes. Without faults every sensor renders into its image
+// and the policy gets that image, exactly as before faults existed.
+class FaultedSensors {
+ public:
+  FaultedSensors(const std::vector<SensorFault>& faults, int n_sensors, std::size_t grid_size, float* const* images,
+                 EnergyscapeSource* source)
+      : faults_(faults), grid_size_(grid_size), images_(images, images + n_sensors),
+        ring_size_(static_cast<std::size_t>(n_sensors), 1), last_render_(static_cast<std::size_t>(n_sensors), -1) {
+    bool noise = false;
+    for (const SensorFault& f : faults_) {
+      const std::size_t j = static_cast<std::size_t>(f.sensor);
+      if (f.kind == FaultKind::delay) ring_size_[j] = std::max(ring_size_[j], f.delay_ticks + 1);
+      if (f.kind == FaultKind::nan && nan_.empty())
+        nan_.assign(grid_size_, std::numeric_limits<float>::quiet_NaN());
+      if (f.kind == FaultKind::dead && zeros_.empty()) zeros_.assign(grid_size_, 0.0f);
+      noise = noise || f.kind == FaultKind::noise;
+    }
+    if (noise && (source == nullptr || !source->set_noise_scale(1.0)))
+      throw InvalidArgument("run_closed_loop: a noise fault needs an energyscape source that can scale its noise");
+    rings_.resize(static_cast<std::size_t>(n_sensors));
+    for (int j = 0; j < n_sensors; ++j)  // a delayed sensor renders into a ring of its last frames
+      if (ring_size_[static_cast<std::size_t>(j)] > 1)
+        rings_[static_cast<std::size_t>(j)].assign(static_cast<std::size_t>(ring_size_[static_cast<std::size_t>(j)]) * grid_size_, 0.0f);
+  }
+
+  // The fault of sensor j active at t_s, or null.
+  const SensorFault* active(int j, double t_s) const {
+    for (const SensorFault& f : faults_)
+      if (f.sensor == j && f.active(t_s)) return &f;
+    return nullptr;
+  }
+  // Whether sensor j renders at this tick (a dead, NaN or stale sensor does not).
+  static bool renders(const SensorFault* f) {
+    return f == nullptr || f->kind == FaultKind::noise || f->kind == FaultKind::delay;
+  }
+  // Where sensor j's render of `tick` goes (and, for render(), that it was rendered).
+  float* target(int j, long tick) {
+    const std::size_t q = static_cast<std::size_t>(j);
+    if (ring_size_[q] == 1) return images_[q];
+    return rings_[q].data() + static_cast<std::size_t>(tick % ring_size_[q]) * grid_size_;
+  }
+  float* render_target(int j, long tick) {
+    last_render_[static_cast<std::size_t>(j)] = tick;
+    return target(j, tick);
+  }
+  // The frame the policy gets from sensor j at `tick` (null: none).
+  const float* delivered(int j, long tick, const SensorFault* f) {
+    const std::size_t q = static_cast<std::size_t>(j);
+    if (f != nullptr && f->kind == FaultKind::dead) return nullptr;
+    if (f != nullptr && f->kind == FaultKind::nan) return nan_.data();
+    if (f != nullptr && f->kind == FaultKind::delay) return target(j, std::max(0L, tick - f->delay_ticks));
+    if (f != nullptr && f->kind == FaultKind::stale)  // the last frame rendered (none: the zeros it starts with)
+      return last_render_[q] >= 0 ? target(j, last_render_[q]) : images_[q];
+    return target(j, tick);
+  }
+  // What a recorded frame shows for a missing one.
+  const float* zeros() const { return zeros_.data(); }
+
+ private:
+  const std::vector<SensorFault>& faults_;
+  std::size_t grid_size_;
+  std::vector<float*> images_;
+  std::vector<int> ring_size_;
+  std::vector<long> last_render_;  // the last tick sensor j rendered, -1: none yet
+  std::vector<std::vector<float>> rings_;
+  std::vector<float> nan_, zeros_;
+};
 }  // namespace
 
 RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, EnergyscapeSource* source,
@@ -99,6 +168,9 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   for (int j = 0; j < n_sensors; ++j)
     image_ptrs[j] = images[j] = image_block.data() + static_cast<std::size_t>(j) * grid.size();
   const SensorDemands demands(policy, n_sensors, grid, lp.render_only_read_cells);  // what the policy reads
+  FaultedSensors faulted(setup.faults, n_sensors, grid.size(), images.data(), source);
+  const bool faults = !setup.faults.empty();
+  std::vector<const float*> recorded(static_cast<std::size_t>(n_sensors));
   Scene scene;
   r.n_agents = static_cast<int>(setup.world.agents.size());
 
@@ -131,10 +203,32 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     if (n_sensors > 0) {
       world.fill_scene(scene);
       const bool record = lp.record_every_ticks > 0 && tick % lp.record_every_ticks == 0;  // in full
-      for (int j = 0; j < n_sensors; ++j)
-        demands.render(*source, j, record, scene, sensor_pose_world(pose, setup.sensors[j]),
-                       derive_seed(seed, tick, j), images[j]);
-      if (record) record_frame(r, static_cast<int>(tick), image_ptrs, grid, lp.record_range_pool);
+      if (!faults) {
+        for (int j = 0; j < n_sensors; ++j)
+          demands.render(*source, j, record, scene, sensor_pose_world(pose, setup.sensors[j]),
+                         derive_seed(seed, tick, j), images[j]);
+        if (record) record_frame(r, static_cast<int>(tick), image_ptrs, grid, lp.record_range_pool);
+      } else {
+        for (int j = 0; j < n_sensors; ++j) {
+          const SensorFault* f = faulted.active(j, t);
+          if (FaultedSensors::renders(f)) {
+            const bool noisy = f != nullptr && f->kind == FaultKind::noise;
+            if (noisy) source->set_noise_scale(f->factor);
+            struct Restore {  // the source may be shared with later runs: back to its own noise, also on a throw
+              EnergyscapeSource* s;
+              bool on;
+              ~Restore() {
+                if (on) s->set_noise_scale(1.0);
+              }
+            } restore{source, noisy};
+            demands.render(*source, j, record, scene, sensor_pose_world(pose, setup.sensors[j]),
+                           derive_seed(seed, tick, j), faulted.render_target(j, tick));
+          }
+          image_ptrs[j] = faulted.delivered(j, tick, f);
+          recorded[j] = image_ptrs[j] != nullptr ? image_ptrs[j] : faulted.zeros();
+        }
+        if (record) record_frame(r, static_cast<int>(tick), recorded, grid, lp.record_range_pool);
+      }
     }
     if (tick > 0 && lp.odometry) {
       const Odometry odo = arc_odometry(previous_pose, pose, lp.tick_s);
@@ -161,6 +255,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     r.stalled_turn.push_back(g.stalled_turn ? 1 : 0);
     r.arc_guarded.push_back(cmd.arc_guarded ? 1 : 0);
     r.mover_hold.push_back(cmd.mover_hold ? 1 : 0);
+    r.sensors_used.push_back(static_cast<int>(cmd.sensors_used));
     if (lp.record_obstacle_points) {
       if (r.obstacle_point_offsets.empty()) r.obstacle_point_offsets.push_back(0);
       for (const Eigen::Vector2d& q : obstacles) {

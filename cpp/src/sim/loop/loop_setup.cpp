@@ -48,6 +48,17 @@ void LoopSetup::validate() const {
                      waypoints_m[i][k]);
   for (std::size_t j = 0; j < sensors.size(); ++j)
     prefixed(("sensors[" + std::to_string(j) + "]").c_str(), [&] { sensors[j].validate(); });
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const std::string name = "faults[" + std::to_string(i) + "]";
+    prefixed(name.c_str(), [&] { faults[i].validate(); });
+    if (faults[i].sensor >= static_cast<int>(sensors.size()))
+      fail_argument("LoopSetup", name + ".sensor", faults[i].sensor,
+                    "must be < the number of sensors (" + std::to_string(sensors.size()) + ")");
+    for (std::size_t k = 0; k < i; ++k)
+      if (faults[k].sensor == faults[i].sensor && faults[k].from_s < faults[i].to_s && faults[i].from_s < faults[k].to_s)
+        fail_argument("LoopSetup", name + ".from_s", faults[i].from_s,
+                      "overlaps faults[" + std::to_string(k) + "] of the same sensor in time");
+  }
 }
 
 }  // namespace afnav::sim

@@ -179,7 +179,7 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
                                  SonarMode mode, const CellDemand* demand, bool clear_outside) {
   if (demand != nullptr) demand->require_shape("ErtisSimulator.energyscape", grid().n_ranges, grid().n_azimuths);
   n = std::min(n, params_.processing.max_reflectors);
-  const float sigma = static_cast<float>(params_.noise_std);
+  const float sigma = static_cast<float>(params_.noise_std * noise_scale_);
   if (mode == SonarMode::fast_path) {
     fast_->render(reflectors, n, seed, sigma, static_cast<float>(calibration_), out, demand, clear_outside);
     return;
@@ -204,8 +204,14 @@ void ErtisSimulator::energyscape(const PointReflector* reflectors, std::size_t n
   beamformer_.run_polyphase(static_cast<float>(calibration_), out, demand, clear_outside);
 }
 
+void ErtisSimulator::set_noise_scale(double factor) {
+  if (!(factor >= 0.0) || !std::isfinite(factor))
+    fail_argument("ErtisSimulator.set_noise_scale", "factor", factor, "must be finite and >= 0");
+  noise_scale_ = factor;
+}
+
 float ErtisSimulator::pulse_tail_threshold() const {
-  const double sigma = params_.noise_std;
+  const double sigma = params_.noise_std * noise_scale_;
   // A left-out sample of at most t in every microphone changes a beam by at most M t (the steering
   // taps' weights have |w0| + |w1| = 1), the beam's noise RMS is sqrt(M) sigma rms(bank): so
   // t = fraction x sigma rms(bank) / sqrt(M) keeps every cell within fraction x its noise RMS.

@@ -14,6 +14,7 @@ struct PolicyCommand {
   int layer = 0;  // which layer acted (afnav::ActiveLayer as an integer; 0 = the input)
   bool arc_guarded = false;  // the controller's arc guard lowered V
   bool mover_hold = false;   // the controller held V at most 0 for an approaching mover
+  std::uint32_t sensors_used = 0;  // bit j: sensor j's frame was used (0 for a policy without sensors)
 };
 
 class CommandPolicy {
@@ -41,7 +42,7 @@ class CommandPolicy {
 class InputPolicy final : public CommandPolicy {
  public:
   PolicyCommand step(const float* const*, int, double v_in_m_s, double omega_in_rad_s) override {
-    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0, false, false};
+    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0, false, false, 0};
   }
 };
 

@@ -24,6 +24,9 @@ class EnergyscapeSource {
                             const CellDemand& /*demand*/, float* out) {
     render(scene, sensor_pose_world, noise_seed, out);
   }
+  // Scales the noise of the renders that follow (1 = the source's own; a "noise" sensor fault).
+  // Returns false if the source cannot (the default).
+  virtual bool set_noise_scale(double /*factor*/) { return false; }
 };
 
 }  // namespace afnav::sim

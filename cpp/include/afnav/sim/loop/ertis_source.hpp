@@ -19,6 +19,10 @@ class ErtisSource final : public EnergyscapeSource {
                     const CellDemand& demand, float* out) override {
     sim_.energyscape(scene, sensor_pose_world, noise_seed, out, mode_, &demand, /*clear_outside=*/false);
   }
+  bool set_noise_scale(double factor) override {
+    sim_.set_noise_scale(factor);
+    return true;
+  }
 
  private:
   ErtisSimulator& sim_;

@@ -13,7 +13,8 @@ class LayeredPolicy final : public CommandPolicy {
   PolicyCommand step(const float* const* energyscapes, int /*n_sensors*/, double v_in_m_s,
                      double omega_in_rad_s) override {
     const ControllerOutput o = ctrl_.step(energyscapes, v_in_m_s, omega_in_rad_s);
-    return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer), o.arc_guarded, o.mover_hold};
+    return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer), o.arc_guarded, o.mover_hold,
+                         o.sensors_used};
   }
   // The controller's region masks and flow-line cells (LayeredController::cells_read).
   bool cells_read(int sensor, std::vector<std::uint32_t>& cells) const override {

@@ -7,6 +7,7 @@
 
 #include "afnav/control/guidance/guidance_params.hpp"
 #include "afnav/control/sensor_mount.hpp"
+#include "afnav/sim/loop/sensor_fault.hpp"
 #include "afnav/sim/world/robot_params.hpp"
 #include "afnav/sim/world/world_spec.hpp"
 
@@ -48,6 +49,9 @@ struct LoopSetup {
   GuidanceParams guidance;
   std::vector<SensorMount> sensors;          // may be empty (guidance alone)
   LoopParams loop;
+  // Sensor faults (sensor_fault.hpp): each sensor < sensors.size(); two faults of one sensor must
+  // not overlap in time.
+  std::vector<SensorFault> faults;
   void validate() const;  // throws afnav::InvalidArgument("LoopSetup.<field>...")
 };
 

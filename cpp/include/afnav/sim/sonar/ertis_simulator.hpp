@@ -62,6 +62,11 @@ class ErtisSimulator {
   // side) and where no reflector reached. ~100 renders: build it once per sonar.
   std::vector<float> sidelobe_envelope(double max_range_m = 1.2, double du_step = 0.01, double window_m = 0.045);
 
+  // The noise of the energyscapes that follow: params().noise_std x factor (>= 0; 1 = as built; no
+  // effect on a simulator built with noise_std = 0). Used by the closed loop's "noise" sensor fault.
+  void set_noise_scale(double factor);
+  double noise_scale() const { return noise_scale_; }
+
   // Reflectors of a scene seen from a sensor pose (world position and boresight heading), in
   // the sensor frame; valid until the next call that takes a Scene.
   const std::vector<PointReflector>& reflectors(const Scene& scene_world, const Pose2D& sensor_pose_world);
@@ -109,6 +114,7 @@ class ErtisSimulator {
   SceneReflectors extractor_;
   MicSynthesizer mic_;
   double calibration_ = 1.0;
+  double noise_scale_ = 1.0;  // set_noise_scale()
   std::unique_ptr<FastPath> fast_;
   std::unique_ptr<MatchedFilter> matched_;
 };
