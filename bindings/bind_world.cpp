@@ -10,6 +10,7 @@
 
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
+#include "afnav/sim/fuzz/controller_fuzz.hpp"
 #include "afnav/sim/loop/closed_loop.hpp"
 #include "afnav/sim/world/builders.hpp"
 #include "afnav/sim/world/world.hpp"
@@ -471,6 +472,27 @@ void bind_world(py::module_& parent) {
             return out;
           }, "Rows (x, y, heading) of every agent.")
       .def("scene_arrays", &scene_arrays, "What the sonars see now: segments (n, 4) and circles (n, 3) [m].");
+
+  m.def("_fuzz_controller", [](std::uint64_t seed, long ticks, int ticks_per_config) {
+          ControllerFuzzStats st;
+          {
+            py::gil_scoped_release release;
+            st = fuzz_controller(seed, ticks, ticks_per_config);
+          }
+          py::dict d;
+          d["ticks"] = st.ticks;
+          d["configs"] = st.configs;
+          d["configs_rejected"] = st.configs_rejected;
+          d["frames"] = st.frames;
+          d["invalid_frames"] = st.invalid_frames;
+          d["missing_frames"] = st.missing_frames;
+          d["stale_sensors"] = st.stale_sensors;
+          d["blind_ticks"] = st.blind_ticks;
+          d["bad_commands"] = st.bad_commands;
+          d["first_bad"] = st.first_bad;
+          return d;
+        }, py::arg("seed"), py::arg("ticks"), py::arg("ticks_per_config") = 200,
+        "afnav bench fuzz: a randomised run of LayeredController.step (sim/fuzz/controller_fuzz.hpp); counts.");
 
   m.def("draw_start_pose", [](const StartZone& z, const WorldSpec& w, double r, std::uint64_t seed) {
           const Pose2D p = draw_start_pose(z, w, r, seed);

@@ -476,6 +476,8 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: the scenario must be a table, got {data!r}")
     rd.no_unknown(data, _TOP_KEYS, "")
+    for k in ("world", "start", "robot", "guidance", "run", "sensors", "sonar", "controller"):
+        rd.table(data, k, k)  # each a table, before any part reads it (afnav bench fuzz found `run = []`)
     name = rd.string(data, "name", "name", Path(source).stem)
     sc = Scenario(name=name, source=source, data=copy.deepcopy(data))
     spec = sc.world_spec()
