@@ -491,6 +491,10 @@ class World:
     @property
     def time_s(self) -> float:
         ...
+def _fuzz_controller(seed: typing.SupportsInt | typing.SupportsIndex, ticks: typing.SupportsInt | typing.SupportsIndex, ticks_per_config: typing.SupportsInt | typing.SupportsIndex = 200) -> dict:
+    """
+    afnav bench fuzz: a randomised run of LayeredController.step (sim/fuzz/controller_fuzz.hpp); counts.
+    """
 def draw_start_pose(zone: StartZone, world: WorldSpec, robot_radius_m: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float, float]:
     ...
 def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], guidance: GuidanceParams, sensors: collections.abc.Sequence[afnav._core.SensorMount], loop: LoopParams, seed: typing.SupportsInt | typing.SupportsIndex, reactive: bool = True, sonar_mode: str = 'full', mic_csv: str = '', sonar: typing.Any = None, controller: typing.Any = None, faults: collections.abc.Sequence[SensorFault] = []) -> dict:
