@@ -144,6 +144,24 @@ TEST(ControllerRobustness, MissingAndStaleSensorsAreSkippedAndReported) {
   EXPECT_DOUBLE_EQ(b.omega_rad_s, 0.3);
 }
 
+// Found by afnav bench fuzz: the arc guard's top speed step is v x 10 / 10, which for some v (here
+// the limit itself) rounds one ulp above v: V must stay within the limits all the same.
+TEST(ControllerRobustness, TheArcGuardNeverRoundsAboveTheSpeedLimit) {
+  const double v_max = 0.10527757921791231;
+  ASSERT_GT(v_max * 10 / 10, v_max) << "the rounding this test is about";
+  ControllerParams p;
+  p.limits.v_max_m_s = v_max;
+  ASSERT_EQ(p.guard.speed_steps, 10);
+  LayeredController c(test::table1_layout(4), PolarGrid{}, p);
+  // A post beside the robot, out of the way: the memory holds it, the guard looks and keeps the speed.
+  const test::Scene s = test::render_scene(c.layout(), c.grid(), {{0.0, 0.8, 1.0}}, 1e-3);
+  ControllerOutput o;
+  for (int tick = 0; tick < 3; ++tick) o = c.step(s.data(), 1.0, 0.0);
+  ASSERT_GT(o.remembered_echoes, 0);
+  EXPECT_FALSE(o.arc_guarded);
+  EXPECT_EQ(o.v_m_s, v_max);
+}
+
 TEST(ControllerRobustness, InputsOutsideTheLimitsAreLimitedAndFlagged) {
   LayeredController c(test::table1_layout(1));
   const std::vector<float> zero(c.grid().size(), 0.f);

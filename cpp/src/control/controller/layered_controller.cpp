@@ -346,7 +346,9 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     const GuardedSpeed g = guard_speed(memory_.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
                                        p.geometry.robot_radius_m, p.guard);
     out.arc_guarded = g.limited;
-    limited.command.v_m_s = g.v_m_s;
+    // Within the limits again: the guard's V at its top step is v x steps / steps, which can round
+    // one ulp above v (afnav bench fuzz found V = v_max + 1 ulp); at the default 0.3 m/s it is exact.
+    limited.command.v_m_s = std::clamp(g.v_m_s, p.limits.v_min_m_s, p.limits.v_max_m_s);
   }
   if (p.mover_hold.hold_s > 0.0) {
     // Holding for a mover (MoverHoldParams): a new echo near the robot closing on its sensor

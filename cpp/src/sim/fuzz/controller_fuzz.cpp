@@ -137,7 +137,10 @@ void check(const ControllerOutput& o, const LayeredController& c, const float* c
   ++s.bad_commands;
   if (s.first_bad.empty())
     s.first_bad = why + " at tick " + std::to_string(tick) + ": v = " + std::to_string(o.v_m_s) +
-                  ", omega = " + std::to_string(o.omega_rad_s) + ", layer " + to_string(o.layer);
+                  ", omega = " + std::to_string(o.omega_rad_s) + ", layer " + to_string(o.layer) + " (limits v " +
+                  std::to_string(l.v_min_m_s) + " .. " + std::to_string(l.v_max_m_s) + ", omega " +
+                  std::to_string(l.omega_max_rad_s) + "; before the arc guard v = " + std::to_string(o.v_unguarded_m_s) +
+                  (o.arc_guarded ? ", guarded" : "") + (o.mover_hold ? ", mover hold" : "") + ")";
 }
 
 ControllerFuzzStats run(Draw& d, long ticks, int ticks_per_config) {
