@@ -18,6 +18,17 @@ option(AFNAV_BUILD_SIM "Build afnav::sim (Box2D, FCL, KissFFT)" ON)
 option(AFNAV_BUILD_PYTHON "Build the Python extension afnav._core" OFF)
 option(AFNAV_BUILD_TESTS "Build the GoogleTest suites and register tests with ctest" ${PROJECT_IS_TOP_LEVEL})
 option(AFNAV_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(AFNAV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (make test SANITIZE=1)" OFF)
+
+# Sanitizers: every target of this build (the tests, and the consumer and example projects that
+# tests/CMakeLists.txt builds against the installed package) is compiled and linked with them; any
+# report ends the test that made it (-fno-sanitize-recover).
+if(AFNAV_SANITIZE)
+  set(AFNAV_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${AFNAV_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 add_library(afnav_warnings INTERFACE)
 target_compile_options(afnav_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -13,7 +13,7 @@ PY_PACKAGES := numpy matplotlib tqdm pytest hypothesis "dask[distributed]" pyarr
 SOURCES := $(shell find cpp bindings python tests/cpp tests/consumer examples -type f 2>/dev/null) \
            CMakeLists.txt pyproject.toml $(wildcard cmake/*) tests/CMakeLists.txt
 
-.PHONY: run test system venv install stubs clean
+.PHONY: run test system venv install stubs clean sanitize-build
 .DEFAULT_GOAL := run
 
 system: .stamps/apt
@@ -49,8 +49,24 @@ run: install
 	$(VENV)/bin/afnav experiment paper --out $(OUT)/paper$(if $(FULL),-full,) $(SONAR_MODE)
 	@echo "figures in $(OUT)/figures and $(OUT)/paper$(if $(FULL),-full,)/figures"
 
+# `make test SANITIZE=1`: the C++ alone (afnav::control, afnav::sim, their GoogleTest suites, the
+# consumer and example projects; no Python extension) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer in build/sanitize, then its ctest. Any report fails the test.
+SANITIZE_DIR := build/sanitize
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ifeq ($(SANITIZE),1)
+test: sanitize-build
+	$(SANITIZE_ENV) $(VENV)/bin/ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
+else
 test: install
 	ctest --test-dir build/py --output-on-failure -j $(JOBS)
+endif
+
+sanitize-build: $(VENV)/.deps
+	$(VENV)/bin/cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFNAV_SANITIZE=ON -DAFNAV_BUILD_TESTS=ON -DAFNAV_BUILD_PYTHON=OFF
+	$(SANITIZE_ENV) $(VENV)/bin/cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
 stubs: install
 	rm -rf python/afnav/_core

@@ -3,7 +3,7 @@
 set(firmware_replay_build ${CMAKE_CURRENT_BINARY_DIR}/firmware-replay-build)
 add_test(NAME example_firmware_replay_configure
          COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR}/examples/firmware_replay -B ${firmware_replay_build}
-                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release)
+                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 add_test(NAME example_firmware_replay_build COMMAND ${CMAKE_COMMAND} --build ${firmware_replay_build})
 add_test(NAME example_firmware_replay_generate
          COMMAND ${firmware_replay_build}/afnav_firmware_replay --generate ${firmware_replay_build}/sample.afes)

@@ -24,9 +24,16 @@ set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
 add_test(NAME install_afnav_control
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix}
                  --component afnav_dev)
+# With AFNAV_SANITIZE the installed library is instrumented: its users compile and link the same way.
+set(consumer_flags)
+if(AFNAV_SANITIZE)
+  string(JOIN " " sanitize_flags ${AFNAV_SANITIZE_FLAGS})
+  set(consumer_flags "-DCMAKE_CXX_FLAGS=${sanitize_flags}"
+      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined,float-cast-overflow")
+endif()
 add_test(NAME consumer_configure
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_CURRENT_BINARY_DIR}/consumer-build
-                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release)
+                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 add_test(NAME consumer_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/afnav_consumer)
 set_tests_properties(install_afnav_control PROPERTIES FIXTURES_SETUP afnav_installed LABELS cpp)

@@ -71,7 +71,9 @@ TEST(SonarPulseTail, EverySingleEchoStaysWithinTheFractionOfTheNoiseRms) {
     for (double r : {0.6, 1.3, 2.5, 4.6})
       for (double az_deg : {-75.0, -20.0, 0.0, 35.0, 80.0}) {
         const PointReflector p = testing::at_polar(r, az_deg * testing::kDeg, strength);
-        const std::uint64_t seed = 11 + static_cast<std::uint64_t>(r * 10 + az_deg);
+        // (through int64: r * 10 + az_deg is negative for some; a negative double cast straight to
+        // an unsigned type is undefined, UBSan's float-cast-overflow; the seeds are those it gave)
+        const std::uint64_t seed = 11 + static_cast<std::uint64_t>(static_cast<std::int64_t>(r * 10 + az_deg));
         cut.energyscape(&p, 1, seed, a.data(), SonarMode::full_chain);
         whole.energyscape(&p, 1, seed, b.data(), SonarMode::full_chain);
         const double d = max_abs_diff(a, b);
