@@ -19,6 +19,7 @@ option(AFNAV_BUILD_PYTHON "Build the Python extension afnav._core" OFF)
 option(AFNAV_BUILD_TESTS "Build the GoogleTest suites and register tests with ctest" ${PROJECT_IS_TOP_LEVEL})
 option(AFNAV_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(AFNAV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (make test SANITIZE=1)" OFF)
+option(AFNAV_LIBFUZZER "Build the libFuzzer targets, instrumented, with ASan and UBSan (Clang only; make fuzz)" OFF)
 
 # Sanitizers: every target of this build (the tests, and the consumer and example projects that
 # tests/CMakeLists.txt builds against the installed package) is compiled and linked with them; any
@@ -27,6 +28,11 @@ if(AFNAV_SANITIZE)
   set(AFNAV_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
   add_compile_options(${AFNAV_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(AFNAV_LIBFUZZER)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
@@ -72,4 +78,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/afnavConfig.cmake ${CMAKE_CURRENT_BINA
 if(AFNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AFNAV_LIBFUZZER)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

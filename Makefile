@@ -13,7 +13,7 @@ PY_PACKAGES := numpy matplotlib tqdm pytest hypothesis "dask[distributed]" pyarr
 SOURCES := $(shell find cpp bindings python tests/cpp tests/consumer examples -type f 2>/dev/null) \
            CMakeLists.txt pyproject.toml $(wildcard cmake/*) tests/CMakeLists.txt
 
-.PHONY: run test system venv install stubs clean sanitize-build
+.PHONY: run test system venv install stubs clean sanitize-build fuzz
 .DEFAULT_GOAL := run
 
 system: .stamps/apt
@@ -67,6 +67,18 @@ sanitize-build: $(VENV)/.deps
 	$(VENV)/bin/cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFNAV_SANITIZE=ON -DAFNAV_BUILD_TESTS=ON -DAFNAV_BUILD_PYTHON=OFF
 	$(SANITIZE_ENV) $(VENV)/bin/cmake --build $(SANITIZE_DIR) -j $(JOBS)
+
+# libFuzzer (Clang from Debian: apt-get install clang-14 libclang-rt-14-dev): afnav::control built
+# with coverage instrumentation, ASan and UBSan in build/fuzz, each target run FUZZ_RUNS inputs.
+FUZZ_DIR := build/fuzz
+FUZZ_RUNS ?= 200000
+FUZZ_CXX ?= clang++-14
+fuzz: $(VENV)/.deps
+	CXX=$(FUZZ_CXX) $(VENV)/bin/cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFNAV_LIBFUZZER=ON -DAFNAV_BUILD_SIM=OFF -DAFNAV_BUILD_TESTS=OFF \
+	  -DAFNAV_BUILD_PYTHON=OFF -DAFNAV_FUZZ_RUNS=$(FUZZ_RUNS)
+	$(VENV)/bin/cmake --build $(FUZZ_DIR) -j $(JOBS)
+	$(SANITIZE_ENV) $(VENV)/bin/ctest --test-dir $(FUZZ_DIR) --output-on-failure
 
 stubs: install
 	rm -rf python/afnav/_core
