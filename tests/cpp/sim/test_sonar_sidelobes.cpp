@@ -1,7 +1,7 @@
 // The azimuth sidelobes of the eRTIS array (the irregular 32-microphone layout with the wideband
 // call): every column of an echo's image, far from the echo, holds a range tap well above -40 dB
 // of the peak. This is why a per-echo cut of the PSF where |PSF| x amplitude < 0.1 x the noise RMS
-// (branch fastcut, docs/sonar.md "Fast path: a per-echo sidelobe cut") leaves almost every column
+// (b0505ed, reverted; docs/sonar.md "Known limits", docs/results/sonar/not_kept.csv) leaves almost every column
 // of a typical echo in place: only echoes within a few noise RMS of the floor lose columns. Truth:
 // the full chain (echo synthesis and delay-and-sum, no PSF table); the fast path must reproduce the
 // same far sidelobe floor (a cut that dropped it without a bound would fail here).

@@ -101,7 +101,7 @@ __attribute__((target("avx2,fma"))) void axpy_phases_avx2(float a, const float* 
 }
 // The same with 16 floats per fused multiply-add where the CPU has AVX-512 (the same operation
 // per float, so the same bits; an odd vector count ends with one 8-float step). Measured ~4 %
-// less CPU time on the full-chain loop than the AVX2 kernel (docs/sonar.md, "Branch speed3").
+// less CPU time on the full-chain loop than the AVX2 kernel (9ffd89d; docs/results/sonar/speed.csv).
 template <int V>
 __attribute__((target("avx512f,avx512vl,avx2,fma"), always_inline)) inline void axpy_phases_512(
     float a, const float* sub, int stride, float* rows, std::ptrdiff_t row_step, int first, int dec, int begin) {
