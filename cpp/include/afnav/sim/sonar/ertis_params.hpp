@@ -23,10 +23,10 @@ struct ProcessingParams {
   int fractional_delay_steps = 16;       // sub-sample delay resolution of the pulse table (1/16 sample)
   double pulse_table_path_step_m = 0.2;  // two-way path spacing of the absorption table [m]
   int range_block_bins = 96;             // cache block of the beamformer [range bins]
-  // Steering delays of the delay-and-sum (beamformer.hpp): carrier_phase (default: whole-sample
-  // envelope delay, exact carrier phase; holds 2 degrees out to +-80 degrees), linear_baseband
-  // (also interpolates the envelope; about twice the delay-and-sum cost), or whole_sample as on
-  // the eRTIS hardware (up to 4 degrees off near endfire, docs/sonar.md).
+  // Steering delays of the delay-and-sum (beamformer.hpp): linear_baseband (the default: also
+  // interpolates the envelope; about twice the delay-and-sum cost), carrier_phase (whole-sample
+  // envelope delay, exact carrier phase; holds 2 degrees out to +-80 degrees), or whole_sample as
+  // on the eRTIS hardware (off by more near endfire; docs/sonar.md has the measured figures).
   Steering steering = Steering::linear_baseband;
   // With linear_baseband: grid azimuths within this angle of boresight use one tap (carrier_phase)
   // where the beam is narrow (half the delay-and-sum work there); 0 = two taps everywhere.
