@@ -99,11 +99,8 @@ py::array_t<float> image(const ErtisSimulator& s) {
 #define AFNAV_SCENE_PYARGS                                                                    \
   py::arg("segments_m"), py::arg("segment_reflectivity"), py::arg("segment_roughness"), \
       py::arg("circles_m"), py::arg("circle_reflectivity"), py::arg("sensor_pose")
-}  // namespace
-
-void bind_sonar(py::module_& parent) {
-  py::module_ m = parent.def_submodule("sonar", "eRTIS sonar simulator (C++ core; use afnav.sonar).");
-
+// The parameter structs of ErtisParams, and the microphone CSV reader.
+void bind_sonar_params(py::module_& m) {
   py::class_<ArrayParams>(m, "ArrayParams", "Microphone array and emitter, sensor frame (x boresight, y left, z up).")
       .def(py::init<>())
       .def_readwrite("mic_positions_m", &ArrayParams::mic_positions_m, "(n, 3) microphone positions [m]")
@@ -182,7 +179,10 @@ void bind_sonar(py::module_& parent) {
       .def("validate", &ErtisParams::validate);
 
   m.def("load_microphone_csv", &load_microphone_csv, py::arg("path"), "(n, 3) microphone positions [m] from a CSV.");
+}
 
+// CellDemand: the cells of an energyscape to render.
+void bind_cell_demand(py::module_& m) {
   py::class_<CellDemand>(m, "CellDemand",
                          "The cells of an energyscape to render (e.g. LayeredController.cells_read(j)), built "
                          "once: per azimuth column the intervals of range bins. Pass it as `demand` to "
@@ -221,9 +221,13 @@ void bind_sonar(py::module_& parent) {
             for (std::uint32_t q : d.cells()) m[q] = true;
             return a;
           }, "Boolean [range, azimuth] image of the demand.");
+}
 
-  py::class_<ErtisSimulator>(m, "ErtisSimulator", "C++ eRTIS simulator; use afnav.sonar.ErtisSimulator.")
-      .def(py::init([](const ErtisParams& p) {
+// ErtisSimulator: construction and what it holds; its energyscapes, microphone signals,
+// reflectors and processing are bound by bind_ertis_rendering.
+py::class_<ErtisSimulator> bind_ertis_simulator(py::module_& m) {
+  py::class_<ErtisSimulator> c(m, "ErtisSimulator", "C++ eRTIS simulator; use afnav.sonar.ErtisSimulator.");
+  c.def(py::init([](const ErtisParams& p) {
              py::gil_scoped_release release;
              return std::make_unique<ErtisSimulator>(p);
            }),
@@ -254,8 +258,12 @@ void bind_sonar(py::module_& parent) {
         py::array_t<float> a(static_cast<py::ssize_t>(s.call().size()));
         std::copy(s.call().begin(), s.call().end(), a.mutable_data());
         return a;
-      })
-      .def("_energyscape_points",
+      });
+  return c;
+}
+
+void bind_ertis_rendering(py::class_<ErtisSimulator>& c) {
+  c.def("_energyscape_points",
            [](ErtisSimulator& s, const DoubleArray& pos, const DoubleArray& str, std::uint64_t seed, const std::string& mode,
               const CellDemand* demand) {
              const auto refl = point_list(pos, str);
@@ -344,6 +352,15 @@ void bind_sonar(py::module_& parent) {
              return out;
            },
            py::arg("recording"), py::arg("azimuth_rad"), py::arg("elevation_rad"));
+}
+}  // namespace
+
+void bind_sonar(py::module_& parent) {
+  py::module_ m = parent.def_submodule("sonar", "eRTIS sonar simulator (C++ core; use afnav.sonar).");
+  bind_sonar_params(m);
+  bind_cell_demand(m);
+  py::class_<ErtisSimulator> simulator = bind_ertis_simulator(m);
+  bind_ertis_rendering(simulator);
 }
 
 }  // namespace afnav::bindings
