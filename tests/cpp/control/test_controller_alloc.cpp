@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "afnav/control/controller/layered_controller.hpp"
+#include "afnav/control/guidance/route_follower.hpp"
 #include "test_controller_scene.hpp"
 
 #include "../counting_new.hpp"  // this file is the executable's one includer
@@ -73,6 +74,14 @@ TEST(ControllerAllocation, StepNeverAllocatesInAnyLayer) {
   for (ActiveLayer l : {ActiveLayer::input, ActiveLayer::collision_avoidance, ActiveLayer::obstacle_avoidance,
                         ActiveLayer::reactive_corridor, ActiveLayer::flow_corridor, ActiveLayer::flow_single_wall})
     EXPECT_NE(std::find(layers.begin(), layers.end(), l), layers.end()) << to_string(l);
+}
+
+TEST(ControllerAllocation, RouteFollowerStepNeverAllocates) {
+  RouteFollower f;
+  f.set_route({{0.0, 0.0}, {5.0, 0.0}, {5.0, 5.0}, {0.0, 5.0}});
+  CountAllocations counter;
+  for (int k = 0; k < 200; ++k) f.step(0.05 * k, 0.3 * std::sin(0.1 * k), 0.2 * std::cos(0.07 * k));
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace
