@@ -147,6 +147,7 @@ py::dict result_dict(const RunResult& r) {
   d["start"] = py::make_tuple(r.start.x_m, r.start.y_m, r.start.heading_rad);
   d["end"] = py::make_tuple(r.end.x_m, r.end.y_m, r.end.heading_rad);
   d["duration_s"] = r.duration_s;
+  d["route_plans"] = r.route_plans;
   d["min_clearance_m"] = r.min_clearance_m;
   d["mean_clearance_m"] = r.mean_clearance_m;
   d["path_length_m"] = r.path_length_m;
@@ -503,8 +504,20 @@ void bind_world(py::module_& parent) {
         [](const WorldSpec& world, const RobotParams& robot, const StartZone& zone, const DoubleArray& waypoints_m,
            const GuidanceParams& guidance, const std::vector<SensorMount>& sensors, const LoopParams& loop,
            std::uint64_t seed, bool reactive, const std::string& sonar_mode, const std::string& mic_csv,
-           py::object sonar, py::object controller, const std::vector<SensorFault>& faults) {
+           py::object sonar, py::object controller, const std::vector<SensorFault>& faults, py::object route_costs,
+           const std::vector<double>& route_origin_m, double route_cell_m) {
           LoopSetup setup;
+          if (!route_costs.is_none()) {
+            const auto c = py::cast<DoubleArray>(route_costs);
+            if (c.ndim() != 2) throw InvalidArgument("run_closed_loop: route_costs must be 2-D [row = y, column = x]");
+            if (route_origin_m.size() != 2) throw InvalidArgument("run_closed_loop: route_origin_m must be (x0_m, y0_m)");
+            setup.route_grid.ny = static_cast<int>(c.shape(0));
+            setup.route_grid.nx = static_cast<int>(c.shape(1));
+            setup.route_grid.x0_m = route_origin_m[0];
+            setup.route_grid.y0_m = route_origin_m[1];
+            setup.route_grid.cell_m = route_cell_m;
+            setup.route_grid.costs.assign(c.data(), c.data() + c.size());
+          }
           setup.world = world;
           setup.robot = robot;
           setup.start_zone = zone;
@@ -526,7 +539,11 @@ void bind_world(py::module_& parent) {
         py::arg("sensors"), py::arg("loop"), py::arg("seed"), py::arg("reactive") = true,
         py::arg("sonar_mode") = "full", py::arg("mic_csv") = "", py::arg("sonar") = py::none(),
         py::arg("controller") = py::none(), py::arg("faults") = std::vector<SensorFault>{},
-        "One closed-loop run in C++ (the GIL is released). faults: SensorFaults of the sensors (ignored with "
+        py::arg("route_costs") = py::none(), py::arg("route_origin_m") = std::vector<double>{},
+        py::arg("route_cell_m") = 0.05,
+        "One closed-loop run in C++ (the GIL is released). route_costs: the static map's route cost grid "
+        "(afnav.floors.grid.Grid.costs, cells of route_cell_m [m] from route_origin_m) for planned "
+        "guidance; None: the waypoint guidance alone. faults: SensorFaults of the sensors (ignored with "
         "reactive=False). reactive=False: the guidance input alone (no "
         "sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or "
         "'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file "

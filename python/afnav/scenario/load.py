@@ -35,7 +35,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
         spec.validate()
     except ValueError as e:
         raise ScenarioError(f"{source}: world: {e}") from None
-    sc.robot_params(), sc.guidance_params(), sc.loop_params(), sc.sonar_mode
+    sc.robot_params(), sc.guidance_params(), sc.route, sc.loop_params(), sc.sonar_mode
     wps = sc.waypoints_m
     zone = sc.start_zone()
     try:

@@ -179,6 +179,31 @@ def _controller_prototype(mounts: tuple, table_json: str, grid: tuple):
     return _new_controller(mounts, json.loads(table_json), grid)
 
 
+# Planned routes keep this much beyond the robot's radius from every static obstacle [m] (a 0.8 m
+# doorway still passes: 0.4 m >= 0.2 + 0.1).
+ROUTE_MARGIN_M = 0.1
+ROUTE_CELL_M = 0.05  # the route grid's cell [m]
+
+
+_route_cache: dict = {}
+
+
+def _route_costs(world_key: str, sc: Scenario):
+    """The static map's route cost grid for the robot's disc (afnav.floors.grid): (costs [row = y,
+    column = x], (x0_m, y0_m), cell_m), per world table and robot radius and process."""
+    from ..floors.geometry import StaticMap
+    from ..floors.grid import Grid
+
+    radius = sc.robot_params().radius_m
+    key = (world_key, radius)
+    if key not in _route_cache:
+        if len(_route_cache) > 8:
+            _route_cache.clear()
+        grid = Grid.of(StaticMap.from_scenario(sc), ROUTE_CELL_M)
+        _route_cache[key] = (grid.costs(radius + ROUTE_MARGIN_M), (grid.x0_m, grid.y0_m), grid.cell_m)
+    return _route_cache[key]
+
+
 def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=None, reactive: bool = True,
                  timeout_s: float | None = None, stop_on_collision: bool | None = None,
                  record_every_ticks: int = 0, record_range_pool: int = 8,
@@ -210,10 +235,14 @@ def run_scenario(scenario, seed: int = 0, *, fast: bool | None = None, layout=No
     run_sensors = sensors if (reactive and sensors) else []
     faults = sc.faults(len(run_sensors)) if run_sensors else []  # the guidance alone has no sensor to fail
     sonar, controller = _reactive_parts(sc, run_sensors) if run_sensors else (None, None)
+    route = {}
+    if sc.route == "planned":
+        costs, origin, cell = _route_costs(json.dumps(sc.data["world"], sort_keys=True), sc)
+        route = {"route_costs": costs, "route_origin_m": origin, "route_cell_m": cell}
     raw = _world.run_closed_loop(sc.world_spec(), sc.robot_params(), sc.start_zone(), sc.waypoints_m,
                                  sc.guidance_params(), run_sensors, loop, int(seed), reactive=bool(run_sensors),
                                  sonar_mode=mode, mic_csv=_mic_csv(), sonar=sonar, controller=controller,
-                                 faults=faults)
+                                 faults=faults, **route)
     if layout is None:
         layout_name = sc.layout_name
     elif isinstance(layout, (list, tuple)):

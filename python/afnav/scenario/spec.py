@@ -26,6 +26,7 @@ _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_a
                     "slide_switch_margin_rad", "turn_stall_s", "turn_stall_rate_rad_s", "turn_stall_speed_m_s",
                     "turn_stall_exit_rad", "turn_stall_max_s",
                     "turn_in_place_rad")
+ROUTES = ("sparse", "planned")  # [guidance] route
 _GUIDANCE_FLAGS = ("detour_follows_slide", "detour_leaves_when_free")
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
@@ -47,9 +48,19 @@ class Scenario:
     def robot_params(self) -> _world.RobotParams:
         return _fill(_Reader(self.source), _world.RobotParams(), self.data.get("robot", {}), _ROBOT_FIELDS, "robot")
 
+    @property
+    def route(self) -> str:
+        """[guidance] route: "sparse" (the paper's waypoint guidance, the default) or "planned" (routes
+        planned on the static floor plan and followed, docs/world.md "Planned routes")."""
+        table = self.data.get("guidance", {})
+        table = table if isinstance(table, dict) else {}
+        return _Reader(self.source).string(table, "route", "guidance.route", "sparse", ROUTES)
+
     def guidance_params(self) -> _world.GuidanceParams:
-        g = _fill(_Reader(self.source), _world.GuidanceParams(), self.data.get("guidance", {}), _GUIDANCE_FIELDS,
-                  "guidance", _GUIDANCE_FLAGS)
+        table = self.data.get("guidance", {})
+        if isinstance(table, dict):
+            table = {k: v for k, v in table.items() if k != "route"}  # read by .route
+        g = _fill(_Reader(self.source), _world.GuidanceParams(), table, _GUIDANCE_FIELDS, "guidance", _GUIDANCE_FLAGS)
         r = self.robot_params()
         # Unless given, the guidance shares the robot's limits, but turns at most GUIDANCE_TURN_SHARE
         # of the robot's turn rate (the reactive layers keep the rest, docs/world.md).

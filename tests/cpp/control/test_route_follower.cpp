@@ -77,23 +77,44 @@ TEST(RouteFollower, ConvergesOntoAStraightRouteAndStopsAtItsEnd) {
   EXPECT_LT(d.poses.size() * 0.1, 10.0 / p.v_max_m_s + 10.0);
 }
 
-TEST(RouteFollower, KeepsToAnLWithinTheCornerCutOfItsLookAhead) {
+// How far a drive along the L (0,0) -> (5,0) -> (5,5) cut inside its corner (the quadrant x < 5,
+// y > 0, where an obstacle the route bends round would stand) and swung out beyond it [m].
+struct Corner {
+  double inside = 0.0, outside = 0.0;
+};
+Corner corner_of(const Drive& d, const std::vector<Eigen::Vector2d>& route) {
+  Corner c;
+  for (const Pose& q : d.poses) {
+    if (q.x < 5.0 && q.y > 0.0) c.inside = std::max(c.inside, std::min(5.0 - q.x, q.y));
+    else c.outside = std::max(c.outside, distance_to(route, {q.x, q.y}));
+  }
+  return c;
+}
+
+TEST(RouteFollower, CutsTheInsideOfACornerByAtMostMaxCut) {
   RouteFollowerParams p;
   RouteFollower f(p);
   const std::vector<Eigen::Vector2d> route{{0.0, 0.0}, {5.0, 0.0}, {5.0, 5.0}};
   f.set_route(route);
   const Drive d = drive(f, {0.0, 0.0, 0.0}, 120.0);
   ASSERT_TRUE(d.reached);
-  double worst = 0.0, last_progress = 0.0;
+  double last_progress = 0.0;
   for (std::size_t k = 0; k < d.poses.size(); ++k) {
-    worst = std::max(worst, distance_to(route, {d.poses[k].x, d.poses[k].y}));
     EXPECT_GE(d.commands[k].progress_m, last_progress);  // never backwards
     last_progress = d.commands[k].progress_m;
     EXPECT_NEAR(d.commands[k].distance_m, distance_to(route, {d.poses[k].x, d.poses[k].y}), 1e-9);
   }
-  // Aiming 0.6 m ahead cuts a right-angle corner by at most about half the look-ahead.
-  EXPECT_LT(worst, 0.5 * p.look_ahead_m);
-  EXPECT_GT(worst, 0.01);  // it does cut the corner: the bound is not met trivially
+  const Corner c = corner_of(d, route);
+  EXPECT_LE(c.inside, p.max_cut_m);
+  EXPECT_GT(c.inside, 0.01);  // it does cut in: the bound is not met trivially
+  // Turning at most 0.5 rad/s it swings out beyond the corner, less than a turn radius at full speed.
+  EXPECT_LT(c.outside, p.v_max_m_s / p.omega_max_rad_s);
+  // Without pulling the carrot in, the 0.6 m look-ahead cuts in further.
+  RouteFollowerParams wide = p;
+  wide.max_cut_m = 10.0;
+  RouteFollower g(wide);
+  g.set_route(route);
+  EXPECT_GT(corner_of(drive(g, {0.0, 0.0, 0.0}, 120.0), route).inside, c.inside + 0.05);
 }
 
 TEST(RouteFollower, FollowsARouteThatTurnsBackOnItselfInOrder) {

@@ -12,6 +12,10 @@ namespace afnav {
 void RouteFollowerParams::validate() const {
   const char* w = "RouteFollowerParams";
   require_positive(w, "look_ahead_m", look_ahead_m);
+  require_positive(w, "min_look_ahead_m", min_look_ahead_m);
+  if (min_look_ahead_m > look_ahead_m)
+    fail_argument(w, "min_look_ahead_m", min_look_ahead_m, "must be <= look_ahead_m");
+  require_positive(w, "max_cut_m", max_cut_m);
   require_positive(w, "v_max_m_s", v_max_m_s);
   require_positive(w, "omega_max_rad_s", omega_max_rad_s);
   require_positive(w, "k_heading_1_s", k_heading_1_s);
@@ -41,6 +45,12 @@ void RouteFollower::set_route(std::vector<Eigen::Vector2d> points_m) {
   progress_m_ = 0.0;
 }
 
+void RouteFollower::clear() {
+  points_.clear();
+  cum_.clear();
+  progress_m_ = 0.0;
+}
+
 Eigen::Vector2d RouteFollower::point_at(double s_m) const {
   if (points_.empty()) return Eigen::Vector2d::Zero();
   const double s = std::clamp(s_m, 0.0, cum_.back());
@@ -50,6 +60,29 @@ Eigen::Vector2d RouteFollower::point_at(double s_m) const {
   const double len = cum_[i] - cum_[a];
   const double t = len > 0.0 ? (s - cum_[a]) / len : 0.0;
   return points_[a] + t * (points_[i] - points_[a]);
+}
+
+double RouteFollower::cut_m(const Eigen::Vector2d& r, double s0_m, const Eigen::Vector2d& c, double s1_m) const {
+  const Eigen::Vector2d e = c - r;
+  const double len2 = e.squaredNorm();
+  double worst = 0.0;
+  auto it = std::upper_bound(cum_.begin(), cum_.end(), s0_m);
+  for (; it != cum_.end() && *it < s1_m; ++it) {
+    const Eigen::Vector2d& q = points_[static_cast<std::size_t>(it - cum_.begin())];
+    const double t = len2 > 0.0 ? std::clamp((q - r).dot(e) / len2, 0.0, 1.0) : 0.0;
+    worst = std::max(worst, (r + t * e - q).norm());
+  }
+  return worst;
+}
+
+Eigen::Vector2d RouteFollower::carrot(const Eigen::Vector2d& r, double s_m) const {
+  double look = p_.look_ahead_m;
+  Eigen::Vector2d c = point_at(s_m + look);
+  while (look > p_.min_look_ahead_m && cut_m(r, s_m, c, s_m + look) > p_.max_cut_m) {
+    look = std::max(p_.min_look_ahead_m, 0.7 * look);
+    c = point_at(s_m + look);
+  }
+  return c;
 }
 
 RouteCommand RouteFollower::step(double x_m, double y_m, double heading_rad) {
@@ -83,14 +116,20 @@ RouteCommand RouteFollower::step(double x_m, double y_m, double heading_rad) {
   const double left_m = (points_.back() - r).norm();
   out.at_end = left_m <= p_.end_radius_m;
   if (out.at_end) return out;
-  const Eigen::Vector2d c = point_at(best_s + p_.look_ahead_m);
+  const Eigen::Vector2d c = carrot(r, best_s);
   const Eigen::Vector2d to_c = (c - r).norm() > 1e-9 ? Eigen::Vector2d(c - r) : Eigen::Vector2d(points_.back() - r);
   const double alpha = wrap_angle_rad(std::atan2(to_c.y(), to_c.x()) - heading_rad);
-  out.omega_rad_s = std::clamp(p_.k_heading_1_s * alpha, -p_.omega_max_rad_s, p_.omega_max_rad_s);
+  out.omega_rad_s = std::clamp(p_.k_heading_1_s * alpha, -p_.omega_max_rad_s, p_.omega_max_rad_s);  // on the spot
   if (std::abs(alpha) < p_.turn_in_place_rad) {
     const double to_end_m = (cum_.back() - best_s) + best_d;
-    out.v_m_s = std::min({p_.v_max_m_s * std::cos(alpha), p_.slow_down_1_s * to_end_m, p_.v_max_m_s});
+    // The arc through the carrot has curvature 2 sin(alpha) / d: at most omega_max of turn rate.
+    const double d = to_c.norm(), sin_a = std::abs(std::sin(alpha));
+    const double v_arc = sin_a > 1e-9 ? p_.omega_max_rad_s * d / (2.0 * sin_a) : p_.v_max_m_s;
+    out.v_m_s = std::min({p_.v_max_m_s * std::cos(alpha), p_.slow_down_1_s * to_end_m, v_arc, p_.v_max_m_s});
     out.v_m_s = std::max(out.v_m_s, 0.0);
+    // Pure pursuit: the arc through the carrot.
+    out.omega_rad_s = std::clamp(out.v_m_s * 2.0 * std::sin(alpha) / std::max(d, 1e-9), -p_.omega_max_rad_s,
+                                 p_.omega_max_rad_s);
   }
   return out;
 }

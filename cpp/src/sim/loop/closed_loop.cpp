@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
+#include "afnav/sim/loop/planned_route.hpp"
 #include "afnav/sim/loop/agent_perception.hpp"
 #include "afnav/sim/loop/odometry.hpp"
 #include "afnav/sim/loop/seeding.hpp"
@@ -157,6 +159,8 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   r.start = draw_start_pose(setup.start_zone, setup.world, setup.robot.radius_m, seed);
   World world(setup.world, setup.robot, r.start, wp);
   WaypointGuidance guidance(setup.waypoints_m, setup.guidance);
+  std::optional<PlannedRoute> planned;
+  if (!setup.route_grid.empty()) planned.emplace(setup.route_grid, setup.guidance);
   policy.reset();
 
   const PolarGrid grid = source ? source->grid() : PolarGrid{};
@@ -193,8 +197,9 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     const Pose2D pose = world.robot_pose();
     // The policy's obstacle points after the last tick (the robot has moved one tick since).
     policy.obstacle_points(obstacles);
-    const GuidanceOutput g =
+    GuidanceOutput g =
         guidance.step(pose.x_m, pose.y_m, pose.heading_rad, lp.tick_s, obstacles.data(), obstacles.size());
+    if (planned) planned->apply(pose.x_m, pose.y_m, pose.heading_rad, setup.waypoints_m, tick, g);
     for (; reached < g.reached_count; ++reached) r.waypoints_reached.push_back(WaypointReached{reached, t});
     if (g.finished) {
       r.outcome = Outcome::kReached;
@@ -303,6 +308,7 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
   r.collisions = world.collisions();
   r.end = world.robot_pose();
   r.duration_s = world.time_s();
+  r.route_plans = planned ? planned->plans() : 0;
   r.min_clearance_m = min_clearance;
   r.mean_clearance_m = clearance_count > 0 ? clearance_sum / static_cast<double>(clearance_count) : world.clearance_m();
   return r;

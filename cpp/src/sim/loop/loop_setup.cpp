@@ -41,6 +41,7 @@ void LoopSetup::validate() const {
   prefixed("start_zone", [&] { start_zone.validate(); });
   prefixed("guidance", [&] { guidance.validate(); });
   prefixed("loop", [&] { loop.validate(); });
+  if (!route_grid.empty()) prefixed("route_grid", [&] { route_grid.validate(); });
   if (waypoints_m.empty()) fail_argument("LoopSetup", "waypoints_m.size()", 0, "must be >= 1");
   for (std::size_t i = 0; i < waypoints_m.size(); ++i)
     for (int k = 0; k < 2; ++k)

@@ -7,6 +7,7 @@
 
 #include "afnav/control/guidance/guidance_params.hpp"
 #include "afnav/control/sensor_mount.hpp"
+#include "afnav/sim/loop/route_planner.hpp"
 #include "afnav/sim/loop/sensor_fault.hpp"
 #include "afnav/sim/world/robot_params.hpp"
 #include "afnav/sim/world/world_spec.hpp"
@@ -52,6 +53,9 @@ struct LoopSetup {
   // Sensor faults (sensor_fault.hpp): each sensor < sensors.size(); two faults of one sensor must
   // not overlap in time.
   std::vector<SensorFault> faults;
+  // guidance.route = "planned": the static map's route costs (planned_route.hpp); empty: the
+  // waypoint guidance alone (the paper's sparse waypoints).
+  RouteGrid route_grid;
   void validate() const;  // throws afnav::InvalidArgument("LoopSetup.<field>...")
 };
 

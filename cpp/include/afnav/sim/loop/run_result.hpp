@@ -46,6 +46,7 @@ struct RunResult {
   Pose2D start;
   Pose2D end;
   double duration_s = 0.0;           // simulated time at the end [s]
+  int route_plans = 0;               // routes planned (guidance.route = "planned"; 0 otherwise)
   double min_clearance_m = 0.0;      // over every physics step
   double mean_clearance_m = 0.0;     // over every physics step
   double path_length_m = 0.0;        // robot centre, summed over physics steps
