@@ -38,3 +38,30 @@ def test_the_route_key_is_checked():
         parse_scenario(data, "x.toml").route
     assert load_scenario("office").route == "sparse"
     assert load_scenario("office", ['guidance.route="planned"']).route == "planned"
+
+
+def _every_kind_of_scenario(tmp_path):
+    from pathlib import Path
+
+    from afnav.cli import main
+    from afnav.floors.generate import generate, to_toml
+    from afnav.scenario import names
+
+    out = [load_scenario(n) for n in names()]
+    floor = tmp_path / "floor.toml"
+    floor.write_text(to_toml(generate(2001, "hard")))
+    out.append(load_scenario(floor))
+    lab = tmp_path / "lab.toml"
+    example = Path(__file__).parents[2] / "examples" / "ros_map" / "lab_floor.yaml"
+    assert main(["scenario", "import-map", str(example), "--out", str(lab)]) == 0
+    out.append(load_scenario(lab))
+    return out
+
+
+def test_planned_routes_work_on_every_shipped_scenario_a_generated_floor_and_an_imported_map(tmp_path):
+    for sc in _every_kind_of_scenario(tmp_path):
+        planned = load_scenario(sc, ['guidance.route="planned"'])
+        r = run_scenario(planned, seed=1, reactive=False, timeout_s=20.0)
+        assert r.route_plans >= 1, sc.name
+        # It drives: the guidance has a route from the start zone to the first waypoint.
+        assert np.hypot(r.x_m[-1] - r.x_m[0], r.y_m[-1] - r.y_m[0]) > 1.0, sc.name
