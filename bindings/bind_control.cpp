@@ -121,13 +121,7 @@ void bind_control(py::module_& parent) {
       .def_readwrite("turn_toward_input", &CollisionAvoidanceParams::turn_toward_input,
                      "CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s)")
       .def_readwrite("turn_toward_input_min_rad_s", &CollisionAvoidanceParams::turn_toward_input_min_rad_s,
-                     "smallest input turn CA follows [rad/s]")
-      .def_readwrite("turn_memory_ticks", &CollisionAvoidanceParams::turn_memory_ticks,
-                     "a CA episode this soon after the last keeps its turn [ticks]; 0: the paper")
-      .def_readwrite("follow_through_ticks", &CollisionAvoidanceParams::follow_through_ticks,
-                     "after CA, an on-the-spot turn against CA's turn is mirrored for at most this long [ticks]; 0: off")
-      .def_readwrite("follow_through_max_v_m_s", &CollisionAvoidanceParams::follow_through_max_v_m_s,
-                     "'on the spot': input V at most this [m/s]");
+                     "smallest input turn CA follows [rad/s]");
   params_class<ObstacleAvoidanceParams>(m, "ObstacleAvoidanceParams", "OA layer (paper Eq. 13).")
       .def_readwrite("threshold", &ObstacleAvoidanceParams::threshold, "T_OA: peak cell amplitude")
       .def_readwrite("lambda_rad_m2_s", &ObstacleAvoidanceParams::lambda_rad_m2_s, "lambda_OA [rad m^2/s]")
@@ -136,18 +130,6 @@ void bind_control(py::module_& parent) {
   params_class<EchoMemoryParams>(m, "EchoMemoryParams",
                                  "Echo memory: obstacles seen, moved with the robot's motion, kept while unobservable.")
       .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept this long [s]; 0: off")
-      .def_readwrite("near_radius_m", &EchoMemoryParams::near_radius_m,
-                     "unobservable echoes this close to the robot's centre are kept near_horizon_s [m]")
-      .def_readwrite("guard_near_horizon_s", &EchoMemoryParams::guard_near_horizon_s,
-                     "unobservable echoes within near_radius_m are kept this long for the arc guard alone [s]; 0: off")
-      .def_readwrite("confirmed_horizon_s", &EchoMemoryParams::confirmed_horizon_s,
-                     "a parallax-confirmed echo within near_radius_m is kept this long [s]; 0: off")
-      .def_readwrite("confirm_radius_m", &EchoMemoryParams::confirm_radius_m,
-                     "an echo heard again this close to where it was first heard confirms it [m]")
-      .def_readwrite("confirm_motion_m", &EchoMemoryParams::confirm_motion_m,
-                     "an echo confirms only once the robot moved this much since its place was first heard (path + 0.5 m x |turn| [rad]) [m]")
-      .def_readwrite("near_horizon_s", &EchoMemoryParams::near_horizon_s,
-                     "how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)")
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")
       .def_readwrite("record_radius_m", &EchoMemoryParams::record_radius_m, "echoes this close to the centre and above T_OA are remembered [m]")
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
@@ -155,29 +137,12 @@ void bind_control(py::module_& parent) {
       .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
       .def_readwrite("edge_band_m", &EchoMemoryParams::edge_band_m, "within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off")
       .def_readwrite("edge_tolerance_m", &EchoMemoryParams::edge_tolerance_m, "that live echo no farther than the remembered echo's range + this [m]")
-      .def_readwrite("edge_band_any_cell", &EchoMemoryParams::edge_band_any_cell,
-                     "true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops")
-      .def_readwrite("edge_approach_m_s", &EchoMemoryParams::edge_approach_m_s, "> 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off")
-      .def_readwrite("edge_approach_measured", &EchoMemoryParams::edge_approach_measured,
-                     "true: such an echo moves at the speed its reflector was measured closing on the sensor (fixed ones stay)")
-      .def_readwrite("edge_approach_stop_m", &EchoMemoryParams::edge_approach_stop_m,
-                     "an echo so moved stops this far from the robot's centre [m]")
-      .def_readwrite("edge_approach_guard_only", &EchoMemoryParams::edge_approach_guard_only,
-                     "an echo so moved is for the arc guard alone")
       .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
-      .def_readwrite("record_row_fraction", &EchoMemoryParams::record_row_fraction,
-                     "> 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)")
-      .def_readwrite("guard_record_threshold", &EchoMemoryParams::guard_record_threshold,
-                     "in (0, T_OA): echoes this far above their floor are also remembered, for the arc guard alone [amplitude]; 0: off")
-      .def_readwrite("record_peak_m", &EchoMemoryParams::record_peak_m,
-                     "> 0: remember an echo with its column's peak over this range beyond its first cell [m]")
       .def_readwrite("sidelobe_envelope", &EchoMemoryParams::sidelobe_envelope,
                      "the sonar's sidelobe envelope G(du) (odd length, step sidelobe_du; empty: no ghost test)")
       .def_readwrite("sidelobe_du", &EchoMemoryParams::sidelobe_du, "step of sidelobe_envelope in u = sin(azimuth)")
       .def_readwrite("ghost_window_m", &EchoMemoryParams::ghost_window_m,
                      "range over which a strong echo's sidelobes spread, each side [m]")
-      .def_readwrite("ghost_power_sum", &EchoMemoryParams::ghost_power_sum,
-                     "true: the ghost bound is also at least the root-sum-square over the distinct strong echoes")
       .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,
                      "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off")
       .def_readwrite("approach_gain_exponent", &EchoMemoryParams::approach_gain_exponent,
@@ -193,10 +158,6 @@ void bind_control(py::module_& parent) {
       .def_readwrite("d_min_m", &FlowFollowingParams::d_min_m, "nearest lateral distance [m]")
       .def_readwrite("d_max_m", &FlowFollowingParams::d_max_m, "farthest lateral distance [m]")
       .def_readwrite("d_step_m", &FlowFollowingParams::d_step_m, "spacing of lateral distances [m]")
-      .def_readwrite("line_x_min_m", &FlowFollowingParams::line_x_min_m, "flow lines from this x [m]")
-      .def_readwrite("line_x_max_m", &FlowFollowingParams::line_x_max_m, "flow lines to this x [m]")
-      .def_readwrite("line_halfwidth_bins", &FlowFollowingParams::line_halfwidth_bins,
-                     "extra range cells each side of a line's nearest cell")
       .def_readwrite("min_line_cells", &FlowFollowingParams::min_line_cells,
                      "a sensor seeing fewer cells of a line ignores it")
       .def_readwrite("max_wall_jump_m", &FlowFollowingParams::max_wall_jump_m,
@@ -230,23 +191,7 @@ void bind_control(py::module_& parent) {
                                "Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.")
       .def_readwrite("horizon_s", &ArcGuardParams::horizon_s, "V <= free arc length / this [s]; 0: off")
       .def_readwrite("margin_m", &ArcGuardParams::margin_m, "clearance added to the robot's radius [m]")
-      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V")
-      .def_readwrite("age_speed_m_s", &ArcGuardParams::age_speed_m_s,
-                     "an echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther off [m/s]; 0: off")
-      .def_readwrite("age_margin_max_m", &ArcGuardParams::age_margin_max_m, "the largest such margin [m]")
-      .def_readwrite("age_band_kept_only", &ArcGuardParams::age_band_kept_only,
-                     "the age margin only for echoes the memory's edge band kept")
-      .def_readwrite("object_radius_m", &ArcGuardParams::object_radius_m,
-                     "> 0: each echo is the near side of a disc of this radius beyond it, seen from its sensor [m]; 0: off");
-  params_class<MoverHoldParams>(m, "MoverHoldParams",
-                                "Holding still for an approaching mover: V <= 0 for hold_s after an echo closing on its sensor.")
-      .def_readwrite("hold_s", &MoverHoldParams::hold_s, "V held at most 0 this long after the last such echo [s]; 0: off")
-      .def_readwrite("radius_m", &MoverHoldParams::radius_m, "echoes within this distance of the robot's centre [m]")
-      .def_readwrite("min_closing_m_s", &MoverHoldParams::min_closing_m_s,
-                     "closing on their sensor at least this fast (the robot's own motion taken out) [m/s]")
-      .def_readwrite("min_ticks", &MoverHoldParams::min_ticks, "on at least this many ticks in a row")
-      .def_readwrite("reverse_v_m_s", &MoverHoldParams::reverse_v_m_s,
-                     "< 0: V at most this during a hold for a mover ahead, CA's rear guard clear [m/s]; 0: stand");
+      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {
@@ -265,14 +210,11 @@ void bind_control(py::module_& parent) {
       .def_readwrite("aff", &ControllerParams::aff)
       .def_readwrite("memory", &ControllerParams::memory)
       .def_readwrite("guard", &ControllerParams::guard)
-      .def_readwrite("mover_hold", &ControllerParams::mover_hold)
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
       .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
       .def_readwrite("clutter_floor", &ControllerParams::clutter_floor,
                      "CA, OA and RCF count each cell's amplitude above this floor [amplitude]")
-      .def_readwrite("clutter_floor_row_fraction", &ControllerParams::clutter_floor_row_fraction,
-                     "in [0, 1): a cell's floor is max(clutter_floor, this x its range row's peak); 0: absolute floor")
       .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
                      "no usable sensor: stop (else pass the input through)")
       .def_readwrite("steering_full_speed_m_s", &ControllerParams::steering_full_speed_m_s,
@@ -331,7 +273,6 @@ void bind_control(py::module_& parent) {
       .def_readonly("rcf", &ControllerOutput::rcf)
       .def_readonly("ca_consecutive", &ControllerOutput::ca_consecutive)
       .def_readonly("ca_turn_sign", &ControllerOutput::ca_turn_sign)
-      .def_readonly("ca_follow_through", &ControllerOutput::ca_follow_through)
       .def_property_readonly("gamma", [](const ControllerOutput& o) {
             py::array_t<double> a(o.n_lateral);
             std::copy(o.gamma.begin(), o.gamma.begin() + o.n_lateral, a.mutable_data());
@@ -363,8 +304,7 @@ void bind_control(py::module_& parent) {
                     "negative cells among those read of the used frames (read as 0)")
       .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds")
       .def_readonly("arc_guarded", &ControllerOutput::arc_guarded, "the arc guard lowered V")
-      .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]")
-      .def_readonly("mover_hold", &ControllerOutput::mover_hold, "V held at most 0 for an approaching mover");
+      .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]");
 
   py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
       .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),

@@ -107,7 +107,6 @@ py::dict result_dict(const RunResult& r) {
   d["slide_side"] = to_int_array(r.slide_side);
   d["stalled_turn"] = to_int_array(r.stalled_turn);
   d["arc_guarded"] = to_int_array(r.arc_guarded);
-  d["mover_hold"] = to_int_array(r.mover_hold);
   d["sensors_used"] = to_int_array(r.sensors_used);
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;

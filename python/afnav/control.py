@@ -40,8 +40,8 @@ FlowFollowingParams = _k.FlowFollowingParams
 default_regions = _k.default_regions
 
 _PRESET = "controller.toml"
-_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "guard", "mover_hold", "geometry")
-_TOP_LEVEL = ("energy_cap", "clutter_floor", "clutter_floor_row_fraction", "stop_when_blind", "steering_full_speed_m_s")
+_SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "guard", "geometry")
+_TOP_LEVEL = ("energy_cap", "clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
 
 
 def fields(obj) -> list[str]:
@@ -159,7 +159,6 @@ class StepResult:
     omega_limited: bool             # the layer's |omega| was clamped to omega_max
     arc_guarded: bool               # the arc guard lowered V (docs/controller.md "The arc guard")
     v_unguarded_m_s: float          # V before the arc guard [m/s]
-    mover_hold: bool = False        # V held at most 0 for an approaching mover (docs/controller.md "Holding for a mover")
     sensor_state: tuple = ()        # per sensor: "used", "missing", "stale" or "invalid"
     sensors_invalid: tuple = ()     # indices of the sensors whose frame was invalid (NaN or inf in a cell read)
     non_finite_cells: int = 0       # NaN or infinite cells among those read, over the invalid frames
@@ -223,7 +222,7 @@ class LayeredController:
             n_sensors_missing=o.n_sensors_missing, sanitised_cells=o.sanitised_cells,
             input_sanitised=o.input_sanitised, v_limited=o.v_limited, omega_limited=o.omega_limited,
             remembered_echoes=o.remembered_echoes, arc_guarded=o.arc_guarded, v_unguarded_m_s=o.v_unguarded_m_s,
-            mover_hold=o.mover_hold, sensor_state=tuple(st.name for st in o.sensor_state),
+            sensor_state=tuple(st.name for st in o.sensor_state),
             sensors_invalid=tuple(j for j in range(self._c.sensor_count) if o.sensors_invalid >> j & 1),
             non_finite_cells=o.non_finite_cells, negative_cells=o.negative_cells)
 

@@ -620,7 +620,7 @@ class RunResult:
         """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
         keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
                 "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "slide_side",
-                "stalled_turn", "arc_guarded", "mover_hold", "clearance_m")
+                "stalled_turn", "arc_guarded", "clearance_m")
         out = {k: np.asarray(self.raw[k]) for k in keys}
         out["layer"] = self.layer
         return out

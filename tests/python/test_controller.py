@@ -41,9 +41,9 @@ def test_preset_equals_the_cpp_defaults():
 
 def test_params_from_a_partial_file_and_errors_name_the_field(tmp_path):
     path = tmp_path / "p.toml"
-    path.write_text("[ca]\nreverse_after_ticks = 2\n[aff]\nline_x_min_m = -1.0\n")
+    path.write_text("[ca]\nreverse_after_ticks = 2\n[aff]\nmax_wall_jump_m = 0.3\n")
     p = control.load_params(path)
-    assert p.ca.reverse_after_ticks == 2 and p.aff.line_x_min_m == -1.0
+    assert p.ca.reverse_after_ticks == 2 and p.aff.max_wall_jump_m == 0.3
     assert p.oa.threshold == control.ControllerParams().oa.threshold
     path.write_text("[ca]\nreverse_after = 2\n")
     with pytest.raises(ValueError, match="ca.reverse_after: unknown"):

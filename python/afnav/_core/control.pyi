@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'MoverHoldParams', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -61,22 +61,6 @@ class CollisionAvoidanceParams:
         Throws ValueError naming the field and value.
         """
     @property
-    def follow_through_max_v_m_s(self) -> float:
-        """
-        'on the spot': input V at most this [m/s]
-        """
-    @follow_through_max_v_m_s.setter
-    def follow_through_max_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def follow_through_ticks(self) -> int:
-        """
-        after CA, an on-the-spot turn against CA's turn is mirrored for at most this long [ticks]; 0: off
-        """
-    @follow_through_ticks.setter
-    def follow_through_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def omega_rad_s(self) -> float:
         """
         fixed rotation rate [rad/s]
@@ -115,14 +99,6 @@ class CollisionAvoidanceParams:
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def turn_memory_ticks(self) -> int:
-        """
-        a CA episode this soon after the last keeps its turn [ticks]; 0: the paper
-        """
-    @turn_memory_ticks.setter
-    def turn_memory_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def turn_toward_input(self) -> bool:
@@ -217,70 +193,6 @@ class EchoMemoryParams:
     def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def confirm_motion_m(self) -> float:
-        """
-        an echo confirms only once the robot moved this much since its place was first heard (path + 0.5 m x |turn| [rad]) [m]
-        """
-    @confirm_motion_m.setter
-    def confirm_motion_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def confirm_radius_m(self) -> float:
-        """
-        an echo heard again this close to where it was first heard confirms it [m]
-        """
-    @confirm_radius_m.setter
-    def confirm_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def confirmed_horizon_s(self) -> float:
-        """
-        a parallax-confirmed echo within near_radius_m is kept this long [s]; 0: off
-        """
-    @confirmed_horizon_s.setter
-    def confirmed_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def edge_approach_guard_only(self) -> bool:
-        """
-        an echo so moved is for the arc guard alone
-        """
-    @edge_approach_guard_only.setter
-    def edge_approach_guard_only(self, arg0: bool) -> None:
-        ...
-    @property
-    def edge_approach_m_s(self) -> float:
-        """
-        > 0: an echo the band keeps moves towards its sensor at this speed [m/s]; 0: off
-        """
-    @edge_approach_m_s.setter
-    def edge_approach_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def edge_approach_measured(self) -> bool:
-        """
-        true: such an echo moves at the speed its reflector was measured closing on the sensor (fixed ones stay)
-        """
-    @edge_approach_measured.setter
-    def edge_approach_measured(self, arg0: bool) -> None:
-        ...
-    @property
-    def edge_approach_stop_m(self) -> float:
-        """
-        an echo so moved stops this far from the robot's centre [m]
-        """
-    @edge_approach_stop_m.setter
-    def edge_approach_stop_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def edge_band_any_cell(self) -> bool:
-        """
-        true: the band's test counts any cell above T_OA, also a sidelobe the ghost test drops
-        """
-    @edge_band_any_cell.setter
-    def edge_band_any_cell(self, arg0: bool) -> None:
-        ...
-    @property
     def edge_band_m(self) -> float:
         """
         within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off
@@ -305,36 +217,12 @@ class EchoMemoryParams:
     def ghost_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def ghost_power_sum(self) -> bool:
-        """
-        true: the ghost bound is also at least the root-sum-square over the distinct strong echoes
-        """
-    @ghost_power_sum.setter
-    def ghost_power_sum(self, arg0: bool) -> None:
-        ...
-    @property
     def ghost_window_m(self) -> float:
         """
         range over which a strong echo's sidelobes spread, each side [m]
         """
     @ghost_window_m.setter
     def ghost_window_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def guard_near_horizon_s(self) -> float:
-        """
-        unobservable echoes within near_radius_m are kept this long for the arc guard alone [s]; 0: off
-        """
-    @guard_near_horizon_s.setter
-    def guard_near_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def guard_record_threshold(self) -> float:
-        """
-        in (0, T_OA): echoes this far above their floor are also remembered, for the arc guard alone [amplitude]; 0: off
-        """
-    @guard_record_threshold.setter
-    def guard_record_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def horizon_s(self) -> float:
@@ -353,44 +241,12 @@ class EchoMemoryParams:
     def max_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def near_horizon_s(self) -> float:
-        """
-        how long an unobservable echo within near_radius_m is kept [s] (if longer than horizon_s)
-        """
-    @near_horizon_s.setter
-    def near_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def near_radius_m(self) -> float:
-        """
-        unobservable echoes this close to the robot's centre are kept near_horizon_s [m]
-        """
-    @near_radius_m.setter
-    def near_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def record_peak_m(self) -> float:
-        """
-        > 0: remember an echo with its column's peak over this range beyond its first cell [m]
-        """
-    @record_peak_m.setter
-    def record_peak_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def record_radius_m(self) -> float:
         """
         echoes this close to the centre and above T_OA are remembered [m]
         """
     @record_radius_m.setter
     def record_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def record_row_fraction(self) -> float:
-        """
-        > 0: record an echo only at this fraction of its range rows' peak (no sidelobe ghosts)
-        """
-    @record_row_fraction.setter
-    def record_row_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sidelobe_du(self) -> float:
@@ -512,30 +368,6 @@ class FlowFollowingParams:
     def lateral_distance_count(self) -> int:
         ...
     @property
-    def line_halfwidth_bins(self) -> int:
-        """
-        extra range cells each side of a line's nearest cell
-        """
-    @line_halfwidth_bins.setter
-    def line_halfwidth_bins(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def line_x_max_m(self) -> float:
-        """
-        flow lines to this x [m]
-        """
-    @line_x_max_m.setter
-    def line_x_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def line_x_min_m(self) -> float:
-        """
-        flow lines from this x [m]
-        """
-    @line_x_min_m.setter
-    def line_x_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def max_wall_jump_m(self) -> float:
         """
         largest |d_s - d_p| the single-wall law uses [m]
@@ -650,30 +482,6 @@ class ArcGuardParams:
         Throws ValueError naming the field and value.
         """
     @property
-    def age_band_kept_only(self) -> bool:
-        """
-        the age margin only for echoes the memory's edge band kept
-        """
-    @age_band_kept_only.setter
-    def age_band_kept_only(self, arg0: bool) -> None:
-        ...
-    @property
-    def age_margin_max_m(self) -> float:
-        """
-        the largest such margin [m]
-        """
-    @age_margin_max_m.setter
-    def age_margin_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def age_speed_m_s(self) -> float:
-        """
-        an echo seen age_s ago keeps the robot min(age_s x this, age_margin_max_m) farther off [m/s]; 0: off
-        """
-    @age_speed_m_s.setter
-    def age_speed_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def horizon_s(self) -> float:
         """
         V <= free arc length / this [s]; 0: off
@@ -690,74 +498,12 @@ class ArcGuardParams:
     def margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def object_radius_m(self) -> float:
-        """
-        > 0: each echo is the near side of a disc of this radius beyond it, seen from its sensor [m]; 0: off
-        """
-    @object_radius_m.setter
-    def object_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def speed_steps(self) -> int:
         """
         V tried at k / speed_steps of the layers' V
         """
     @speed_steps.setter
     def speed_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-class MoverHoldParams:
-    """
-    Holding still for an approaching mover: V <= 0 for hold_s after an echo closing on its sensor.
-    """
-    def __getstate__(self) -> bytes:
-        ...
-    def __init__(self) -> None:
-        ...
-    def __setstate__(self, arg0: bytes) -> None:
-        ...
-    def validate(self) -> None:
-        """
-        Throws ValueError naming the field and value.
-        """
-    @property
-    def hold_s(self) -> float:
-        """
-        V held at most 0 this long after the last such echo [s]; 0: off
-        """
-    @hold_s.setter
-    def hold_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_closing_m_s(self) -> float:
-        """
-        closing on their sensor at least this fast (the robot's own motion taken out) [m/s]
-        """
-    @min_closing_m_s.setter
-    def min_closing_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_ticks(self) -> int:
-        """
-        on at least this many ticks in a row
-        """
-    @min_ticks.setter
-    def min_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def radius_m(self) -> float:
-        """
-        echoes within this distance of the robot's centre [m]
-        """
-    @radius_m.setter
-    def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def reverse_v_m_s(self) -> float:
-        """
-        < 0: V at most this during a hold for a mover ahead, CA's rear guard clear [m/s]; 0: stand
-        """
-    @reverse_v_m_s.setter
-    def reverse_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControllerParams:
     """
@@ -769,7 +515,6 @@ class ControllerParams:
     guard: ArcGuardParams
     limits: RobotLimits
     memory: EchoMemoryParams
-    mover_hold: MoverHoldParams
     oa: ObstacleAvoidanceParams
     rcf: ReactiveCorridorParams
     def __init__(self) -> None:
@@ -789,14 +534,6 @@ class ControllerParams:
         """
     @clutter_floor.setter
     def clutter_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def clutter_floor_row_fraction(self) -> float:
-        """
-        in [0, 1): a cell's floor is max(clutter_floor, this x its range row's peak); 0: absolute floor
-        """
-    @clutter_floor_row_fraction.setter
-    def clutter_floor_row_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def custom_regions(self) -> ControllerRegions | None:
@@ -1065,9 +802,6 @@ class ControllerOutput:
     def ca_consecutive(self) -> int:
         ...
     @property
-    def ca_follow_through(self) -> bool:
-        ...
-    @property
     def ca_rear(self) -> LayerReport:
         ...
     @property
@@ -1105,11 +839,6 @@ class ControllerOutput:
     @property
     def layer(self) -> ActiveLayer:
         ...
-    @property
-    def mover_hold(self) -> bool:
-        """
-        V held at most 0 for an approaching mover
-        """
     @property
     def n_sensors_invalid(self) -> int:
         ...

@@ -53,13 +53,11 @@ TEST(CellsRead, EqualsTheUnionOfRegionMasksAndFlowLines) {
   }
 }
 
-TEST(CellsRead, WiderFlowLinesAndCustomGrid) {
-  ControllerParams p;
-  p.aff.line_halfwidth_bins = 2;
+TEST(CellsRead, CustomGrid) {
   PolarGrid g;
   g.n_ranges = 401;
   g.n_azimuths = 91;
-  const LayeredController c(test::table1_layout(2), g, p);
+  const LayeredController c(test::table1_layout(2), g);
   for (int j = 0; j < c.sensor_count(); ++j) {
     const std::vector<std::uint32_t> cells = c.cells_read(j);
     EXPECT_EQ(cells, expected_cells(c, j));

@@ -78,13 +78,5 @@ TEST(ControllerMasks, FlowLinesHaveOneCellPerAzimuthOnTheExactLine) {
   EXPECT_EQ(lines.count(lines.lines() - 1), 0u);
 }
 
-TEST(ControllerMasks, LineHalfWidthAddsRangeCells) {
-  ControllerParams p;
-  p.aff.line_halfwidth_bins = 2;
-  const LayeredController wide({SensorMount(0, 0, 0.1)}, PolarGrid{}, p);
-  const LayeredController thin({SensorMount(0, 0, 0.1)});
-  EXPECT_GT(wide.mask_statistics(0).aff_cells, 4 * thin.mask_statistics(0).aff_cells);
-}
-
 }  // namespace
 }  // namespace afnav

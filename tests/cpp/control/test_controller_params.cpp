@@ -46,11 +46,11 @@ TEST(ControllerParams, ValidateNamesFieldAndValue) {
   p.limits.v_min_m_s = 0.1;  // the value as written, not 0.10000000000000001
   EXPECT_NE(message_of(p).find("v_min_m_s = 0.1 must"), std::string::npos) << message_of(p);
   p = ControllerParams{};
-  p.mover_hold.reverse_v_m_s = 0.15;
-  EXPECT_NE(message_of(p).find("reverse_v_m_s = 0.15 must be in [-1, 0]"), std::string::npos) << message_of(p);
+  p.ca.reverse_v_m_s = 0.15;
+  EXPECT_NE(message_of(p).find("reverse_v_m_s = 0.15 must be <= 0"), std::string::npos) << message_of(p);
   p = ControllerParams{};
-  p.mover_hold.reverse_v_m_s = -0.15;  // faster backwards than the robot's limits allow
-  EXPECT_NE(message_of(p).find("mover_hold.reverse_v_m_s = -0.15 must be >= limits.v_min_m_s = -0.1"), std::string::npos)
+  p.ca.reverse_v_m_s = -0.15;  // faster backwards than the robot's limits allow
+  EXPECT_NE(message_of(p).find("ca.reverse_v_m_s = -0.15 must be >= limits.v_min_m_s = -0.1"), std::string::npos)
       << message_of(p);
   p = ControllerParams{};
   p.energy_cap = std::numeric_limits<double>::infinity();

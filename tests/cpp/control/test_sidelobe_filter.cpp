@@ -111,7 +111,7 @@ TEST(SidelobeFilter, MemoryRecordsTheFirstCellAboveTheSidelobesInItsColumn) {
   auto recorded = [&](SidelobeFilter* ghosts) {
     EchoMemory memory{EchoMemoryParams{}};
     remember_region_echoes(mask, img.data(), 1000.f, floor.data(), 0.05f, mount, g, first_row.data(),
-                           first_amplitude.data(), memory, 0.f, nullptr, 0, ghosts);
+                           first_amplitude.data(), memory, ghosts);
     std::vector<std::pair<int, int>> out;  // (column, row)
     for (const RememberedEcho& e : memory.echoes()) {
       const int k = g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x()));
@@ -157,23 +157,20 @@ TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {
   }
 }
 
-// The edge band and the ghost test together (EchoMemoryParams::edge_band_any_cell), in the
-// controller, layout 1, robot standing still. Tick 1: an echo of its own (0.2) at 0.58 m, 30 deg
+// The edge band and the ghost test together, in the controller, layout 1, robot standing still. Tick 1: an echo of its own (0.2) at 0.58 m, 30 deg
 // from the sonar (in the blind range's edge band), remembered. Tick 2: a strong echo (2.0) at
 // boresight at the same range puts a sidelobe (0.25, under the bound 1.5 x 0.1 x 2.0) into that
-// column and nothing else is there. The ghost test drops the cell, so by default the column counts
-// as empty and the band keeps the old point; with edge_band_any_cell the cell counts and the point
-// goes (the image shows energy where it was: no evidence of a reflector gone into the blind range).
-TEST(SidelobeFilter, TheEdgeBandCountsASidelobeCellOnlyWithEdgeBandAnyCell) {
+// column and nothing else is there. The ghost test drops the cell, so the column counts as empty and
+// the band keeps the old point.
+TEST(SidelobeFilter, TheEdgeBandDoesNotCountASidelobeCell) {
   const PolarGrid g;
   const std::vector<SensorMount> layout = test::table1_layout(1);
   const int row = g.nearest_range_index(0.58), c0 = column_at_deg(g, 0.0), c30 = column_at_deg(g, 30.0);
   const Eigen::Vector2d place = layout[0].to_robot(g.range_m(row), g.azimuth_rad(c30));
-  auto held_after_two_ticks = [&](bool any_cell) {
+  auto held_after_two_ticks = [&] {
     ControllerParams params;
     params.memory.sidelobe_envelope = step_envelope();
     params.memory.sidelobe_du = kDu;
-    params.memory.edge_band_any_cell = any_cell;
     LayeredController c(layout, g, params);
     std::vector<float> img(g.size(), 0.f);
     img[g.index(row, c30)] = 0.2f;
@@ -188,35 +185,7 @@ TEST(SidelobeFilter, TheEdgeBandCountsASidelobeCellOnlyWithEdgeBandAnyCell) {
       return e.age_s > 0.f && (e.position_m - place).norm() < 1e-6;
     });
   };
-  EXPECT_EQ(held_after_two_ticks(false), 1) << "the ghost test empties the column: the band keeps the point";
-  EXPECT_EQ(held_after_two_ticks(true), 0) << "the sidelobe cell counts: the point is forgotten";
-}
-
-// The power sum (EchoMemoryParams::ghost_power_sum): two echoes (1.0, with 0.9 shoulders one column
-// each side: one echo's main lobe) at -20 and +20 deg in one row put G = 0.1 each into the column
-// at 0 deg (du = 0.34). The largest alone bounds it at 1.5 x 0.1 = 0.15; the root-sum-square of the
-// two echoes (the shoulders not counted again) at 1.5 x sqrt(2) x 0.1 = 0.212. One echo alone: 0.15
-// either way.
-TEST(SidelobeFilter, ThePowerSumBoundsTheSidelobesOfSeveralEchoesAtOneRange) {
-  const PolarGrid g;
-  const int n_az = g.n_azimuths;
-  const int row = 40, c0 = column_at_deg(g, 0.0);
-  const RunMask mask = testing::whole_rows(300, n_az);
-  auto bound_at_0 = [&](bool power_sum, bool both) {
-    std::vector<float> img(g.size(), 0.f);
-    for (double d : both ? std::vector<double>{-20.0, 20.0} : std::vector<double>{-20.0}) {
-      const int c = column_at_deg(g, d);
-      img[g.index(row, c)] = 1.0f;
-      img[g.index(row, c - 1)] = img[g.index(row, c + 1)] = 0.9f;
-    }
-    SidelobeFilter f(step_envelope(), kDu, g, 0.03, 1.5, power_sum);
-    f.begin(mask, img.data(), 1000.f, 0.1f);
-    return f.bound(row, c0);
-  };
-  EXPECT_NEAR(bound_at_0(false, true), 0.15f, 1e-6);
-  EXPECT_NEAR(bound_at_0(true, true), 0.15f * std::sqrt(2.f), 1e-6);
-  EXPECT_NEAR(bound_at_0(false, false), 0.15f, 1e-6);
-  EXPECT_NEAR(bound_at_0(true, false), 0.15f, 1e-6);
+  EXPECT_EQ(held_after_two_ticks(), 1) << "the ghost test empties the column: the band keeps the point";
 }
 
 }  // namespace

@@ -60,9 +60,9 @@ TEST(WorldClosedLoop, ForwardAndSideSonarsDriveDownACorridorWithoutCollision) {
 
 // The recorded obstacle points (the echo memory the guidance slides on), placed in the world with
 // the pose of the tick before, against the corridor's walls: recording them does not change the run;
-// without the row filter almost half lie more than 0.1 m off every wall (the array's far azimuth
-// sidelobes: a ring of phantom echoes at the nearest strong echo's range; 0.48 on this run); with
-// record_row_fraction = 0.5 under a quarter do (0.20), less than half as many.
+// without the ghost test (no sidelobe envelope) almost half lie more than 0.1 m off every wall (the
+// array's far azimuth sidelobes: a ring of phantom echoes at the nearest strong echo's range; 0.48
+// on this run).
 namespace {
 // Share of the recorded points more than 0.1 m from every wall line of corridor().
 double off_wall_share(const RunResult& r) {
@@ -111,13 +111,4 @@ TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
   ASSERT_GT(r.obstacle_points_x_m.size(), 100u);
   const double unfiltered = off_wall_share(r);
   EXPECT_GT(unfiltered, 0.3);
-
-  afnav::ControllerParams filtered = unfiltered_params;
-  filtered.memory.record_row_fraction = 0.5;
-  afnav::LayeredController filtered_controller(layout4, sim.grid(), filtered);
-  LayeredPolicy filtered_policy(filtered_controller);
-  const RunResult f = run_closed_loop(setup, 2, &source, filtered_policy);
-  ASSERT_GT(f.obstacle_points_x_m.size(), 100u);
-  EXPECT_LT(off_wall_share(f), 0.25);
-  EXPECT_LT(off_wall_share(f), 0.5 * unfiltered);
 }

@@ -41,24 +41,16 @@ GuardedSpeed guard_speed(const std::vector<RememberedEcho>& echoes, double v_m_s
   if (!(params.horizon_s > 0.0) || !(v_m_s > 0.0) || echoes.empty()) return out;
   const double radius_m = robot_radius_m + params.margin_m;
   const int n = params.speed_steps;
-  const double age_max_m = params.age_speed_m_s > 0.0 ? params.age_margin_max_m : 0.0;
-  const double object_m = params.object_radius_m;
   for (int step = n; step >= 1; --step) {
     const double v = v_m_s * step / n;
     const double need_m = v * params.horizon_s;
     const double k = omega_rad_s / v;
     double free_m = need_m;
     // Only points within reach of the look-ahead can block it.
-    const double reach = need_m + radius_m + age_max_m + 2.0 * object_m;
+    const double reach = need_m + radius_m;
     for (const RememberedEcho& e : echoes) {
       if (e.position_m.squaredNorm() > reach * reach) continue;
-      const double age_m = params.age_band_kept_only && !e.band_kept
-                               ? 0.0
-                               : std::min(static_cast<double>(e.age_s) * params.age_speed_m_s, age_max_m);
-      // The reflector's disc (object_radius_m), or the point alone when off or the sensor is unknown.
-      const double object_e_m = e.look.squaredNorm() > 0.0 ? object_m : 0.0;
-      free_m = std::min(free_m, free_arc_length_m(e.position_m + object_e_m * e.look, k,
-                                                  radius_m + age_m + object_e_m, need_m));
+      free_m = std::min(free_m, free_arc_length_m(e.position_m, k, radius_m, need_m));
       if (free_m < need_m) break;
     }
     if (free_m >= need_m) {

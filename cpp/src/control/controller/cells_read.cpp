@@ -1,8 +1,7 @@
 // LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
 // step_impl() reads a sensor's image only through its SensorMasks: scan_region() over the CA,
 // CA-rear, OA and RCF runs, remember_region_echoes() over the echo memory's record runs,
-// scan_flow_lines() over the AFF line cells and, with a row-relative clutter floor,
-// row_clutter_floors() over the whole rows 0..region_rows-1. A new read of the image
+// scan_flow_lines() over the AFF line cells. A new read of the image
 // must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
 // tests, which render only these cells, would catch a miss).
 #include <algorithm>
@@ -33,10 +32,6 @@ std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
   append_runs(m.rcf, cells);
   append_runs(m.record, cells);
   cells.insert(cells.end(), m.aff.cell.begin(), m.aff.cell.end());
-  if (params_.clutter_floor_row_fraction > 0.0) {
-    const std::uint32_t n_cells = static_cast<std::uint32_t>(m.region_rows) * static_cast<std::uint32_t>(grid_.n_azimuths);
-    for (std::uint32_t c = 0; c < n_cells; ++c) cells.push_back(c);
-  }
   // Sorted and without repeats, through a mark per grid cell (linear; a sort took most of the time).
   std::vector<unsigned char> marked(grid_.size() + 8, 0);  // 8 bytes of padding: for_each_marked
   for (std::uint32_t c : cells) marked[c] = 1;

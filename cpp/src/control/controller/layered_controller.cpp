@@ -7,7 +7,6 @@
 
 #include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/layer_laws.hpp"
-#include "afnav/control/controller/row_floor.hpp"
 #include "afnav/control/controller/wall_peaks.hpp"
 #include "afnav/control/error.hpp"
 
@@ -52,7 +51,7 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     : layout_(std::move(layout)),
       grid_(grid),
       params_(std::move(params)),
-      memory_(params_.memory, params_.mover_hold.hold_s > 0.0) {
+      memory_(params_.memory) {
   validate_layout(layout_);
   validate_grid_size(grid_);
   params_.validate();
@@ -78,8 +77,8 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   for (int j = 0; j < sensor_count(); ++j) {
     const std::vector<std::uint32_t> read = cells_read(j);
     read_runs_.push_back(CellRuns::from_sorted(read));
-    // The cells no region or flow-line scan reads (the echo memory's record disc, the rows of a
-    // row-relative floor): a frame whose scans clamped nothing needs only these checked.
+    // The cells no region or flow-line scan reads (the echo memory's record disc): a frame whose
+    // scans clamped nothing needs only these checked.
     const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
     std::vector<unsigned char> scanned(grid_.size(), 0);
     for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf})
@@ -94,14 +93,9 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   row_floor_.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
   first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
   first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
-  weak_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
-  raw_first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
-  row_peak_.assign(static_cast<std::size_t>(grid_.n_ranges), 0.f);
-  record_peak_rows_ = static_cast<int>(std::lround(params_.memory.record_peak_m / grid_.range_step_m()));
   if (params_.memory.ghost_margin > 0.0 && !params_.memory.sidelobe_envelope.empty())
     ghosts_ = SidelobeFilter(params_.memory.sidelobe_envelope, params_.memory.sidelobe_du, grid_,
-                             params_.memory.ghost_window_m, params_.memory.ghost_margin,
-                             params_.memory.ghost_power_sum);
+                             params_.memory.ghost_window_m, params_.memory.ghost_margin);
 }
 
 bool LayeredController::set_stale(int sensor, bool stale) {
@@ -123,10 +117,7 @@ bool LayeredController::stale(int sensor) const {
 void LayeredController::reset() {
   ca_consecutive_ = 0;
   ca_turn_sign_ = 1;
-  ticks_since_ca_ = 1 << 30;
-  follow_through_left_ = 0;
-  mover_hold_ticks_left_ = 0;
-  mover_hold_ahead_ = false;
+  ca_acted_last_seen_tick_ = false;
   has_d_p_ = false;
   d_p_m_ = 0.0;
   memory_.clear();
@@ -163,8 +154,6 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
                                               double omega_in, TickProfile* profile) {
   const ControllerParams& p = params_;
   const float cap = static_cast<float>(p.energy_cap);
-  const float floor = static_cast<float>(p.clutter_floor);
-  const float row_fraction = static_cast<float>(p.clutter_floor_row_fraction);
   ControllerOutput out;
   out.n_lateral = n_lateral_;
 
@@ -196,9 +185,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     RegionSums sums[4];
     std::uint32_t sensor_line_sanitised = 0;
     const SensorMasks& m = masks_[sj];
-    float* row_floor = row_floor_.data();  // the absolute floor everywhere unless row-relative
+    const float* row_floor = row_floor_.data();  // the clutter floor, per range row
     if (state == SensorState::used) {
-      if (row_fraction > 0.f) row_clutter_floors(e, m.region_rows, grid_.n_azimuths, cap, floor, row_fraction, row_floor);
       const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
       for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, cap, row_floor);
       const auto l0 = Clock::now();
@@ -206,8 +194,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       lines_us += Clock::micros(l0, Clock::now());
       // Is the frame valid? A NaN or inf in any cell the tick reads makes it unusable: a broken
       // sensor must not read as free space. The region and line scans count every cell they had to
-      // clamp; a frame with none there needs only its other cells (the echo memory's, the rows of a
-      // row-relative floor) checked, otherwise every cell read is (and its negatives counted).
+      // clamp; a frame with none there needs only its other cells (the echo memory's) checked,
+      // otherwise every cell read is (and its negatives counted).
       const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
                                     sensor_line_sanitised;
       const FrameCheck c = check_frame(clamped > 0 ? read_runs_[sj] : unscanned_runs_[sj], e);
@@ -235,14 +223,10 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     if (remember)
       remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
                              layout_[sj], grid_, first_row_.data(), first_amplitude_.data(),
-                             memory_, static_cast<float>(p.memory.record_row_fraction), row_peak_.data(),
-                             record_peak_rows_, &ghosts_, static_cast<float>(p.memory.guard_record_threshold),
-                             weak_row_.data(), p.memory.ghost_window_m,
-                             p.memory.edge_band_any_cell ? raw_first_row_.data() : nullptr);
+                             memory_, &ghosts_);
     // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
     if (remember)
-      memory_.forget_observable_by(layout_[sj], grid_,
-                                   p.memory.edge_band_any_cell ? raw_first_row_.data() : first_row_.data());
+      memory_.forget_observable_by(layout_[sj], grid_, first_row_.data());
   }
   const auto t1 = Clock::now();
 
@@ -276,33 +260,21 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     out.layer = ActiveLayer::blind;
     command = p.stop_when_blind ? Command{0.0, 0.0} : input;
     ca_consecutive_ = 0;
-    follow_through_left_ = 0;
   } else if (out.ca.active) {
-    const bool remembered_turn = ticks_since_ca_ <= p.ca.turn_memory_ticks;
-    if (ca_consecutive_ == 0 && !remembered_turn) {
+    // A CA episode that blind ticks alone interrupted keeps its turn.
+    if (ca_consecutive_ == 0 && !ca_acted_last_seen_tick_) {
       ca_turn_sign_ = p.ca.turn_toward_input && std::abs(input.omega_rad_s) >= p.ca.turn_toward_input_min_rad_s
                           ? (input.omega_rad_s > 0.0 ? 1 : -1)
                           : collision_turn_sign(out.ca.sums, ca_turn_sign_);
     }
     if (ca_consecutive_ < 1000000) ++ca_consecutive_;
-    ticks_since_ca_ = 0;
-    follow_through_left_ = p.ca.follow_through_ticks;
+    ca_acted_last_seen_tick_ = true;
     out.layer = ActiveLayer::collision_avoidance;
     out.ca_turn_sign = ca_turn_sign_;
     command = collision_avoidance(ca_consecutive_, ca_turn_sign_, out.ca_rear.active, p.ca);
   } else {
     ca_consecutive_ = 0;
-    if (ticks_since_ca_ < (1 << 30)) ++ticks_since_ca_;
-    // CA follow-through (params.hpp): an on-the-spot turn against CA's last turn goes round CA's way.
-    if (follow_through_left_ > 0 && input.v_m_s <= p.ca.follow_through_max_v_m_s &&
-        input.omega_rad_s * ca_turn_sign_ < 0.0) {
-      --follow_through_left_;
-      out.ca_follow_through = true;
-      input.omega_rad_s = -input.omega_rad_s;
-      command = input;
-    } else {
-      follow_through_left_ = 0;
-    }
+    ca_acted_last_seen_tick_ = false;
     const WallPeak& l = out.peaks.left;
     const WallPeak& r = out.peaks.right;
     if (out.oa.active) {
@@ -349,32 +321,6 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     // Within the limits again: the guard's V at its top step is v x steps / steps, which can round
     // one ulp above v (afnav bench fuzz found V = v_max + 1 ulp); at the default 0.3 m/s it is exact.
     limited.command.v_m_s = std::clamp(g.v_m_s, p.limits.v_min_m_s, p.limits.v_max_m_s);
-  }
-  if (p.mover_hold.hold_s > 0.0) {
-    // Holding for a mover (MoverHoldParams): a new echo near the robot closing on its sensor
-    // restarts the hold; while it lasts, V is at most 0 (at most reverse_v_m_s for a mover ahead).
-    const MoverHoldParams& h = p.mover_hold;
-    const double r2 = h.radius_m * h.radius_m;
-    bool started = false, ahead = false;
-    for (const RememberedEcho& e : memory_.echoes())
-      if (e.age_s <= 0.f && e.closing_ticks >= h.min_ticks && e.closing_m_s >= h.min_closing_m_s &&
-          e.position_m.squaredNorm() <= r2) {
-        started = true;
-        ahead = ahead || e.position_m.x() > 0.0;
-      }
-    if (started) {
-      mover_hold_ticks_left_ = std::max(1, static_cast<int>(std::lround(h.hold_s / p.memory.tick_period_s)));
-      mover_hold_ahead_ = ahead;
-    }
-    if (mover_hold_ticks_left_ > 0) {
-      --mover_hold_ticks_left_;
-      if (out.n_sensors_used > 0) {
-        out.mover_hold = true;
-        // Backing away from a mover ahead while nothing is seen behind (reverse_v_m_s < 0).
-        const double v_max = mover_hold_ahead_ && !out.ca_rear.active ? h.reverse_v_m_s : 0.0;
-        limited.command.v_m_s = std::min(limited.command.v_m_s, v_max);
-      }
-    }
   }
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;

@@ -24,9 +24,6 @@ void CollisionAvoidanceParams::validate() const {
   if (reverse_v_m_s > 0.0) fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be <= 0");
   if (reverse_after_ticks < 1) fail_argument(where, "reverse_after_ticks", reverse_after_ticks, "must be >= 1");
   require_non_negative(where, "turn_toward_input_min_rad_s", turn_toward_input_min_rad_s);
-  if (turn_memory_ticks < 0) fail_argument(where, "turn_memory_ticks", turn_memory_ticks, "must be >= 0");
-  if (follow_through_ticks < 0) fail_argument(where, "follow_through_ticks", follow_through_ticks, "must be >= 0");
-  require_non_negative(where, "follow_through_max_v_m_s", follow_through_max_v_m_s);
 }
 
 void ObstacleAvoidanceParams::validate() const {
@@ -62,12 +59,6 @@ void FlowFollowingParams::validate() const {
     fail_argument(where, "d_step_m", d_step_m,
                   "gives " + detail::to_text(n) + " lateral distances; need 3.." +
                       detail::to_text(kMaxLateralDistances / 2) + " per side");
-  if (std::isnan(line_x_min_m)) fail_argument(where, "line_x_min_m", line_x_min_m, "must not be NaN");
-  if (std::isnan(line_x_max_m)) fail_argument(where, "line_x_max_m", line_x_max_m, "must not be NaN");
-  if (!(line_x_max_m > line_x_min_m))
-    fail_argument(where, "line_x_max_m", line_x_max_m, "must be > line_x_min_m = " + detail::to_text(line_x_min_m));
-  if (line_halfwidth_bins < 0 || line_halfwidth_bins > 50)
-    fail_argument(where, "line_halfwidth_bins", line_halfwidth_bins, "must be in [0, 50]");
   if (min_line_cells < 1) fail_argument(where, "min_line_cells", min_line_cells, "must be >= 1");
   require_positive(where, "max_wall_jump_m", max_wall_jump_m);
 }
@@ -75,12 +66,6 @@ void FlowFollowingParams::validate() const {
 void EchoMemoryParams::validate() const {
   const char* where = "EchoMemoryParams";
   require_non_negative(where, "horizon_s", horizon_s);
-  require_non_negative(where, "near_radius_m", near_radius_m);
-  require_non_negative(where, "near_horizon_s", near_horizon_s);
-  require_non_negative(where, "guard_near_horizon_s", guard_near_horizon_s);
-  require_non_negative(where, "confirmed_horizon_s", confirmed_horizon_s);
-  require_positive(where, "confirm_radius_m", confirm_radius_m);
-  require_positive(where, "confirm_motion_m", confirm_motion_m);
   require_positive(where, "tick_period_s", tick_period_s);
   require_positive(where, "record_radius_m", record_radius_m);
   require_positive(where, "max_distance_m", max_distance_m);
@@ -91,14 +76,6 @@ void EchoMemoryParams::validate() const {
   if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
   require_non_negative(where, "edge_band_m", edge_band_m);
   require_non_negative(where, "edge_tolerance_m", edge_tolerance_m);
-  require_non_negative(where, "edge_approach_m_s", edge_approach_m_s);
-  require_non_negative(where, "edge_approach_stop_m", edge_approach_stop_m);
-  if (!(record_row_fraction >= 0.0 && record_row_fraction < 1.0))
-    fail_argument(where, "record_row_fraction", record_row_fraction, "must be in [0, 1)");
-  if (!(guard_record_threshold >= 0.0 && std::isfinite(guard_record_threshold)))
-    fail_argument(where, "guard_record_threshold", guard_record_threshold, "must be finite and >= 0 (0: off)");
-  if (!(record_peak_m >= 0.0 && record_peak_m <= 0.5))
-    fail_argument(where, "record_peak_m", record_peak_m, "must be in [0, 0.5]");
   if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
   if (!sidelobe_envelope.empty() && sidelobe_envelope.size() % 2 == 0)
     fail_argument(where, "sidelobe_envelope length", sidelobe_envelope.size(),
@@ -121,22 +98,7 @@ void ArcGuardParams::validate() const {
   const char* where = "ArcGuardParams";
   require_non_negative(where, "horizon_s", horizon_s);
   require_non_negative(where, "margin_m", margin_m);
-  require_non_negative(where, "age_speed_m_s", age_speed_m_s);
-  require_non_negative(where, "age_margin_max_m", age_margin_max_m);
-  if (!(object_radius_m >= 0.0 && object_radius_m <= 1.0))
-    fail_argument(where, "object_radius_m", object_radius_m, "must be in [0, 1]");
   if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
-}
-
-void MoverHoldParams::validate() const {
-  const char* where = "MoverHoldParams";
-  require_non_negative(where, "hold_s", hold_s);
-  if (hold_s > 600.0) fail_argument(where, "hold_s", hold_s, "must be <= 600");
-  require_positive(where, "radius_m", radius_m);
-  require_non_negative(where, "min_closing_m_s", min_closing_m_s);
-  if (min_ticks < 1 || min_ticks > 100) fail_argument(where, "min_ticks", min_ticks, "must be in [1, 100]");
-  if (!(reverse_v_m_s >= -1.0 && reverse_v_m_s <= 0.0))
-    fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be in [-1, 0]");
 }
 
 void ControllerParams::validate() const {
@@ -147,14 +109,11 @@ void ControllerParams::validate() const {
   aff.validate();
   memory.validate();
   guard.validate();
-  mover_hold.validate();
   geometry.validate();
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";
   require_positive(where, "energy_cap", energy_cap);
   require_non_negative(where, "clutter_floor", clutter_floor);
-  if (!(clutter_floor_row_fraction >= 0.0 && clutter_floor_row_fraction < 1.0))
-    fail_argument(where, "clutter_floor_row_fraction", clutter_floor_row_fraction, "must be in [0, 1)");
   require_non_negative(where, "steering_full_speed_m_s", steering_full_speed_m_s);
   if (!(clutter_floor < energy_cap)) fail_argument(where, "clutter_floor", clutter_floor, "must be < energy_cap");
   if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");
@@ -164,15 +123,6 @@ void ControllerParams::validate() const {
   if (ca.reverse_v_m_s < limits.v_min_m_s)
     fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
                   "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
-  if (mover_hold.reverse_v_m_s < limits.v_min_m_s)
-    fail_argument(where, "mover_hold.reverse_v_m_s", mover_hold.reverse_v_m_s,
-                  "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
-  if (mover_hold.hold_s > 0.0 && !(memory.horizon_s > 0.0))
-    fail_argument(where, "mover_hold.hold_s", mover_hold.hold_s,
-                  "needs the echo memory, which measures the closing speeds (memory.horizon_s > 0)");
-  if (memory.guard_record_threshold > 0.0 && !(memory.guard_record_threshold < oa.threshold))
-    fail_argument(where, "memory.guard_record_threshold", memory.guard_record_threshold,
-                  "must be < oa.threshold = " + detail::to_text(oa.threshold) + " (echoes above T_OA are remembered anyway), or 0 (off)");
 }
 
 }  // namespace afnav

@@ -8,12 +8,11 @@
 namespace afnav {
 
 SidelobeFilter::SidelobeFilter(const std::vector<float>& envelope, double du_step, const PolarGrid& grid,
-                               double window_m, double margin, bool power_sum)
+                               double window_m, double margin)
     : envelope_(envelope),
       du_inv_(static_cast<float>(1.0 / du_step)),
       half_(static_cast<int>(envelope.size() / 2)),
-      margin_(static_cast<float>(margin)),
-      power_sum_(power_sum) {
+      margin_(static_cast<float>(margin)) {
   for (float g : envelope_) g_max_ = std::max(g_max_, g);
   if (!(g_max_ > 0.f)) envelope_.clear();  // no sidelobe anywhere: nothing is a ghost
   band_rows_ = std::max(1, static_cast<int>(std::lround(window_m / grid.range_step_m())));
@@ -25,7 +24,6 @@ SidelobeFilter::SidelobeFilter(const std::vector<float>& envelope, double du_ste
   bound_.assign(band_max_.size(), -1.f);
   band_offsets_.assign(static_cast<std::size_t>(n_bands_) + 1, 0u);
   band_sources_.reserve(band_max_.size());
-  near_max_.assign(static_cast<std::size_t>(n_az_), 0.f);
 }
 
 void SidelobeFilter::begin(const RunMask& mask, const float* energyscape, float cap, float min_ghost) {
@@ -90,30 +88,6 @@ float SidelobeFilter::bound(int row, int azimuth) {
       const int k = static_cast<int>(band_sources_[s]);
       best = std::max(best, g_of(k) * m[k]);
     }
-  }
-  if (power_sum_) {
-    // The distinct echoes: azimuth peaks of the largest strong cell per column over the three bands
-    // (one echo's main lobe spans several columns and may straddle two bands: counted once).
-    std::fill(near_max_.begin(), near_max_.end(), 0.f);
-    for (int bb = std::max(b - 1, band_lo_); bb <= std::min(b + 1, band_hi_); ++bb) {
-      const float* m = band_max_.data() + static_cast<std::size_t>(bb) * n_az_;
-      for (std::uint32_t s = band_offsets_[static_cast<std::size_t>(bb)]; s < band_offsets_[static_cast<std::size_t>(bb) + 1]; ++s) {
-        const std::size_t k = band_sources_[s];
-        near_max_[k] = std::max(near_max_[k], m[k]);
-      }
-    }
-    float sum_sq = 0.f;
-    for (int k = 0; k < n_az_; ++k) {
-      const float v = near_max_[static_cast<std::size_t>(k)];
-      if (!(v > 0.f)) continue;
-      const float left = k > 0 ? near_max_[static_cast<std::size_t>(k) - 1] : 0.f;
-      const float right = k + 1 < n_az_ ? near_max_[static_cast<std::size_t>(k) + 1] : 0.f;
-      if (v >= left && v > right) {
-        const float a = g_of(k) * v;
-        sum_sq += a * a;
-      }
-    }
-    best = std::max(best, std::sqrt(sum_sq));
   }
   cached = margin_ * best;
   return cached;

@@ -45,22 +45,16 @@ LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const
   LineMasks out;
   out.begin.reserve(static_cast<std::size_t>(n) + 1);
   out.begin.push_back(0);
-  const int h = aff.line_halfwidth_bins;
   for (int line = 0; line < n; ++line) {
     const std::size_t first = out.cell.size();
     const std::vector<double> ranges = flow::lateral_flowline(mount, d_m[line], grid);
     for (int k = 0; k < grid.n_azimuths; ++k) {
       const double r = ranges[static_cast<std::size_t>(k)];
       if (std::isnan(r)) continue;
-      const int i0 = grid.nearest_range_index(r);
-      if (i0 < 0) continue;
-      const double x = mount.to_robot(r, grid.azimuth_rad(k)).x();
-      if (x < aff.line_x_min_m || x > aff.line_x_max_m) continue;
-      for (int i = i0 - h; i <= i0 + h; ++i) {
-        if (i < 0 || i >= grid.n_ranges) continue;
-        out.cell.push_back(static_cast<std::uint32_t>(grid.index(i, k)));
-        out.sqrt_r.push_back(static_cast<float>(std::sqrt(grid.range_m(i))));
-      }
+      const int i = grid.nearest_range_index(r);
+      if (i < 0 || i >= grid.n_ranges) continue;
+      out.cell.push_back(static_cast<std::uint32_t>(grid.index(i, k)));
+      out.sqrt_r.push_back(static_cast<float>(std::sqrt(grid.range_m(i))));
     }
     if (out.cell.size() - first < static_cast<std::size_t>(aff.min_line_cells)) {
       out.cell.resize(first);
@@ -142,8 +136,6 @@ SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
   m.rcf = std::move(runs[3]);
   m.record = std::move(runs[4]);
   m.aff = flow_line_masks(mount, grid, d_m, n, aff);
-  for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf, &m.record})
-    m.region_rows = std::max(m.region_rows, r->rows_spanned());
   return m;
 }
 

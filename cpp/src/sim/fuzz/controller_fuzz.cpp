@@ -74,18 +74,12 @@ bool make_controller(Draw& d, std::vector<LayeredController>& slot) {
   g.az_max_rad = half * d.uniform(0.3, 1.0);
   ControllerParams p;
   if (d.chance(0.3)) p.memory.horizon_s = 0.0;
-  if (d.chance(0.2)) p.mover_hold.hold_s = d.uniform(0.0, 3.0);
-  if (d.chance(0.2)) p.clutter_floor_row_fraction = d.uniform(0.0, 0.5);
   if (d.chance(0.2)) p.clutter_floor = d.uniform(0.0, 0.2);
   if (d.chance(0.2)) p.steering_full_speed_m_s = 0.0;
   if (d.chance(0.2)) p.stop_when_blind = false;
   if (d.chance(0.2)) p.energy_cap = d.uniform(0.5, 1e6);
-  if (d.chance(0.2)) p.aff.line_halfwidth_bins = d.integer(0, 3);
   if (d.chance(0.2)) p.aff.min_line_cells = d.integer(1, 20);
-  if (d.chance(0.2)) p.ca.turn_memory_ticks = d.integer(0, 20), p.ca.follow_through_ticks = d.integer(0, 20);
-  if (d.chance(0.2)) p.guard.horizon_s = d.uniform(0.0, 3.0), p.guard.object_radius_m = d.uniform(0.0, 0.5);
-  if (d.chance(0.1)) p.memory.edge_band_any_cell = true;
-  if (d.chance(0.1)) p.memory.edge_approach_measured = true;
+  if (d.chance(0.2)) p.guard.horizon_s = d.uniform(0.0, 3.0);
   if (d.chance(0.1)) p.memory.capacity = d.integer(1, 64);
   if (d.chance(0.1)) p.limits.v_min_m_s = d.uniform(-0.5, 0.0), p.limits.v_max_m_s = d.uniform(0.05, 2.0);
   try {
@@ -140,7 +134,7 @@ void check(const ControllerOutput& o, const LayeredController& c, const float* c
                   ", omega = " + std::to_string(o.omega_rad_s) + ", layer " + to_string(o.layer) + " (limits v " +
                   std::to_string(l.v_min_m_s) + " .. " + std::to_string(l.v_max_m_s) + ", omega " +
                   std::to_string(l.omega_max_rad_s) + "; before the arc guard v = " + std::to_string(o.v_unguarded_m_s) +
-                  (o.arc_guarded ? ", guarded" : "") + (o.mover_hold ? ", mover hold" : "") + ")";
+                  (o.arc_guarded ? ", guarded" : "") + ")";
 }
 
 ControllerFuzzStats run(Draw& d, long ticks, int ticks_per_config) {

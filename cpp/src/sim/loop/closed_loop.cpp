@@ -254,7 +254,6 @@ RunResult run_closed_loop(const LoopSetup& setup, std::uint64_t seed, Energyscap
     r.slide_side.push_back(g.slide_side);
     r.stalled_turn.push_back(g.stalled_turn ? 1 : 0);
     r.arc_guarded.push_back(cmd.arc_guarded ? 1 : 0);
-    r.mover_hold.push_back(cmd.mover_hold ? 1 : 0);
     r.sensors_used.push_back(static_cast<int>(cmd.sensors_used));
     if (lp.record_obstacle_points) {
       if (r.obstacle_point_offsets.empty()) r.obstacle_point_offsets.push_back(0);

@@ -56,12 +56,10 @@ struct ControllerOutput {
   bool omega_limited = false;     // the layer's |omega| exceeded omega_max
   bool arc_guarded = false;       // the arc guard lowered V (arc_guard.hpp)
   double v_unguarded_m_s = 0.0;   // V before the arc guard (within the limits) [m/s]
-  bool mover_hold = false;        // V held at most 0 for an approaching mover (MoverHoldParams)
 
   LayerReport ca, ca_rear, oa, rcf;
   int ca_consecutive = 0;         // consecutive ticks CA has acted, this one included
   int ca_turn_sign = 0;           // direction CA turns (+1 left, -1 right), 0 when CA is idle
-  bool ca_follow_through = false; // the input's turn was mirrored to CA's last turn (params.hpp)
 
   // Fused Gamma(d) [amplitude sqrt(m)] at the controller's lateral distances (n_lateral of them,
   // LayeredController::lateral_distance_m(i)); lines no used sensor sees are 0.

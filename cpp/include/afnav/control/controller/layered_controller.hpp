@@ -52,7 +52,7 @@ class LayeredController {
   // slipping, does not follow). Used once; without it the memory moves by the last command.
   // Non-finite values are ignored.
   void set_odometry(double v_m_s, double omega_rad_s);
-  // Forgets the CA count, the CA direction and its commitment, d_p, the echo memory and the last command; stale marks stay.
+  // Forgets the CA count, the CA direction, d_p, the echo memory and the last command; stale marks stay.
   void reset();
 
   int sensor_count() const { return static_cast<int>(layout_.size()); }
@@ -64,8 +64,7 @@ class LayeredController {
   MaskStatistics mask_statistics(int sensor) const;
   const SensorMasks& masks(int sensor) const { return masks_[static_cast<std::size_t>(sensor)]; }
   // Every cell a tick can read from sensor j's energyscape (the CA, CA-rear, OA and RCF region runs,
-  // the AFF flow-line cells and, with a row-relative clutter floor, every cell of the range rows the
-  // regions span): flat indices range * n_azimuths + azimuth, sorted, unique. A renderer may leave
+  // the echo memory's record region and the AFF flow-line cells): flat indices range * n_azimuths + azimuth, sorted, unique. A renderer may leave
   // every other cell out. Throws InvalidArgument for a sensor out of range.
   std::vector<std::uint32_t> cells_read(int sensor) const;
 
@@ -87,13 +86,9 @@ class LayeredController {
   std::vector<CellRuns> read_runs_;       // per sensor: cells_read() as runs (the frame check)
   std::vector<CellRuns> unscanned_runs_;  // per sensor: those of them no region or flow-line scan reads
   ControllerRegions regions_;     // the regions in effect (the echo memory tests its echoes against them)
-  std::vector<float> row_floor_;  // clutter floor per range row of the sensor being read (row_floor.hpp)
+  std::vector<float> row_floor_;  // clutter floor per range row (ControllerParams::clutter_floor)
   std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
   std::vector<float> first_amplitude_;
-  std::vector<int> weak_row_;     // the same, of the weak echoes (EchoMemoryParams::guard_record_threshold)
-  std::vector<int> raw_first_row_;  // the same before the ghost test (EchoMemoryParams::edge_band_any_cell)
-  std::vector<float> row_peak_;   // scratch of remember_region_echoes, one per range row
-  int record_peak_rows_ = 0;      // EchoMemoryParams::record_peak_m in range rows
   SidelobeFilter ghosts_;         // the memory's sidelobe ghost test (off without an envelope)
   EchoMemory memory_;
   Command last_command_;          // the previous tick's output (what the robot did since)
@@ -105,10 +100,7 @@ class LayeredController {
   // State (paper: consecutive CA activations, previous wall distance d_p).
   int ca_consecutive_ = 0;
   int ca_turn_sign_ = 1;
-  int ticks_since_ca_ = 1 << 30;  // ticks since CA last acted (turn memory)
-  int follow_through_left_ = 0;   // ticks of follow-through still allowed
-  int mover_hold_ticks_left_ = 0;  // ticks V is still held at most 0 for an approaching mover (this one included)
-  bool mover_hold_ahead_ = false;  // the echo that last started the hold lay ahead of the centre (x > 0)
+  bool ca_acted_last_seen_tick_ = false;  // CA acted on the last tick that had a usable sensor
   bool has_d_p_ = false;
   double d_p_m_ = 0.0;
 };

@@ -28,7 +28,7 @@ inline float above_floor(float e, float floor) { return e > floor ? e - floor : 
 
 // Reads the energyscape (row-major [range, azimuth], the mask's grid) under a run mask. Every
 // sanitised cell counts with its amplitude above its range row's clutter floor row_floor[row]
-// (point-spread sidelobes and noise; see row_floor.hpp), so peak > T means a cell above floor + T.
+// (point-spread sidelobes and noise; ControllerParams::clutter_floor), so peak > T means a cell above floor + T.
 // row_floor has at least mask.rows_spanned() entries.
 RegionSums scan_region(const RunMask& mask, const float* energyscape, float cap, const float* row_floor);
 

@@ -26,20 +26,16 @@ class SidelobeFilter {
   SidelobeFilter() = default;
   // envelope[j] = G(du) at du = (j - (n - 1) / 2) x du_step, n odd; empty: the filter is off.
   // window_m: the range a strong echo's sidelobes spread over, each side [m]; margin >= 1.
-  // power_sum: the bound is also at least margin x the root of the summed squares of G x E over the
-  // distinct strong echoes near the cell's range (the azimuth peaks of the strong cells), so that
-  // the sidelobes of several echoes at one range, which add, are bounded too.
   SidelobeFilter(const std::vector<float>& envelope, double du_step, const PolarGrid& grid, double window_m,
-                 double margin, bool power_sum = false);
+                 double margin);
 
   bool enabled() const { return !envelope_.empty() && margin_ > 0.f; }
   // Reads the strong cells of `mask` in `energyscape` (sanitised: NaN and negatives as 0, above
   // cap as cap): those at least min_ghost / (margin x max G), the only ones whose sidelobes can
   // reach min_ghost. Call once per energyscape before bound().
   void begin(const RunMask& mask, const float* energyscape, float cap, float min_ghost);
-  // margin x the largest sidelobe the strong cells put into cell (row, azimuth) (with power_sum, or
-  // margin x the root-sum-square over the strong echoes if larger): a cell at most this high may be
-  // a ghost. 0 when nothing strong is near its range.
+  // margin x the largest sidelobe the strong cells put into cell (row, azimuth): a cell at most
+  // this high may be a ghost. 0 when nothing strong is near its range.
   float bound(int row, int azimuth);
 
  private:
@@ -47,8 +43,6 @@ class SidelobeFilter {
   float du_inv_ = 0.f;
   int half_ = 0;                // envelope index of du = 0
   float margin_ = 0.f;
-  bool power_sum_ = false;
-  std::vector<float> near_max_;  // scratch of bound(): per column, the largest strong cell of the three bands
   float g_max_ = 0.f;           // largest value of the envelope
   int band_rows_ = 1;           // range rows per band (= the window)
   int n_bands_ = 0;

@@ -40,9 +40,8 @@ struct LineMasks {
 };
 
 // For each lateral distance d_m[n] (robot frame, + left) the cells of the sensor's grid on the
-// linear-motion flow line of y = d: at every azimuth the range cell nearest to the exact line
-// (plus line_halfwidth_bins cells each side in range), where the line's point has
-// line_x_min_m <= x <= line_x_max_m. A line with fewer than min_line_cells cells is left empty.
+// linear-motion flow line of y = d: at every azimuth the range cell nearest to the exact line. A
+// line with fewer than min_line_cells cells is left empty.
 LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n,
                           const FlowFollowingParams& aff);
 
@@ -51,7 +50,6 @@ struct SensorMasks {
   RunMask ca, ca_rear, oa, rcf;
   RunMask record;       // where the echo memory takes its echoes from (empty when it is off)
   LineMasks aff;
-  int region_rows = 0;  // 1 + the last range row of any region (rows a row-relative floor needs)
 };
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,

@@ -13,7 +13,6 @@ struct PolicyCommand {
   double omega_rad_s = 0.0;
   int layer = 0;  // which layer acted (afnav::ActiveLayer as an integer; 0 = the input)
   bool arc_guarded = false;  // the controller's arc guard lowered V
-  bool mover_hold = false;   // the controller held V at most 0 for an approaching mover
   std::uint32_t sensors_used = 0;  // bit j: sensor j's frame was used (0 for a policy without sensors)
 };
 
@@ -42,7 +41,7 @@ class CommandPolicy {
 class InputPolicy final : public CommandPolicy {
  public:
   PolicyCommand step(const float* const*, int, double v_in_m_s, double omega_in_rad_s) override {
-    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0, false, false, 0};
+    return PolicyCommand{v_in_m_s, omega_in_rad_s, 0, false, 0};
   }
 };
 

@@ -13,8 +13,7 @@ class LayeredPolicy final : public CommandPolicy {
   PolicyCommand step(const float* const* energyscapes, int /*n_sensors*/, double v_in_m_s,
                      double omega_in_rad_s) override {
     const ControllerOutput o = ctrl_.step(energyscapes, v_in_m_s, omega_in_rad_s);
-    return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer), o.arc_guarded, o.mover_hold,
-                         o.sensors_used};
+    return PolicyCommand{o.v_m_s, o.omega_rad_s, static_cast<int>(o.layer), o.arc_guarded, o.sensors_used};
   }
   // The controller's region masks and flow-line cells (LayeredController::cells_read).
   bool cells_read(int sensor, std::vector<std::uint32_t>& cells) const override {
@@ -26,12 +25,12 @@ class LayeredPolicy final : public CommandPolicy {
   void obstacle_points(std::vector<Eigen::Vector2d>& points) const override {
     points.clear();
     for (const RememberedEcho& e : ctrl_.memory().echoes())
-      if (!ctrl_.memory().guard_only(e)) points.push_back(e.position_m);
+      points.push_back(e.position_m);
   }
   void obstacle_point_ages(std::vector<float>& ages_s) const override {
     ages_s.clear();
     for (const RememberedEcho& e : ctrl_.memory().echoes())
-      if (!ctrl_.memory().guard_only(e)) ages_s.push_back(e.age_s);
+      ages_s.push_back(e.age_s);
   }
 
  private:

@@ -29,7 +29,6 @@ struct RunResult {
   std::vector<int> slide_side;                       // guidance sliding round an obstacle: 0 none, +1 left, -1 right
   std::vector<int> stalled_turn;                     // guidance turning on the spot through a stalled turn: 1, else 0
   std::vector<int> arc_guarded;                      // the controller's arc guard lowered V: 1, else 0
-  std::vector<int> mover_hold;                       // the controller held V <= 0 for an approaching mover: 1, else 0
   std::vector<int> sensors_used;                     // bit j: the policy used sensor j's frame (PolicyCommand)
   std::vector<double> clearance_m;                   // smallest over the tick's physics steps
   std::vector<double> agent_x_m, agent_y_m, agent_heading_rad;  // [tick * n_agents + i]
