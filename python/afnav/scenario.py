@@ -162,12 +162,12 @@ _ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel
 GUIDANCE_TURN_SHARE = 0.5
 _GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
                     "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
-                    "detour_angle_rad", "detour_max_s", "detour_side_window_s", "detour_leave_slack_m",
-                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad", "slide_side_hold_s",
+                    "detour_angle_rad", "detour_max_s",
+                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad",
                     "slide_switch_margin_rad", "turn_stall_s", "turn_stall_rate_rad_s", "turn_stall_speed_m_s",
                     "turn_stall_exit_rad", "turn_stall_max_s",
                     "turn_in_place_rad")
-_GUIDANCE_FLAGS = ("detour_follows_slide", "detour_leaves_when_free")
+_GUIDANCE_FLAGS = ("detour_follows_slide",)
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller", "floor", "faults"}

@@ -63,7 +63,6 @@ class GuidanceParams:
     Waypoint guidance (Aicardi et al. 1995, h = 0) and its limits.
     """
     detour_follows_slide: bool
-    detour_leaves_when_free: bool
     def __init__(self) -> None:
         ...
     def validate(self) -> None:
@@ -99,12 +98,6 @@ class GuidanceParams:
     def detour_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def detour_leave_slack_m(self) -> float:
-        ...
-    @detour_leave_slack_m.setter
-    def detour_leave_slack_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def detour_max_s(self) -> float:
         ...
     @detour_max_s.setter
@@ -115,12 +108,6 @@ class GuidanceParams:
         ...
     @detour_progress_m.setter
     def detour_progress_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def detour_side_window_s(self) -> float:
-        ...
-    @detour_side_window_s.setter
-    def detour_side_window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gamma_1_s(self) -> float:
@@ -151,12 +138,6 @@ class GuidanceParams:
         ...
     @slide_look_ahead_m.setter
     def slide_look_ahead_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def slide_side_hold_s(self) -> float:
-        ...
-    @slide_side_hold_s.setter
-    def slide_side_hold_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def slide_step_rad(self) -> float:

@@ -134,24 +134,3 @@ TEST(GuidanceSliding, SteersAlongAWallBetweenTheRobotAndItsWaypointAndKeepsItsSi
 }
 
 }  // namespace afnav
-
-namespace afnav {
-TEST(GuidanceSliding, AHeldSideSurvivesTicksOnWhichTheObstacleIsNotSeen) {
-  const auto wall = wall_y(-0.55, -3.0, 3.0);
-  const auto end = wall_y(-0.55, 0.3, 3.0);  // alone, the right side is nearer (test above)
-  GuidanceParams p;
-  p.detour_after_s = 0.0;
-  p.slide_switch_margin_rad = 0.0;  // the held side alone decides
-  p.slide_look_ahead_m = 0.9;
-  p.slide_side_hold_s = 2.0;
-  WaypointGuidance g({{0.0, -5.0}}, p);
-  ASSERT_EQ(g.step(0.0, 0.0, 0.0, 0.1, wall.data(), wall.size()).slide_side, 1);
-  for (int k = 0; k < 15; ++k) ASSERT_EQ(g.step(0.0, 0.0, 0.0, 0.1, nullptr, 0).slide_side, 0);  // 1.5 s unseen
-  EXPECT_EQ(g.step(0.0, 0.0, 0.0, 0.1, end.data(), end.size()).slide_side, 1) << "held";
-  for (int k = 0; k < 25; ++k) g.step(0.0, 0.0, 0.0, 0.1, nullptr, 0);  // 2.5 s: past the hold
-  EXPECT_EQ(g.step(0.0, 0.0, 0.0, 0.1, end.data(), end.size()).slide_side, -1) << "picked afresh";
-  GuidanceParams bad;
-  bad.slide_side_hold_s = -1.0;
-  EXPECT_THROW(bad.validate(), InvalidArgument);
-}
-}  // namespace afnav

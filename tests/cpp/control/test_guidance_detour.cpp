@@ -95,26 +95,14 @@ TEST(GuidanceDetour, DisabledByZeroAndValidated) {
   EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
 }
 
-TEST(GuidanceDetour, SideWindowTakesTheSideTheRobotWasTurnedToOnAverage) {
+TEST(GuidanceDetour, AFirstDetourTakesTheSideTheRobotIsTurnedToThen) {
   // 14 s turned left of the bearing (heading error -0.6 rad), then spun round by the reactive layers
-  // to the right of it (+0.6 rad) for the last second before the detour begins.
-  auto run = [](double window_s) {
-    GuidanceParams p;
-    p.detour_after_s = 15.0;
-    p.detour_side_window_s = window_s;
-    WaypointGuidance g({{5.0, 0.0}}, p);
-    hold(g, 0.0, 0.0, 0.6, 140);
-    return hold(g, 0.0, 0.0, -0.6, 20).detour_side;
-  };
-  EXPECT_EQ(run(0.0), -1);  // the moment's side: turned right of the bearing
-  // 5 s average: after 1 s turned right, about exp(-1/5) = 0.82 of the left average remains, so the
-  // mean is 0.82 sin(-0.6) + 0.18 sin(0.6) < 0: left.
-  EXPECT_EQ(run(5.0), 1);
-  // A 0.5 s window keeps exp(-2) = 0.14 of it (< 1/2): the mean is positive, right.
-  EXPECT_EQ(run(0.5), -1);
-  GuidanceParams bad;
-  bad.detour_side_window_s = -1.0;
-  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+  // to the right of it (+0.6 rad) for the last second before the detour begins: the moment's side.
+  GuidanceParams p;
+  p.detour_after_s = 15.0;
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  hold(g, 0.0, 0.0, 0.6, 140);
+  EXPECT_EQ(hold(g, 0.0, 0.0, -0.6, 20).detour_side, -1);  // turned right of the bearing
 }
 
 // A wall across the way to the waypoint (+x), from 0.2 m right of the line to 3 m left of it, 0.6 m
@@ -151,34 +139,20 @@ TEST(GuidanceDetour, AFirstDetourFollowsTheSlidesSide) {
   EXPECT_EQ(hold(g, 0.0, 0.0, heading_rad, 105).detour_side, 1);
 }
 
-// Bug2's leave rule (detour_leaves_when_free): a robot held still by an obstacle across its way (a
-// passing agent: 0.6 m ahead, 0.5 m to each side of the line) detours after detour_after_s; once the
-// obstacle has gone, the waypoint's heading is free and the detour ends on that tick, with the
-// option, while the robot is at most detour_leave_slack_m farther than where the detour began;
-// without it, or farther off, or with the way still blocked, the detour goes on.
-TEST(GuidanceDetour, TheLeaveRuleEndsADetourOnceTheWaypointsHeadingIsFree) {
+// A robot held still by an obstacle across its way (a passing agent: 0.6 m ahead, 0.5 m to each
+// side of the line) detours after detour_after_s; once the obstacle has gone the detour goes on
+// (it ends on progress or switches side after detour_max_s, not when the way looks free).
+TEST(GuidanceDetour, ADetourGoesOnWhenTheObstacleHasGone) {
   std::vector<Eigen::Vector2d> agent_m;
   for (double y = -0.5; y <= 0.5 + 1e-9; y += 0.05) agent_m.emplace_back(0.6, y);
   const std::vector<Eigen::Vector2d> nothing = {{-3.0, 0.0}};  // one point far behind: the way is free
-  auto detour_after_the_agent_left = [&](bool leaves, double x_after_m, bool still_blocked) {
-    GuidanceParams p;
-    p.detour_leaves_when_free = leaves;
-    WaypointGuidance g({{5.0, 0.0}}, p);
-    GuidanceOutput o;
-    const int ticks = static_cast<int>(std::lround(p.detour_after_s / kDt)) + 5;
-    for (int k = 0; k < ticks; ++k) o = g.step(0.0, 0.0, 0.0, kDt, agent_m.data(), agent_m.size());
-    EXPECT_NE(o.detour_side, 0) << "held still for detour_after_s: a detour";
-    const auto& pts = still_blocked ? agent_m : nothing;
-    return g.step(x_after_m, 0.0, 0.0, kDt, pts.data(), pts.size()).detour_side;
-  };
-  EXPECT_EQ(detour_after_the_agent_left(true, 0.0, false), 0);
-  EXPECT_EQ(detour_after_the_agent_left(true, -0.45, false), 0);  // 0.45 m farther: within the slack
-  EXPECT_NE(detour_after_the_agent_left(true, -0.55, false), 0);  // 0.55 m farther: beyond it
-  EXPECT_NE(detour_after_the_agent_left(true, 0.0, true), 0);     // the way still blocked
-  EXPECT_NE(detour_after_the_agent_left(false, 0.0, false), 0);   // the option off (the default)
-  GuidanceParams bad;
-  bad.detour_leave_slack_m = -0.1;
-  EXPECT_THROW(bad.validate(), afnav::InvalidArgument);
+  GuidanceParams p;
+  WaypointGuidance g({{5.0, 0.0}}, p);
+  GuidanceOutput o;
+  const int ticks = static_cast<int>(std::lround(p.detour_after_s / kDt)) + 5;
+  for (int k = 0; k < ticks; ++k) o = g.step(0.0, 0.0, 0.0, kDt, agent_m.data(), agent_m.size());
+  EXPECT_NE(o.detour_side, 0) << "held still for detour_after_s: a detour";
+  EXPECT_NE(g.step(0.0, 0.0, 0.0, kDt, nothing.data(), nothing.size()).detour_side, 0);
 }
 
 TEST(GuidanceTurnInPlace, ScalesTheSpeedDownToZeroAboveTheThreshold) {

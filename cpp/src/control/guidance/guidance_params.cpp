@@ -23,13 +23,10 @@ void GuidanceParams::validate() const {
   require_positive("GuidanceParams", "detour_angle_rad", detour_angle_rad);
   require_at_most("detour_angle_rad", detour_angle_rad, kPiRad / 2, "must be <= pi/2");
   require_positive("GuidanceParams", "detour_max_s", detour_max_s);
-  require_non_negative("GuidanceParams", "detour_side_window_s", detour_side_window_s);
-  require_non_negative("GuidanceParams", "detour_leave_slack_m", detour_leave_slack_m);
   require_non_negative("GuidanceParams", "turn_in_place_rad", turn_in_place_rad);
   require_at_most("turn_in_place_rad", turn_in_place_rad, kPiRad, "must be <= pi");
   require_non_negative("GuidanceParams", "slide_look_ahead_m", slide_look_ahead_m);
   require_positive("GuidanceParams", "slide_half_width_m", slide_half_width_m);
-  require_non_negative("GuidanceParams", "slide_side_hold_s", slide_side_hold_s);
   require_non_negative("GuidanceParams", "slide_switch_margin_rad", slide_switch_margin_rad);
   require_positive("GuidanceParams", "slide_step_rad", slide_step_rad);
   require_at_most("slide_step_rad", slide_step_rad, kPiRad / 2, "must be <= pi/2");

@@ -36,24 +36,18 @@ void WaypointGuidance::reset() {
   detour_side_ = 0;
   next_side_ = 0;
   progress_index_ = -1;
-  mean_sin_error_ = 0.0;
   slide_side_ = 0;
-  held_side_ = 0;
   last_slide_side_ = 0;
-  held_until_s_ = -1.0;
   stalled_turn_.reset();
   stalled_turn_index_ = -1;
 }
 
 // heading_error_rad = bearing of the waypoint - heading (wrapped).
-void WaypointGuidance::update_detour(double e_m, double heading_error_rad, double dt_s) {
+void WaypointGuidance::update_detour(double e_m, double heading_error_rad) {
   const GuidanceParams& p = params_;
-  if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour, no held slide side
+  if (progress_index_ != index_) {  // a new waypoint: fresh progress state, no detour, no slide side
     progress_index_ = index_;
-    held_side_ = 0;
     last_slide_side_ = 0;
-    held_until_s_ = -1.0;
-    mean_sin_error_ = std::sin(heading_error_rad);
     ref_distance_m_ = e_m;
     ref_t_s_ = t_s_;
     detour_side_ = 0;
@@ -61,8 +55,6 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad, doubl
     return;
   }
   if (!(p.detour_after_s > 0.0)) return;
-  if (p.detour_side_window_s > 0.0)
-    mean_sin_error_ += std::min(1.0, dt_s / p.detour_side_window_s) * (std::sin(heading_error_rad) - mean_sin_error_);
   if (e_m <= ref_distance_m_ - p.detour_progress_m) {
     ref_distance_m_ = e_m;
     ref_t_s_ = t_s_;
@@ -79,8 +71,7 @@ void WaypointGuidance::update_detour(double e_m, double heading_error_rad, doubl
       detour_start_m_ = e_m;
     }
   } else if (t_s_ - ref_t_s_ >= p.detour_after_s) {
-    const double turned = p.detour_side_window_s > 0.0 ? mean_sin_error_ : heading_error_rad;
-    const int turned_side = turned <= 0.0 ? 1 : -1;
+    const int turned_side = heading_error_rad <= 0.0 ? 1 : -1;
     const int first_side = p.detour_follows_slide && last_slide_side_ != 0 ? last_slide_side_ : turned_side;
     detour_side_ = next_side_ != 0 ? next_side_ : first_side;
     detour_t0_s_ = t_s_;
@@ -108,29 +99,18 @@ GuidanceOutput WaypointGuidance::step(double x_m, double y_m, double heading_rad
     const double e = to_wp.norm();  // > acceptance radius > 0
     const double bearing = std::atan2(to_wp.y(), to_wp.x());
     // A first detour keeps the turn the robot has: heading left of the bearing -> detour left (+1).
-    update_detour(e, wrap_angle_rad(bearing - heading_rad), dt);
+    update_detour(e, wrap_angle_rad(bearing - heading_rad));
     const bool sliding = p.slide_look_ahead_m > 0.0 && points_m != nullptr;
     FreeHeadingParams fp;
     fp.look_ahead_m = p.slide_look_ahead_m;
     fp.half_width_m = p.slide_half_width_m;
     fp.step_rad = p.slide_step_rad;
     if (p.slide_switch_margin_rad > 0.0) fp.switch_margin_rad = p.slide_switch_margin_rad;
-    if (p.detour_leaves_when_free && detour_side_ != 0 && sliding && e <= detour_start_m_ + p.detour_leave_slack_m &&
-        heading_free(points_m, n_points, wrap_angle_rad(bearing - heading_rad), fp)) {
-      detour_side_ = 0;  // the way to the waypoint is open: back to it, with a fresh progress clock
-      ref_distance_m_ = e;
-      ref_t_s_ = t_s_;
-    }
     double alpha = wrap_angle_rad(bearing + detour_side_ * p.detour_angle_rad - heading_rad);
     if (sliding) {
-      const int prefer = slide_side_ != 0 ? slide_side_ : (t_s_ <= held_until_s_ ? held_side_ : 0);
-      const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, prefer, fp);
+      const FreeHeading free = nearest_free_heading(points_m, n_points, alpha, slide_side_, fp);
       slide_side_ = free.found ? free.side : 0;
-      if (slide_side_ != 0) {
-        if (detour_side_ == 0) last_slide_side_ = slide_side_;  // round the waypoint's heading, not a detour's
-        held_side_ = slide_side_;
-        held_until_s_ = t_s_ + p.slide_side_hold_s;
-      }
+      if (slide_side_ != 0 && detour_side_ == 0) last_slide_side_ = slide_side_;  // round the waypoint's heading, not a detour's
       alpha = free.heading_rad;
     } else {
       slide_side_ = 0;

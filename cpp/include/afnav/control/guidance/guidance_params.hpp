@@ -30,31 +30,17 @@ struct GuidanceParams {
   double detour_progress_m = 0.5;  // progress that counts, and that ends a detour [m], > 0
   double detour_angle_rad = 1.2;   // steering offset from the bearing during a detour [rad], in (0, pi/2]
   double detour_max_s = 15.0;      // a detour's longest time before switching sides [s], > 0
-  // Side of a waypoint's first detour: 0 takes the side the robot is turned to at that moment; > 0
-  // takes the side it has on average been turned to, an exponential average of sin(heading error)
-  // with this time constant [s] (the reactive layers may have just spun it round).
-  double detour_side_window_s = 0.0;  // [s], >= 0
   // A first detour goes to the side the slide (below) last steered to for this waypoint, if it did:
   // the slide's side is where the obstacle's free end is nearer in angle, and a robot sliding along
   // a wall makes little progress, so the detour must continue the slide rather than turn it back
   // (office floor: a robot sliding west along the single wall towards its end was detoured east).
-  // Falls back to detour_side_window_s's rule when the slide never steered. false: that rule alone.
+  // Falls back to the side the robot is turned to when the slide never steered. false: that rule alone.
   bool detour_follows_slide = true;
-  // Bug2's leave rule for a detour (default off): the detour ends as soon as the waypoint's own
-  // heading is free (its slide strip holds no obstacle point) while the robot is at most
-  // detour_leave_slack_m farther from the waypoint than where the detour began. Made for a robot at
-  // a corridor's mouth whom a passing agent held still for detour_after_s: the detour took it away
-  // from the mouth after the agent had gone (office floor, layout 7 seed 1, docs/experiment.md).
-  bool detour_leaves_when_free = false;
-  double detour_leave_slack_m = 0.5;  // [m], >= 0
   // Sliding round obstacles (free_heading.hpp; docs/world.md): given the obstacle points round the
   // robot, steer to the free heading nearest to the waypoint's when that one is blocked.
   double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
   double slide_half_width_m = 0.35;  // strip half width [m], > 0
   double slide_step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
-  // The side chosen is kept this long after the heading was last blocked [s], >= 0 (an obstacle
-  // the sonars see only now and then, e.g. a wall at grazing incidence, does not flip the side).
-  double slide_side_hold_s = 0.0;
   // The kept side gives way to the other when the other's free heading is nearer to the waypoint's
   // by more than this [rad], >= 0; 0: never (the side is kept while the heading stays blocked).
   // 45 deg: measured in docs/experiment.md (16, 9 and 21 failing runs in three samples of 150

@@ -87,14 +87,11 @@ class WaypointGuidance {
   double detour_start_m_ = 0.0;   // distance when the detour began
   double detour_t0_s_ = 0.0;
   int progress_index_ = -1;       // the waypoint the progress state belongs to
-  double mean_sin_error_ = 0.0;   // exponential average of sin(heading error) (detour_side_window_s)
   int slide_side_ = 0;            // side of the free heading steered to (0: none)
-  int held_side_ = 0;             // the side last chosen, kept for slide_side_hold_s
   int last_slide_side_ = 0;       // the side the slide last steered to for this waypoint (0: never)
-  double held_until_s_ = -1.0;
   StalledTurn stalled_turn_;
   int stalled_turn_index_ = -1;   // the waypoint stalled_turn_'s state belongs to
-  void update_detour(double e_m, double heading_error_rad, double dt_s);
+  void update_detour(double e_m, double heading_error_rad);
 };
 
 }  // namespace afnav
