@@ -107,7 +107,6 @@ py::dict result_dict(const RunResult& r) {
   d["slide_side"] = to_int_array(r.slide_side);
   d["stalled_turn"] = to_int_array(r.stalled_turn);
   d["arc_guarded"] = to_int_array(r.arc_guarded);
-  d["mover_hold"] = to_int_array(r.mover_hold);
   d["sensors_used"] = to_int_array(r.sensors_used);
   d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
@@ -235,15 +234,11 @@ void bind_world(py::module_& parent) {
       .def_readwrite("detour_progress_m", &GuidanceParams::detour_progress_m)
       .def_readwrite("detour_angle_rad", &GuidanceParams::detour_angle_rad)
       .def_readwrite("detour_max_s", &GuidanceParams::detour_max_s)
-      .def_readwrite("detour_side_window_s", &GuidanceParams::detour_side_window_s)
       .def_readwrite("detour_follows_slide", &GuidanceParams::detour_follows_slide)
-      .def_readwrite("detour_leaves_when_free", &GuidanceParams::detour_leaves_when_free)
-      .def_readwrite("detour_leave_slack_m", &GuidanceParams::detour_leave_slack_m)
       .def_readwrite("turn_in_place_rad", &GuidanceParams::turn_in_place_rad)
       .def_readwrite("slide_look_ahead_m", &GuidanceParams::slide_look_ahead_m)
       .def_readwrite("slide_half_width_m", &GuidanceParams::slide_half_width_m)
       .def_readwrite("slide_step_rad", &GuidanceParams::slide_step_rad)
-      .def_readwrite("slide_side_hold_s", &GuidanceParams::slide_side_hold_s)
       .def_readwrite("slide_switch_margin_rad", &GuidanceParams::slide_switch_margin_rad)
       .def_readwrite("turn_stall_s", &GuidanceParams::turn_stall_s)
       .def_readwrite("turn_stall_rate_rad_s", &GuidanceParams::turn_stall_rate_rad_s)
