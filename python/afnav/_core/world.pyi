@@ -58,6 +58,56 @@ class RobotParams:
     @v_min_m_s.setter
     def v_min_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class StartZone:
+    """
+    Rectangle [m] and heading range [rad] the start pose is drawn from.
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def heading_max_rad(self) -> float:
+        ...
+    @heading_max_rad.setter
+    def heading_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_min_rad(self) -> float:
+        ...
+    @heading_min_rad.setter
+    def heading_min_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_clearance_m(self) -> float:
+        ...
+    @min_clearance_m.setter
+    def min_clearance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x_max_m(self) -> float:
+        ...
+    @x_max_m.setter
+    def x_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x_min_m(self) -> float:
+        ...
+    @x_min_m.setter
+    def x_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y_max_m(self) -> float:
+        ...
+    @y_max_m.setter
+    def y_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y_min_m(self) -> float:
+        ...
+    @y_min_m.setter
+    def y_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class GuidanceParams:
     """
     Waypoint guidance (Aicardi et al. 1995, h = 0) and its limits.
@@ -204,56 +254,6 @@ class WaypointGuidance:
         """
     @property
     def finished(self) -> bool:
-        ...
-class StartZone:
-    """
-    Rectangle [m] and heading range [rad] the start pose is drawn from.
-    """
-    def __init__(self) -> None:
-        ...
-    def validate(self) -> None:
-        ...
-    @property
-    def heading_max_rad(self) -> float:
-        ...
-    @heading_max_rad.setter
-    def heading_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def heading_min_rad(self) -> float:
-        ...
-    @heading_min_rad.setter
-    def heading_min_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_clearance_m(self) -> float:
-        ...
-    @min_clearance_m.setter
-    def min_clearance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def x_max_m(self) -> float:
-        ...
-    @x_max_m.setter
-    def x_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def x_min_m(self) -> float:
-        ...
-    @x_min_m.setter
-    def x_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def y_max_m(self) -> float:
-        ...
-    @y_max_m.setter
-    def y_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def y_min_m(self) -> float:
-        ...
-    @y_min_m.setter
-    def y_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LoopParams:
     """
@@ -476,7 +476,7 @@ def _fuzz_controller(seed: typing.SupportsInt | typing.SupportsIndex, ticks: typ
     """
     afnav bench fuzz: a randomised run of LayeredController.step (sim/fuzz/controller_fuzz.hpp); counts.
     """
-def draw_start_pose(zone: StartZone, world: WorldSpec, robot_radius_m: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float, float]:
+def draw_start_pose(zone: StartZone, world: ..., robot_radius_m: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float, float]:
     ...
 def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], guidance: GuidanceParams, sensors: collections.abc.Sequence[afnav._core.SensorMount], loop: LoopParams, seed: typing.SupportsInt | typing.SupportsIndex, reactive: bool = True, sonar_mode: str = 'full', mic_csv: str = '', sonar: typing.Any = None, controller: typing.Any = None, faults: collections.abc.Sequence[SensorFault] = [], route_costs: typing.Any = None, route_origin_m: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], route_cell_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> dict:
     """
