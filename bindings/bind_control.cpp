@@ -99,13 +99,8 @@ py::class_<T> params_class(py::module_& m, const char* name, const char* doc) {
                         return t;
                       }));
 }
-}  // namespace
-
-void bind_control(py::module_& parent) {
-  py::module_ m = parent.def_submodule("control", "Layered controller (C++ core; use afnav.control).");
-  m.attr("MAX_SENSORS") = kMaxSensors;
-  m.attr("MAX_LATERAL_DISTANCES") = kMaxLateralDistances;
-
+// The layers' and the echo memory's parameter structs.
+void bind_layer_params(py::module_& m) {
   params_class<RobotLimits>(m, "RobotLimits", "Command limits; every output is clamped into them.")
       .def_readwrite("v_min_m_s", &RobotLimits::v_min_m_s, "most negative linear velocity [m/s]")
       .def_readwrite("v_max_m_s", &RobotLimits::v_max_m_s, "top linear velocity [m/s]")
@@ -171,7 +166,10 @@ void bind_control(py::module_& parent) {
       .def_readwrite("rcf_x_min_m", &RegionGeometry::rcf_x_min_m)
       .def_readwrite("rcf_length_m", &RegionGeometry::rcf_length_m)
       .def_readwrite("rcf_outer_m", &RegionGeometry::rcf_outer_m);
+}
 
+// The control regions, their defaults, and ControllerParams.
+void bind_regions_and_params(py::module_& m) {
   py::class_<ControllerRegions>(m, "ControllerRegions", "The control regions of CA, the CA rear guard, OA and RCF.")
       .def(py::init([](Region ca, Region ca_rear, Region oa, Region rcf) {
              ControllerRegions r{std::move(ca), std::move(ca_rear), std::move(oa), std::move(rcf)};
@@ -221,7 +219,10 @@ void bind_control(py::module_& parent) {
                      "OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full")
       .def("regions", &ControllerParams::regions, "The regions in effect.")
       .def("validate", &ControllerParams::validate, "Throws ValueError naming the field and value.");
+}
 
+// What a tick reports: the active layer, the step's status, each sensor's state, the sums.
+void bind_reports(py::module_& m) {
   py::enum_<ActiveLayer>(m, "ActiveLayer")
       .value("input", ActiveLayer::input)
       .value("collision_avoidance", ActiveLayer::collision_avoidance)
@@ -257,6 +258,10 @@ void bind_control(py::module_& parent) {
       .def_readonly("index", &WallPeak::index)
       .def_readonly("d_m", &WallPeak::d_m)
       .def_readonly("gamma", &WallPeak::gamma);
+}
+
+// ControllerOutput: one tick's command and diagnostics.
+void bind_output(py::module_& m) {
   py::class_<ControllerOutput>(m, "ControllerOutput", "One tick's command and diagnostics.")
       .def_readonly("v_m_s", &ControllerOutput::v_m_s)
       .def_readonly("omega_rad_s", &ControllerOutput::omega_rad_s)
@@ -305,7 +310,10 @@ void bind_control(py::module_& parent) {
       .def_readonly("remembered_echoes", &ControllerOutput::remembered_echoes, "echoes the echo memory holds")
       .def_readonly("arc_guarded", &ControllerOutput::arc_guarded, "the arc guard lowered V")
       .def_readonly("v_unguarded_m_s", &ControllerOutput::v_unguarded_m_s, "V before the arc guard [m/s]");
+}
 
+// LayeredController: the controller over a sensor layout.
+void bind_layered_controller(py::module_& m) {
   py::class_<LayeredController>(m, "LayeredController", "The paper's layered controller over a sensor layout.")
       .def(py::init<std::vector<SensorMount>, PolarGrid, ControllerParams>(), py::arg("layout"),
            py::arg("grid") = PolarGrid{}, py::arg("params") = ControllerParams{})
@@ -365,6 +373,20 @@ void bind_control(py::module_& parent) {
       .def_property_readonly("previous_wall_m", &LayeredController::previous_wall_m)
       .def("_bench", &bench_ticks, py::arg("energyscapes"), py::arg("v_in_m_s"), py::arg("omega_in_rad_s"),
            py::arg("n_ticks"));
+}
+
+}  // namespace
+
+void bind_control(py::module_& parent) {
+  py::module_ m = parent.def_submodule("control", "Layered controller (C++ core; use afnav.control).");
+  m.attr("MAX_SENSORS") = kMaxSensors;
+  m.attr("MAX_LATERAL_DISTANCES") = kMaxLateralDistances;
+
+  bind_layer_params(m);
+  bind_regions_and_params(m);
+  bind_reports(m);
+  bind_output(m);
+  bind_layered_controller(m);
 }
 
 }  // namespace afnav::bindings

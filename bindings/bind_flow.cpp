@@ -63,9 +63,8 @@ py::tuple integrate(const SensorMount& mount, double r0, double theta0, double v
   }
   return py::make_tuple(t, r, th);
 }
-}  // namespace
-
-void bind_flow(py::module_& m) {
+// SensorMount and PolarGrid: the frames the flow model, the masks and the controller share.
+void bind_frames(py::module_& m) {
   py::class_<SensorMount>(m, "SensorMount",
                           "Where a sonar sits on the robot (robot frame: x forward, y left). It sits at "
                           "l (cos alpha, sin alpha) and looks along delta = alpha + beta.")
@@ -141,7 +140,10 @@ void bind_flow(py::module_& m) {
                         return PolarGrid{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<int>(),
                                          t[3].cast<double>(), t[4].cast<double>(), t[5].cast<int>()};
                       }));
+}
 
+// The flow model's kernels (submodule afnav._core.flow).
+void bind_flow_kernels(py::module_& m) {
   py::module_ f = m.def_submodule("flow", "Acoustic flow model (C++ kernels; use afnav.flow).");
   f.def("velocity_arrays", &velocity_arrays, py::arg("mount"), py::arg("r_m"), py::arg("theta_rad"),
         py::arg("v_m_s"), py::arg("omega_rad_s"));
@@ -158,6 +160,12 @@ void bind_flow(py::module_& m) {
           std::copy(r.begin(), r.end(), a.mutable_data());
           return a;
         }, py::arg("mount"), py::arg("d_m"), py::arg("grid"));
+}
+}  // namespace
+
+void bind_flow(py::module_& m) {
+  bind_frames(m);
+  bind_flow_kernels(m);
 }
 
 }  // namespace afnav::bindings

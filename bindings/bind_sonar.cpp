@@ -223,8 +223,8 @@ void bind_cell_demand(py::module_& m) {
           }, "Boolean [range, azimuth] image of the demand.");
 }
 
-// ErtisSimulator: construction and what it holds; its energyscapes, microphone signals,
-// reflectors and processing are bound by bind_ertis_rendering.
+// ErtisSimulator: construction and what it holds; its energyscapes and microphone signals are
+// bound by bind_ertis_rendering, its reflectors and processing by bind_ertis_processing.
 py::class_<ErtisSimulator> bind_ertis_simulator(py::module_& m) {
   py::class_<ErtisSimulator> c(m, "ErtisSimulator", "C++ eRTIS simulator; use afnav.sonar.ErtisSimulator.");
   c.def(py::init([](const ErtisParams& p) {
@@ -308,8 +308,12 @@ void bind_ertis_rendering(py::class_<ErtisSimulator>& c) {
              s.mic_signals(scene, p, seed, dst);
              return out;
            },
-           AFNAV_SCENE_PYARGS, py::arg("noise_seed"))
-      .def("_reflectors_scene",
+           AFNAV_SCENE_PYARGS, py::arg("noise_seed"));
+}
+
+// The simulator's reflectors of a scene and its processing of recordings.
+void bind_ertis_processing(py::class_<ErtisSimulator>& c) {
+  c.def("_reflectors_scene",
            [](ErtisSimulator& s, AFNAV_SCENE_ARGS) {
              const Scene scene = scene_of(segments, seg_reflectivity, seg_roughness, circles, circle_reflectivity);
              const auto& r = s.reflectors(scene, pose_of(pose));
@@ -361,6 +365,7 @@ void bind_sonar(py::module_& parent) {
   bind_cell_demand(m);
   py::class_<ErtisSimulator> simulator = bind_ertis_simulator(m);
   bind_ertis_rendering(simulator);
+  bind_ertis_processing(simulator);
 }
 
 }  // namespace afnav::bindings
