@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
+#include "control/controller/arc_guard.hpp"
 #include "bind.hpp"
 
 namespace py = pybind11;
@@ -102,23 +102,20 @@ py::class_<T> params_class(py::module_& m, const char* name, const char* doc) {
 // The layers' and the echo memory's parameter structs.
 void bind_layer_params(py::module_& m) {
   params_class<RobotLimits>(m, "RobotLimits", "Command limits; every output is clamped into them.")
-      .def_readwrite("v_min_m_s", &RobotLimits::v_min_m_s, "most negative linear velocity [m/s]")
+      .def_readwrite("v_min_m_s", &RobotLimits::v_min_m_s, "most negative linear velocity, CA's reversing speed [m/s]")
       .def_readwrite("v_max_m_s", &RobotLimits::v_max_m_s, "top linear velocity [m/s]")
       .def_readwrite("omega_max_rad_s", &RobotLimits::omega_max_rad_s, "|omega| limit [rad/s]");
   params_class<CollisionAvoidanceParams>(m, "CollisionAvoidanceParams", "CA layer (paper Eq. 12).")
-      .def_readwrite("threshold", &CollisionAvoidanceParams::threshold, "T_CA: peak cell amplitude")
+      .def_readwrite("threshold", &CollisionAvoidanceParams::threshold, "T_CA: peak cell amplitude above the clutter floor [amplitude]")
       .def_readwrite("omega_rad_s", &CollisionAvoidanceParams::omega_rad_s, "fixed rotation rate [rad/s]")
-      .def_readwrite("reverse_v_m_s", &CollisionAvoidanceParams::reverse_v_m_s, "reverse velocity [m/s]")
       .def_readwrite("reverse_after_ticks", &CollisionAvoidanceParams::reverse_after_ticks,
-                     "consecutive CA ticks before reversing")
+                     "consecutive CA ticks before reversing [ticks]")
       .def_readwrite("rear_guard", &CollisionAvoidanceParams::rear_guard,
-                     "no reversing while the rear CA region is occupied")
+                     "no reversing while the rear CA region is occupied [on/off]")
       .def_readwrite("turn_toward_input", &CollisionAvoidanceParams::turn_toward_input,
-                     "CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s)")
-      .def_readwrite("turn_toward_input_min_rad_s", &CollisionAvoidanceParams::turn_toward_input_min_rad_s,
-                     "smallest input turn CA follows [rad/s]");
+                     "CA turns the way the input turns (when |omega_i| >= 0.05 rad/s) [on/off]");
   params_class<ObstacleAvoidanceParams>(m, "ObstacleAvoidanceParams", "OA layer (paper Eq. 13).")
-      .def_readwrite("threshold", &ObstacleAvoidanceParams::threshold, "T_OA: peak cell amplitude")
+      .def_readwrite("threshold", &ObstacleAvoidanceParams::threshold, "T_OA: peak cell amplitude above the clutter floor [amplitude]")
       .def_readwrite("lambda_rad_m2_s", &ObstacleAvoidanceParams::lambda_rad_m2_s, "lambda_OA [rad m^2/s]")
       .def_readwrite("mu_per_amplitude", &ObstacleAvoidanceParams::mu_per_amplitude,
                      "mu_OA [1/(amplitude x cell)]");
@@ -128,23 +125,15 @@ void bind_layer_params(py::module_& m) {
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")
       .def_readwrite("record_radius_m", &EchoMemoryParams::record_radius_m, "echoes this close to the centre and above T_OA are remembered [m]")
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
-      .def_readwrite("visible_margin_m", &EchoMemoryParams::visible_margin_m, "observable from the first range + this [m]")
-      .def_readwrite("visible_margin_rad", &EchoMemoryParams::visible_margin_rad, "observable this far inside the azimuth edges [rad]")
       .def_readwrite("edge_band_m", &EchoMemoryParams::edge_band_m, "within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off")
-      .def_readwrite("edge_tolerance_m", &EchoMemoryParams::edge_tolerance_m, "that live echo no farther than the remembered echo's range + this [m]")
-      .def_readwrite("capacity", &EchoMemoryParams::capacity, "most echoes held")
       .def_readwrite("sidelobe_envelope", &EchoMemoryParams::sidelobe_envelope,
-                     "the sonar's sidelobe envelope G(du) (odd length, step sidelobe_du; empty: no ghost test)")
-      .def_readwrite("sidelobe_du", &EchoMemoryParams::sidelobe_du, "step of sidelobe_envelope in u = sin(azimuth)")
-      .def_readwrite("ghost_window_m", &EchoMemoryParams::ghost_window_m,
-                     "range over which a strong echo's sidelobes spread, each side [m]")
+                     "the sonar's sidelobe envelope G(du) (odd length, step SIDELOBE_ENVELOPE_STEP in u; empty: no ghost test)")
       .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,
-                     "> 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off")
+                     "> 0: an echo at most this x the sidelobes there is a ghost and not recorded [dimensionless]; 0: off")
       .def_readwrite("approach_gain_exponent", &EchoMemoryParams::approach_gain_exponent,
-                     "a remembered echo counts with its amplitude x (range seen / range now)^this; 0: off")
-      .def_readwrite("approach_gain_max", &EchoMemoryParams::approach_gain_max, "the approach gain's largest factor");
+                     "a remembered echo counts with its amplitude x (range seen / range now)^this [dimensionless]; 0: off");
   params_class<ReactiveCorridorParams>(m, "ReactiveCorridorParams", "RCF layer (paper Eq. 14).")
-      .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude")
+      .def_readwrite("threshold", &ReactiveCorridorParams::threshold, "T_RCF: peak cell amplitude above the clutter floor [amplitude]")
       .def_readwrite("lambda_rad_m2_s", &ReactiveCorridorParams::lambda_rad_m2_s, "lambda_RCF [rad m^2/s]");
   params_class<FlowFollowingParams>(m, "FlowFollowingParams", "AFF layer (paper Eqs. 15-17).")
       .def_readwrite("threshold_single", &FlowFollowingParams::threshold_single, "T_AF,single [amplitude sqrt(m)]")
@@ -153,8 +142,6 @@ void bind_layer_params(py::module_& m) {
       .def_readwrite("d_min_m", &FlowFollowingParams::d_min_m, "nearest lateral distance [m]")
       .def_readwrite("d_max_m", &FlowFollowingParams::d_max_m, "farthest lateral distance [m]")
       .def_readwrite("d_step_m", &FlowFollowingParams::d_step_m, "spacing of lateral distances [m]")
-      .def_readwrite("min_line_cells", &FlowFollowingParams::min_line_cells,
-                     "a sensor seeing fewer cells of a line ignores it")
       .def_readwrite("max_wall_jump_m", &FlowFollowingParams::max_wall_jump_m,
                      "largest |d_s - d_p| the single-wall law uses [m]")
       .def_property_readonly("lateral_distance_count", &FlowFollowingParams::lateral_distance_count);
@@ -188,8 +175,7 @@ void bind_regions_and_params(py::module_& m) {
   params_class<ArcGuardParams>(m, "ArcGuardParams",
                                "Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.")
       .def_readwrite("horizon_s", &ArcGuardParams::horizon_s, "V <= free arc length / this [s]; 0: off")
-      .def_readwrite("margin_m", &ArcGuardParams::margin_m, "clearance added to the robot's radius [m]")
-      .def_readwrite("speed_steps", &ArcGuardParams::speed_steps, "V tried at k / speed_steps of the layers' V");
+      .def_readwrite("margin_m", &ArcGuardParams::margin_m, "clearance added to the robot's radius [m]");
   m.def(
       "free_arc_length",
       [](double x_m, double y_m, double curvature_per_m, double radius_m, double max_m) {
@@ -210,11 +196,10 @@ void bind_regions_and_params(py::module_& m) {
       .def_readwrite("guard", &ControllerParams::guard)
       .def_readwrite("geometry", &ControllerParams::geometry)
       .def_readwrite("custom_regions", &ControllerParams::custom_regions, "replaces the default regions when set")
-      .def_readwrite("energy_cap", &ControllerParams::energy_cap, "cells above it (and +inf) count as it [amplitude]")
       .def_readwrite("clutter_floor", &ControllerParams::clutter_floor,
                      "CA, OA and RCF count each cell's amplitude above this floor [amplitude]")
       .def_readwrite("stop_when_blind", &ControllerParams::stop_when_blind,
-                     "no usable sensor: stop (else pass the input through)")
+                     "no usable sensor: stop (else pass the input through) [on/off]")
       .def_readwrite("steering_full_speed_m_s", &ControllerParams::steering_full_speed_m_s,
                      "OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full")
       .def("regions", &ControllerParams::regions, "The regions in effect.")
@@ -355,7 +340,7 @@ void bind_layered_controller(py::module_& m) {
           "Flat indices (range * n_azimuths + azimuth, sorted, unique) of every cell a tick reads from "
           "sensor j's energyscape: the CA, CA-rear, OA, RCF regions and the AFF flow lines.")
       .def("remembered_echoes", [](const LayeredController& c) {
-            const auto& echoes = c.memory().echoes();
+            const auto& echoes = c.remembered_echoes();
             py::array_t<double> a({static_cast<py::ssize_t>(echoes.size()), static_cast<py::ssize_t>(4)});
             auto v = a.mutable_unchecked<2>();
             for (std::size_t i = 0; i < echoes.size(); ++i) {
@@ -381,6 +366,7 @@ void bind_control(py::module_& parent) {
   py::module_ m = parent.def_submodule("control", "Layered controller (C++ core; use afnav.control).");
   m.attr("MAX_SENSORS") = kMaxSensors;
   m.attr("MAX_LATERAL_DISTANCES") = kMaxLateralDistances;
+  m.attr("SIDELOBE_ENVELOPE_STEP") = kSidelobeEnvelopeStep;
 
   bind_layer_params(m);
   bind_regions_and_params(m);

@@ -14,9 +14,9 @@ function(afnav_area_tests area)
   gtest_discover_tests(afnav_${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpp)
 endfunction()
 
-afnav_area_tests(control afnav::control)
+afnav_area_tests(control afnav::control afnav_control_internal)
 if(AFNAV_BUILD_SIM)
-  afnav_area_tests(sim afnav::sim)
+  afnav_area_tests(sim afnav::sim afnav_control_internal)
 endif()
 
 # A separate C++ project that links the installed afnav::control through find_package(afnav).
@@ -36,7 +36,16 @@ add_test(NAME consumer_configure
                  -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release ${consumer_flags})
 add_test(NAME consumer_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/afnav_consumer)
-set_tests_properties(install_afnav_control PROPERTIES FIXTURES_SETUP afnav_installed LABELS cpp)
+# A fresh prefix each run, so that a header no longer installed cannot linger from an earlier one.
+add_test(NAME consumer_prefix_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${consumer_prefix})
+set_tests_properties(consumer_prefix_clean PROPERTIES FIXTURES_SETUP consumer_prefix_clean LABELS cpp)
+set_tests_properties(install_afnav_control PROPERTIES FIXTURES_REQUIRED consumer_prefix_clean
+                     FIXTURES_SETUP afnav_installed LABELS cpp)
+add_test(NAME installed_headers_public_only
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${consumer_prefix} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_headers.cmake)
+set_tests_properties(installed_headers_public_only PROPERTIES FIXTURES_REQUIRED afnav_installed LABELS cpp
+                     PASS_REGULAR_EXPRESSION "afnav installed headers ok")
 set_tests_properties(consumer_configure PROPERTIES FIXTURES_REQUIRED afnav_installed FIXTURES_SETUP consumer_configured LABELS cpp)
 set_tests_properties(consumer_build PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built LABELS cpp)
 set_tests_properties(consumer_run PROPERTIES FIXTURES_REQUIRED consumer_built LABELS cpp

@@ -41,7 +41,7 @@ default_regions = _k.default_regions
 
 _PRESET = "controller.toml"
 _SECTIONS = ("limits", "ca", "oa", "rcf", "aff", "memory", "guard", "geometry")
-_TOP_LEVEL = ("energy_cap", "clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
+_TOP_LEVEL = ("clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
 
 
 def fields(obj) -> list[str]:
@@ -206,7 +206,7 @@ class LayeredController:
         ``omega_in_rad_s`` [rad/s] are the input velocities (non-finite values count as 0).
         A frame with a NaN or infinite value in a cell the tick reads is invalid: that sensor counts
         as missing this tick (``sensor_state``, ``sensors_invalid``; no sensor left: ``blind``).
-        Negative cells count as 0, cells above ``params.energy_cap`` as the cap."""
+        Negative cells count as 0, cells above 1000 (the energy cap) as 1000."""
         o = self._c.step(energyscapes=list(energyscapes), v_in_m_s=float(v_in_m_s),
                          omega_in_rad_s=float(omega_in_rad_s))
         return StepResult(

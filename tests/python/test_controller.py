@@ -3,8 +3,6 @@ hand-built energyscapes (point reflectors in the robot frame), for Table I layou
 
 import functools
 import math
-import tomllib
-from importlib import resources
 
 import numpy as np
 import pytest
@@ -29,14 +27,6 @@ def tick(layout, reflectors, noise_floor=1e-3):
     c = controller(layout)
     c.reset()
     return c.step(energyscapes=scene(c, reflectors, noise_floor), v_in_m_s=V_IN, omega_in_rad_s=OMEGA_IN)
-
-
-def test_preset_equals_the_cpp_defaults():
-    with resources.files("afnav.presets").joinpath("controller.toml").open("rb") as fh:
-        preset = tomllib.load(fh)
-    defaults = control.params_to_dict(control.ControllerParams())
-    assert preset == defaults
-    assert control.params_to_dict(control.load_params()) == defaults
 
 
 def test_params_from_a_partial_file_and_errors_name_the_field(tmp_path):

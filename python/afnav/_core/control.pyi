@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SIDELOBE_ENVELOPE_STEP', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -41,7 +41,7 @@ class RobotLimits:
     @property
     def v_min_m_s(self) -> float:
         """
-        most negative linear velocity [m/s]
+        most negative linear velocity, CA's reversing speed [m/s]
         """
     @v_min_m_s.setter
     def v_min_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -71,7 +71,7 @@ class CollisionAvoidanceParams:
     @property
     def rear_guard(self) -> bool:
         """
-        no reversing while the rear CA region is occupied
+        no reversing while the rear CA region is occupied [on/off]
         """
     @rear_guard.setter
     def rear_guard(self, arg0: bool) -> None:
@@ -79,23 +79,15 @@ class CollisionAvoidanceParams:
     @property
     def reverse_after_ticks(self) -> int:
         """
-        consecutive CA ticks before reversing
+        consecutive CA ticks before reversing [ticks]
         """
     @reverse_after_ticks.setter
     def reverse_after_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def reverse_v_m_s(self) -> float:
-        """
-        reverse velocity [m/s]
-        """
-    @reverse_v_m_s.setter
-    def reverse_v_m_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def threshold(self) -> float:
         """
-        T_CA: peak cell amplitude
+        T_CA: peak cell amplitude above the clutter floor [amplitude]
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -103,18 +95,10 @@ class CollisionAvoidanceParams:
     @property
     def turn_toward_input(self) -> bool:
         """
-        CA turns the way the input turns (when |omega_i| >= turn_toward_input_min_rad_s)
+        CA turns the way the input turns (when |omega_i| >= 0.05 rad/s) [on/off]
         """
     @turn_toward_input.setter
     def turn_toward_input(self, arg0: bool) -> None:
-        ...
-    @property
-    def turn_toward_input_min_rad_s(self) -> float:
-        """
-        smallest input turn CA follows [rad/s]
-        """
-    @turn_toward_input_min_rad_s.setter
-    def turn_toward_input_min_rad_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ObstacleAvoidanceParams:
     """
@@ -149,7 +133,7 @@ class ObstacleAvoidanceParams:
     @property
     def threshold(self) -> float:
         """
-        T_OA: peak cell amplitude
+        T_OA: peak cell amplitude above the clutter floor [amplitude]
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -171,26 +155,10 @@ class EchoMemoryParams:
     @property
     def approach_gain_exponent(self) -> float:
         """
-        a remembered echo counts with its amplitude x (range seen / range now)^this; 0: off
+        a remembered echo counts with its amplitude x (range seen / range now)^this [dimensionless]; 0: off
         """
     @approach_gain_exponent.setter
     def approach_gain_exponent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def approach_gain_max(self) -> float:
-        """
-        the approach gain's largest factor
-        """
-    @approach_gain_max.setter
-    def approach_gain_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def capacity(self) -> int:
-        """
-        most echoes held
-        """
-    @capacity.setter
-    def capacity(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def edge_band_m(self) -> float:
@@ -201,28 +169,12 @@ class EchoMemoryParams:
     def edge_band_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def edge_tolerance_m(self) -> float:
-        """
-        that live echo no farther than the remembered echo's range + this [m]
-        """
-    @edge_tolerance_m.setter
-    def edge_tolerance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def ghost_margin(self) -> float:
         """
-        > 0: an echo at most this x the sidelobes there is a ghost and not recorded; 0: off
+        > 0: an echo at most this x the sidelobes there is a ghost and not recorded [dimensionless]; 0: off
         """
     @ghost_margin.setter
     def ghost_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def ghost_window_m(self) -> float:
-        """
-        range over which a strong echo's sidelobes spread, each side [m]
-        """
-    @ghost_window_m.setter
-    def ghost_window_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def horizon_s(self) -> float:
@@ -249,17 +201,9 @@ class EchoMemoryParams:
     def record_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def sidelobe_du(self) -> float:
-        """
-        step of sidelobe_envelope in u = sin(azimuth)
-        """
-    @sidelobe_du.setter
-    def sidelobe_du(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def sidelobe_envelope(self) -> list[float]:
         """
-        the sonar's sidelobe envelope G(du) (odd length, step sidelobe_du; empty: no ghost test)
+        the sonar's sidelobe envelope G(du) (odd length, step SIDELOBE_ENVELOPE_STEP in u; empty: no ghost test)
         """
     @sidelobe_envelope.setter
     def sidelobe_envelope(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
@@ -271,22 +215,6 @@ class EchoMemoryParams:
         """
     @tick_period_s.setter
     def tick_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def visible_margin_m(self) -> float:
-        """
-        observable from the first range + this [m]
-        """
-    @visible_margin_m.setter
-    def visible_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def visible_margin_rad(self) -> float:
-        """
-        observable this far inside the azimuth edges [rad]
-        """
-    @visible_margin_rad.setter
-    def visible_margin_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ReactiveCorridorParams:
     """
@@ -313,7 +241,7 @@ class ReactiveCorridorParams:
     @property
     def threshold(self) -> float:
         """
-        T_RCF: peak cell amplitude
+        T_RCF: peak cell amplitude above the clutter floor [amplitude]
         """
     @threshold.setter
     def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -374,14 +302,6 @@ class FlowFollowingParams:
         """
     @max_wall_jump_m.setter
     def max_wall_jump_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_line_cells(self) -> int:
-        """
-        a sensor seeing fewer cells of a line ignores it
-        """
-    @min_line_cells.setter
-    def min_line_cells(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def threshold_corridor(self) -> float:
@@ -497,14 +417,6 @@ class ArcGuardParams:
     @margin_m.setter
     def margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def speed_steps(self) -> int:
-        """
-        V tried at k / speed_steps of the layers' V
-        """
-    @speed_steps.setter
-    def speed_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
 class ControllerParams:
     """
     All parameters of the layered controller.
@@ -544,14 +456,6 @@ class ControllerParams:
     def custom_regions(self, arg0: ControllerRegions | None) -> None:
         ...
     @property
-    def energy_cap(self) -> float:
-        """
-        cells above it (and +inf) count as it [amplitude]
-        """
-    @energy_cap.setter
-    def energy_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def steering_full_speed_m_s(self) -> float:
         """
         OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full
@@ -562,7 +466,7 @@ class ControllerParams:
     @property
     def stop_when_blind(self) -> bool:
         """
-        no usable sensor: stop (else pass the input through)
+        no usable sensor: stop (else pass the input through) [on/off]
         """
     @stop_when_blind.setter
     def stop_when_blind(self, arg0: bool) -> None:
@@ -987,3 +891,4 @@ def free_arc_length(x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typin
     """
 MAX_LATERAL_DISTANCES: int = 128
 MAX_SENSORS: int = 8
+SIDELOBE_ENVELOPE_STEP: float = 0.01

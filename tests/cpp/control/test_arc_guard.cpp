@@ -7,9 +7,10 @@
 #include <random>
 #include <vector>
 
-#include "afnav/control/controller/arc_guard.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
+#include "control/controller/arc_guard.hpp"
+#include "control/controller/echo_memory.hpp"
 #include "test_controller_scene.hpp"
 
 namespace afnav {
@@ -114,21 +115,18 @@ TEST(ArcGuard, AnEchoTurnsWithTheRobot) {
 
 TEST(ArcGuard, ParamsValidateNameTheField) {
   ArcGuardParams p;
-  p.speed_steps = 0;
+  p.margin_m = -0.01;
   try {
     p.validate();
     FAIL();
   } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("speed_steps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("margin_m"), std::string::npos) << e.what();
   }
-  p = ArcGuardParams{};
-  p.margin_m = -0.01;
-  EXPECT_THROW(p.validate(), InvalidArgument);
   p = ArcGuardParams{};
   p.horizon_s = std::nan("");
   EXPECT_THROW(p.validate(), InvalidArgument);
   ControllerParams c;
-  c.guard.speed_steps = -3;
+  c.guard.horizon_s = -1.0;
   EXPECT_THROW(c.validate(), InvalidArgument);
 }
 
@@ -144,7 +142,7 @@ TEST(ArcGuard, TheControllerSlowsATurnIntoARememberedPostBesideIt) {
     LayeredController c(table1_layout(1), PolarGrid{}, params);
     const auto seen = render_scene(c.layout(), c.grid(), {{0.7, -0.45, 0.3}}, 1e-3);
     c.step(seen.data(), 0.0, 0.0);
-    EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
+    EXPECT_GT(c.remembered_echoes().size(), 0u) << "the post was recorded";
     c.set_odometry(4.5, 0.0);  // 0.45 m in the 0.1 s tick
     const auto blind = render_scene(c.layout(), c.grid(), {{0.25, -0.45, 0.3}}, 1e-3);
     return c.step(blind.data(), 0.3, -1.0);

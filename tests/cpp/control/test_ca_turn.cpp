@@ -72,8 +72,10 @@ TEST(CaTurnTowardInput, TurnsTheWayTheInputTurnsWhenItTurnsEnough) {
   EXPECT_EQ(c.step(s.right.data(), 0.2, 0.01).ca_turn_sign, 1) << "too small a turn: the nearer side";
   c.reset();
   EXPECT_EQ(c.step(s.left.data(), 0.2, 0.3).ca_turn_sign, 1);
-  ControllerParams bad;
-  bad.ca.turn_toward_input_min_rad_s = -1.0;
-  EXPECT_THROW(bad.validate(), InvalidArgument);
+  // The smallest input turn CA follows is 0.05 rad/s.
+  c.reset();
+  EXPECT_EQ(c.step(s.right.data(), 0.2, -0.05).ca_turn_sign, -1) << "0.05 rad/s: followed";
+  c.reset();
+  EXPECT_EQ(c.step(s.right.data(), 0.2, -0.049).ca_turn_sign, 1) << "below 0.05 rad/s: the nearer side";
 }
 }  // namespace afnav

@@ -10,6 +10,7 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
 #include "afnav/control/ternary_mask.hpp"
+#include "control/controller/sparse_mask.hpp"
 #include "test_controller_scene.hpp"
 
 namespace afnav {
@@ -31,7 +32,7 @@ std::vector<std::uint32_t> expected_cells(const LayeredController& c, int j) {
   }
   std::vector<double> d(static_cast<std::size_t>(c.lateral_distance_count()));
   for (int n = 0; n < c.lateral_distance_count(); ++n) d[static_cast<std::size_t>(n)] = c.lateral_distance_m(n);
-  const LineMasks lines = flow_line_masks(mount, g, d.data(), static_cast<int>(d.size()), c.params().aff);
+  const LineMasks lines = flow_line_masks(mount, g, d.data(), static_cast<int>(d.size()));
   for (std::uint32_t q : lines.cell) read[q] = 1;
   std::vector<std::uint32_t> cells;
   for (std::size_t q = 0; q < g.size(); ++q)

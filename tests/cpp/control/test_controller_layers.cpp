@@ -93,17 +93,19 @@ TEST_P(EveryLayout, ObstacleInsideTheCaDiscStopsRotatesAwayAndReversesAfterFourT
   EXPECT_DOUBLE_EQ(again.v_m_s, 0.0);
 }
 
+// CA reverses at the robot's most negative speed (limits.v_min_m_s).
 TEST(CollisionAvoidance, TurnsLeftForAnObstacleOnTheRightAndHonoursTheConfiguredCount) {
   ControllerParams p = paper_ca();
   p.ca.reverse_after_ticks = 2;
   p.ca.omega_rad_s = 0.7;
+  p.limits.v_min_m_s = -0.07;
   LayeredController c(table1_layout(4), PolarGrid{}, p);
   const Scene s = render_scene(c.layout(), c.grid(), {{0.65, -0.15, 1.0}}, kNoise);
   ControllerOutput o = c.step(s.data(), kVin, 0.0);
   EXPECT_DOUBLE_EQ(o.omega_rad_s, 0.7);
   EXPECT_DOUBLE_EQ(o.v_m_s, 0.0);
   o = c.step(s.data(), kVin, 0.0);
-  EXPECT_DOUBLE_EQ(o.v_m_s, -0.1);
+  EXPECT_DOUBLE_EQ(o.v_m_s, -0.07);
   c.reset();
   EXPECT_EQ(c.step(s.data(), kVin, 0.0).ca_consecutive, 1);
 }

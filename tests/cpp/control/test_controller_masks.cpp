@@ -7,6 +7,7 @@
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/flow.hpp"
 #include "afnav/control/ternary_mask.hpp"
+#include "control/controller/controller_state.hpp"
 #include "test_controller_scene.hpp"
 
 namespace afnav {
@@ -29,7 +30,7 @@ TEST(ControllerMasks, RunsReproduceTheTernaryMasksExactly) {
     const LayeredController c(test::table1_layout(layout));
     for (int j = 0; j < c.sensor_count(); ++j) {
       const SensorMount& mount = c.layout()[static_cast<std::size_t>(j)];
-      const SensorMasks& m = c.masks(j);
+      const SensorMasks& m = c.state().masks[static_cast<std::size_t>(j)];
       EXPECT_EQ(expand(m.ca, c.grid()), ternary_mask(regions.ca, mount, c.grid()).values);
       EXPECT_EQ(expand(m.ca_rear, c.grid()), ternary_mask(regions.ca_rear, mount, c.grid()).values);
       EXPECT_EQ(expand(m.oa, c.grid()), ternary_mask(regions.oa, mount, c.grid()).values);
@@ -45,15 +46,15 @@ TEST(ControllerMasks, CustomRegionsWithLateralLinesUseTheTernaryMaskRule) {
   p.custom_regions = r;
   const SensorMount mount(0.0, 0.0, 0.1);
   const LayeredController c({mount}, PolarGrid{}, p);
-  EXPECT_EQ(expand(c.masks(0).rcf, c.grid()), ternary_mask(r.rcf, mount, c.grid()).values);
-  EXPECT_GT(c.masks(0).rcf.cells, 100u);
+  EXPECT_EQ(expand(c.state().masks[0].rcf, c.grid()), ternary_mask(r.rcf, mount, c.grid()).values);
+  EXPECT_GT(c.state().masks[0].rcf.cells, 100u);
 }
 
 TEST(ControllerMasks, FlowLinesHaveOneCellPerAzimuthOnTheExactLine) {
   const SensorMount mount = test::table1_layout(7)[2];  // asymmetric, l = 0.14
   const LayeredController c({mount});
   const PolarGrid& g = c.grid();
-  const LineMasks& lines = c.masks(0).aff;
+  const LineMasks& lines = c.state().masks[0].aff;
   ASSERT_EQ(lines.lines(), c.lateral_distance_count());
   int seen = 0;
   for (int n = 0; n < lines.lines(); ++n) {

@@ -19,7 +19,7 @@ TEST(ControllerParams, DefaultsAreValidAndThePapersWhereItGivesThem) {
   const ControllerParams p;
   EXPECT_NO_THROW(p.validate());
   EXPECT_DOUBLE_EQ(p.ca.omega_rad_s, 0.5);
-  EXPECT_DOUBLE_EQ(p.ca.reverse_v_m_s, -0.1);
+  EXPECT_DOUBLE_EQ(p.limits.v_min_m_s, -0.1);  // CA's reversing speed
   EXPECT_EQ(p.ca.reverse_after_ticks, 4);
   EXPECT_DOUBLE_EQ(p.oa.lambda_rad_m2_s, 1.0);
   EXPECT_DOUBLE_EQ(p.rcf.lambda_rad_m2_s, 1.0);
@@ -37,24 +37,14 @@ TEST(ControllerParams, ValidateNamesFieldAndValue) {
   p.ca.omega_rad_s = 2.0;  // above omega_max 1.0
   EXPECT_NE(message_of(p).find("ca.omega_rad_s = 2"), std::string::npos) << message_of(p);
   p = ControllerParams{};
-  p.ca.reverse_v_m_s = -0.5;  // below v_min
-  EXPECT_NE(message_of(p).find("reverse_v_m_s"), std::string::npos);
-  p = ControllerParams{};
   p.aff.d_step_m = 0.001;  // too many lateral distances
   EXPECT_NE(message_of(p).find("d_step_m"), std::string::npos);
   p = ControllerParams{};
   p.limits.v_min_m_s = 0.1;  // the value as written, not 0.10000000000000001
   EXPECT_NE(message_of(p).find("v_min_m_s = 0.1 must"), std::string::npos) << message_of(p);
   p = ControllerParams{};
-  p.ca.reverse_v_m_s = 0.15;
-  EXPECT_NE(message_of(p).find("reverse_v_m_s = 0.15 must be <= 0"), std::string::npos) << message_of(p);
-  p = ControllerParams{};
-  p.ca.reverse_v_m_s = -0.15;  // faster backwards than the robot's limits allow
-  EXPECT_NE(message_of(p).find("ca.reverse_v_m_s = -0.15 must be >= limits.v_min_m_s = -0.1"), std::string::npos)
-      << message_of(p);
-  p = ControllerParams{};
-  p.energy_cap = std::numeric_limits<double>::infinity();
-  EXPECT_NE(message_of(p).find("energy_cap"), std::string::npos);
+  p.clutter_floor = 1000.0;  // at the energy cap: no cell could ever count
+  EXPECT_NE(message_of(p).find("clutter_floor = 1000 must be < 1000"), std::string::npos) << message_of(p);
   p = ControllerParams{};
   p.custom_regions = ControllerRegions{};  // empty regions
   EXPECT_NE(message_of(p).find("ControllerRegions.ca"), std::string::npos) << message_of(p);

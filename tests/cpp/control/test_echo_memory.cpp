@@ -12,11 +12,12 @@
 #include <utility>
 #include <vector>
 
-#include "afnav/control/controller/arc_guard.hpp"
-#include "afnav/control/controller/echo_memory.hpp"
 #include "afnav/control/controller/layer_regions.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/error.hpp"
+#include "control/controller/arc_guard.hpp"
+#include "control/controller/echo_memory.hpp"
+#include "control/controller/layer_laws.hpp"
 #include "test_controller_scene.hpp"
 #include "test_run_masks.hpp"
 #include "validation_error.hpp"
@@ -70,7 +71,7 @@ std::pair<ControllerOutput, std::size_t> post_into_the_blind_range(const Control
     return c.step(scene.data(), 0.3, 0.0);
   };
   tick();
-  EXPECT_GT(c.memory().size(), 0u) << "the post was recorded";
+  EXPECT_GT(c.remembered_echoes().size(), 0u) << "the post was recorded";
   c.set_odometry(3.0, 0.0);
   post_x_m -= 0.3;
   ControllerOutput out = tick();
@@ -78,7 +79,7 @@ std::pair<ControllerOutput, std::size_t> post_into_the_blind_range(const Control
     c.set_odometry(0.0, 0.0);
     out = tick();
   }
-  return {out, c.memory().size()};
+  return {out, c.remembered_echoes().size()};
 }
 }  // namespace
 
@@ -101,20 +102,20 @@ TEST(EchoMemory, PredictMovesAStationaryPointAsTheRobotMoves) {
   }
 }
 
+// The memory holds at most 4096 echoes (kEchoMemoryCapacity); when full, a new one replaces the oldest.
 TEST(EchoMemory, ForgetsPastTheHorizonBeyondMaxDistanceAndTheOldestWhenFull) {
-  EchoMemoryParams p = on(0.25);
-  p.capacity = 2;
-  EchoMemory mem(p);
+  EchoMemory mem(on(0.25));
   mem.add({0.3, 0.0}, 1.f);
   mem.predict(0.0, 0.0, 0.1);
-  mem.add({0.4, 0.0}, 2.f);
+  for (int i = 1; i < 4096; ++i) mem.add({0.4, 0.0}, 2.f);
+  ASSERT_EQ(mem.size(), 4096u);
   mem.add({0.5, 0.0}, 3.f);  // full: replaces the oldest (the first)
-  ASSERT_EQ(mem.size(), 2u);
+  ASSERT_EQ(mem.size(), 4096u);
   EXPECT_FLOAT_EQ(mem.echoes()[0].amplitude, 3.f);
   EXPECT_FLOAT_EQ(mem.echoes()[1].amplitude, 2.f);
   mem.predict(0.0, 0.0, 0.1);
   mem.predict(0.0, 0.0, 0.1);
-  EXPECT_EQ(mem.size(), 2u);  // ages 0.2 and 0.2 <= 0.25
+  EXPECT_EQ(mem.size(), 4096u);  // ages 0.2 and 0.2 <= 0.25
   mem.predict(0.0, 0.0, 0.1);
   EXPECT_EQ(mem.size(), 0u);
   EchoMemory far(on());
@@ -167,8 +168,8 @@ TEST(EchoMemory, AnEchoTheBandKeepsStaysWhereItWasHeard) {
   EXPECT_NEAR((still.echoes()[0].position_m - last).norm(), 0.0, 1e-12);
 }
 
-// The blind range's edge band (EchoMemoryParams::edge_band_m, 0.12 m; edge_tolerance_m, 0.05 m): one
-// forward sonar 0.18 m ahead, first range 0.5 m + visible_margin_m 0.02, so the band is sensor ranges
+// The blind range's edge band (EchoMemoryParams::edge_band_m, 0.12 m; a tolerance of 0.05 m): one
+// forward sonar 0.18 m ahead, first range 0.5 m + a margin of 0.02 m, so the band is sensor ranges
 // [0.52, 0.64) m. There an observable echo goes only when its column (+-1 bin) shows a live echo no
 // farther than its range + 0.05 m; beyond the band it goes whatever the image shows.
 TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) {
@@ -243,7 +244,7 @@ TEST(EchoMemory, TheEdgeBandKeepsAPersonWhoWalkedIntoTheBlindRange) {
     c.set_odometry(0.0, 0.0);
     person_x_m -= 0.12;  // 0.44 m from the sonar
     const ControllerOutput out = tick();
-    return std::make_pair(out, c.memory().size());
+    return std::make_pair(out, c.remembered_echoes().size());
   };
   const auto [kept, kept_size] = run(0.12);
   EXPECT_GT(kept_size, 0u);
@@ -286,9 +287,6 @@ TEST(EchoMemory, ParamsValidateNameTheField) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("tick_period_s"), std::string::npos) << e.what();
   }
-  p = EchoMemoryParams{};
-  p.capacity = 0;
-  EXPECT_THROW(p.validate(), InvalidArgument);
 }
 
 // A post ahead-left, beyond the RCF bands, that a single forward sonar sees until the robot passes it
@@ -336,11 +334,11 @@ TEST(EchoMemory, OdometryMovesTheMemoryInsteadOfTheLastCommand) {
     const auto s = render_scene(c.layout(), c.grid(), {{0.8, 0.3, 1.0}}, 1e-3);
     const ControllerOutput first = c.step(s.data(), 0.25, 0.0);
     command = {first.v_m_s, first.omega_rad_s};
-    seen = c.memory().echoes();
+    seen = c.remembered_echoes();
     if (odometry) c.set_odometry(0.0, 0.4);
     c.set_stale(0, true);
     c.step(s.data(), 0.25, 0.0);
-    return c.memory().echoes();
+    return c.remembered_echoes();
   };
   std::vector<RememberedEcho> seen;
   Command command;
@@ -394,35 +392,36 @@ TEST(EchoMemory, TheHorizonForgetsAPostInTheBlindRange) {
 }
 
 // The approach gain: a remembered echo counts as (seen range / range now)^n x its amplitude, both
-// ranges from the sensor that saw it (plain geometry here), at most approach_gain_max; 1 when off or
-// when the sensor is unknown.
+// ranges from the sensor that saw it (plain geometry here), at most 8; 1 when off or when the sensor
+// is unknown.
 TEST(EchoMemory, TheApproachGainScalesAnEchoByItsRangeRatioFromItsSensor) {
   const ControllerRegions regions = default_regions(RegionGeometry{});
   const Eigen::Vector2d sensor(0.18, 0.0), seen(0.6, 0.1);
   const double seen_range_m = (seen - sensor).norm();
   const double now_range_m = (Eigen::Vector2d(0.3, 0.1) - sensor).norm();  // after 0.3 m straight on
-  auto peak_after = [&](double exponent, double max_gain, bool known_sensor) {
+  auto peak_after = [&](double exponent, bool known_sensor, double travel_m = 0.3) {
     EchoMemoryParams p = on();
     p.approach_gain_exponent = exponent;
-    p.approach_gain_max = max_gain;
     EchoMemory mem(p);
     if (known_sensor)
       mem.add(seen, 0.06f, static_cast<float>(seen_range_m), sensor);
     else
       mem.add(seen, 0.06f);
-    mem.predict(3.0, 0.0, 0.1);
-    EXPECT_NEAR(mem.echoes().front().position_m.x(), 0.3, 1e-12);
+    mem.predict(travel_m / 0.1, 0.0, 0.1);
+    EXPECT_NEAR(mem.echoes().front().position_m.x(), 0.6 - travel_m, 1e-12);
     RegionSums ca;
     mem.add_to(regions.ca, ca);
     EXPECT_EQ(ca.remembered, 1u);
     return ca.peak;
   };
   const double ratio = seen_range_m / now_range_m;  // 0.432 / 0.156 = 2.77
-  EXPECT_NEAR(peak_after(0.0, 8.0, true), 0.06, 1e-7) << "off: the amplitude as seen";
-  EXPECT_NEAR(peak_after(1.0, 8.0, true), 0.06 * ratio, 1e-6);
-  EXPECT_NEAR(peak_after(2.0, 8.0, true), 0.06 * ratio * ratio, 1e-6);
-  EXPECT_NEAR(peak_after(2.0, 4.0, true), 0.06 * 4.0, 1e-6) << "at most approach_gain_max";
-  EXPECT_NEAR(peak_after(2.0, 8.0, false), 0.06, 1e-7) << "no sensor recorded: no gain";
+  EXPECT_NEAR(peak_after(0.0, true), 0.06, 1e-7) << "off: the amplitude as seen";
+  EXPECT_NEAR(peak_after(1.0, true), 0.06 * ratio, 1e-6);
+  EXPECT_NEAR(peak_after(2.0, true), 0.06 * ratio * ratio, 1e-6);
+  // 0.02 m further on the range is 0.141 m: a factor (0.432 / 0.141)^2 = 9.3, capped at 8.
+  ASSERT_GT(std::pow(seen_range_m / (Eigen::Vector2d(0.28, 0.1) - sensor).norm(), 2.0), 8.5);
+  EXPECT_NEAR(peak_after(2.0, true, 0.32), 0.06 * 8.0, 1e-6) << "at most 8";
+  EXPECT_NEAR(peak_after(2.0, false), 0.06, 1e-7) << "no sensor recorded: no gain";
   EXPECT_GT(0.06 * ratio, ControllerParams{}.ca.threshold) << "the case: OA's level as seen, CA's now";
 }
 
@@ -444,18 +443,14 @@ TEST(EchoMemory, TheApproachGainLiftsABlindPostToCollisionAvoidance) {
 }
 
 TEST(EchoMemory, TheApproachGainParamsValidateNameTheField) {
-  for (const auto& [exponent, max_gain, field] : std::vector<std::tuple<double, double, std::string>>{
-           {-0.5, 8.0, "approach_gain_exponent"}, {2.5, 8.0, "approach_gain_exponent"},
-           {std::nan(""), 8.0, "approach_gain_exponent"}, {1.0, 0.5, "approach_gain_max"},
-           {1.0, std::nan(""), "approach_gain_max"}}) {
+  for (const double exponent : {-0.5, 2.5, std::nan("")}) {
     EchoMemoryParams p;
     p.approach_gain_exponent = exponent;
-    p.approach_gain_max = max_gain;
     try {
       p.validate();
-      ADD_FAILURE() << field << " accepted";
+      ADD_FAILURE() << exponent << " accepted";
     } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("approach_gain_exponent"), std::string::npos) << e.what();
     }
   }
 }

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "afnav/control/controller/frame_check.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
+#include "control/controller/frame_check.hpp"
 #include "test_controller_scene.hpp"
 
 namespace afnav {

@@ -2,7 +2,7 @@
 // Run masks for hand-built images in the control tests.
 #include <cstdint>
 
-#include "afnav/control/controller/sparse_mask.hpp"
+#include "control/controller/sparse_mask.hpp"
 
 namespace afnav::testing {
 

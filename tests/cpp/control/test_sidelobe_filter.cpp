@@ -9,11 +9,12 @@
 #include <limits>
 #include <vector>
 
-#include "afnav/control/controller/echo_memory.hpp"
 #include "afnav/control/controller/layered_controller.hpp"
 #include "afnav/control/controller/params.hpp"
-#include "afnav/control/controller/sidelobe_filter.hpp"
 #include "afnav/control/error.hpp"
+#include "control/controller/echo_memory.hpp"
+#include "control/controller/echo_recorder.hpp"
+#include "control/controller/sidelobe_filter.hpp"
 #include "test_controller_scene.hpp"
 #include "test_run_masks.hpp"
 
@@ -21,6 +22,7 @@ namespace afnav {
 namespace {
 
 constexpr double kDu = 0.01;
+static_assert(kDu == kSidelobeEnvelopeStep, "the controller's envelope step");
 
 std::vector<float> step_envelope() {
   std::vector<float> g(401);
@@ -90,7 +92,7 @@ TEST(SidelobeFilter, BoundIsMarginTimesEnvelopeTimesTheStrongCellsNearItsRange) 
   EXPECT_FALSE(SidelobeFilter(std::vector<float>(401, 0.f), kDu, g, 0.03, 1.5).enabled());
 }
 
-// remember_region_echoes with the filter: a strong echo (2.0) at boresight; in the column at 30 deg
+// EchoRecorder with the ghost test: a strong echo (2.0) at boresight; in the column at 30 deg
 // a sidelobe of it (0.25 < 0.3) one row on, and an echo of its own (0.2) 80 rows (30 cm) farther;
 // at 60 deg an echo (0.35 > 0.3) in the strong echo's row. Off: column 30 deg is recorded at the
 // sidelobe's range. On: at its own echo's range; 60 deg and the strong echo are kept.
@@ -104,29 +106,31 @@ TEST(SidelobeFilter, MemoryRecordsTheFirstCellAboveTheSidelobesInItsColumn) {
   img[g.index(row + 80, c30)] = 0.2f;
   img[g.index(row, c60)] = 0.35f;
   const RunMask mask = testing::whole_rows(300, n_az);
-  const std::vector<float> floor(static_cast<std::size_t>(g.n_ranges), 0.f);
   const SensorMount mount(0.0, 0.0, 0.0);
-  std::vector<int> first_row(static_cast<std::size_t>(n_az));
-  std::vector<float> first_amplitude(static_cast<std::size_t>(n_az));
-  auto recorded = [&](SidelobeFilter* ghosts) {
+  // The recorder with clutter floor 0, T_OA 0.05 and the ghost test at `margin` (0: off).
+  auto recorded = [&](double margin) {
+    ControllerParams params;
+    params.clutter_floor = 0.0;
+    params.oa.threshold = 0.05;
+    params.memory.sidelobe_envelope = step_envelope();
+    params.memory.ghost_margin = margin;
+    EchoRecorder recorder(g, params);
     EchoMemory memory{EchoMemoryParams{}};
-    remember_region_echoes(mask, img.data(), 1000.f, floor.data(), 0.05f, mount, g, first_row.data(),
-                           first_amplitude.data(), memory, ghosts);
+    recorder.record(mask, mount, img.data(), memory);
     std::vector<std::pair<int, int>> out;  // (column, row)
     for (const RememberedEcho& e : memory.echoes()) {
       const int k = g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x()));
       out.emplace_back(k, g.nearest_range_index(e.position_m.norm()));
+      EXPECT_EQ(recorder.first_rows()[k], out.back().second) << "first_rows() names the row recorded";
     }
     std::sort(out.begin(), out.end());
     return out;
   };
   using V = std::vector<std::pair<int, int>>;
-  EXPECT_EQ(recorded(nullptr), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
-  SidelobeFilter f(step_envelope(), kDu, g, 0.03, 1.5);
-  EXPECT_EQ(recorded(&f), (V{{c0, row}, {c30, row + 80}, {c60, row}}));
+  EXPECT_EQ(recorded(0.0), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
+  EXPECT_EQ(recorded(1.5), (V{{c0, row}, {c30, row + 80}, {c60, row}}));
   // Margin 1: the sidelobe bound is 0.2 at 30 deg, so the 0.25 cell counts as an echo again.
-  SidelobeFilter f1(step_envelope(), kDu, g, 0.03, 1.0);
-  EXPECT_EQ(recorded(&f1), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
+  EXPECT_EQ(recorded(1.0), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
 }
 
 TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {
@@ -144,8 +148,6 @@ TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {
   throws([](EchoMemoryParams& p) { p.sidelobe_envelope[7] = std::numeric_limits<float>::quiet_NaN(); });
   throws([](EchoMemoryParams& p) { p.sidelobe_envelope[7] = 3.f; });
   throws([](EchoMemoryParams& p) { p.sidelobe_envelope[7] = -0.1f; });
-  throws([](EchoMemoryParams& p) { p.sidelobe_du = 0.0; });
-  throws([](EchoMemoryParams& p) { p.ghost_window_m = 0.0; });
   throws([](EchoMemoryParams& p) { p.ghost_margin = -1.0; });
   try {
     EchoMemoryParams p;
@@ -170,7 +172,6 @@ TEST(SidelobeFilter, TheEdgeBandDoesNotCountASidelobeCell) {
   auto held_after_two_ticks = [&] {
     ControllerParams params;
     params.memory.sidelobe_envelope = step_envelope();
-    params.memory.sidelobe_du = kDu;
     LayeredController c(layout, g, params);
     std::vector<float> img(g.size(), 0.f);
     img[g.index(row, c30)] = 0.2f;
@@ -181,7 +182,7 @@ TEST(SidelobeFilter, TheEdgeBandDoesNotCountASidelobeCell) {
     img[g.index(row, c30)] = 0.25f;
     c.set_odometry(0.0, 0.0);
     c.step(one, 0.0, 0.0);
-    return std::count_if(c.memory().echoes().begin(), c.memory().echoes().end(), [&](const RememberedEcho& e) {
+    return std::count_if(c.remembered_echoes().begin(), c.remembered_echoes().end(), [&](const RememberedEcho& e) {
       return e.age_s > 0.f && (e.position_m - place).norm() < 1e-6;
     });
   };

@@ -136,7 +136,7 @@ TEST(SonarSidelobes, TheGhostTestKeepsTheWallAndThePostAndDropsTheRing) {
     const float* images[1] = {img.data()};
     c.step(images, 0.0, 0.0);
     int phantom = 0, on_post = 0;
-    for (const RememberedEcho& e : c.memory().echoes()) {
+    for (const RememberedEcho& e : c.remembered_echoes()) {
       const double d_wall = std::abs(e.position_m.x() - 0.6);
       const double d_post = std::abs((e.position_m - post.center_m).norm() - post.radius_m);
       phantom += std::min(d_wall, d_post) > 0.1;

@@ -1,9 +1,14 @@
-#include "afnav/control/controller/arc_guard.hpp"
+#include "control/controller/arc_guard.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace afnav {
+namespace {
+// V is tried at k / 10 of the layers' V, k = 10 .. 1 [steps]: 3 cm/s apart at 0.3 m/s, finer than
+// a tick's change of speed matters, at most 10 arcs per tick.
+constexpr int kSpeedSteps = 10;
+}  // namespace
 
 double free_arc_length_m(const Eigen::Vector2d& p, double curvature_per_m, double radius_m, double max_m) {
   const double rho2 = radius_m * radius_m;
@@ -40,7 +45,7 @@ GuardedSpeed guard_speed(const std::vector<RememberedEcho>& echoes, double v_m_s
   GuardedSpeed out{v_m_s, false};
   if (!(params.horizon_s > 0.0) || !(v_m_s > 0.0) || echoes.empty()) return out;
   const double radius_m = robot_radius_m + params.margin_m;
-  const int n = params.speed_steps;
+  const int n = kSpeedSteps;
   for (int step = n; step >= 1; --step) {
     const double v = v_m_s * step / n;
     const double need_m = v * params.horizon_s;

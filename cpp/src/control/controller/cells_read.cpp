@@ -1,6 +1,6 @@
 // LayeredController::cells_read: the union of the cells a tick reads from one sensor's image.
 // step_impl() reads a sensor's image only through its SensorMasks: scan_region() over the CA,
-// CA-rear, OA and RCF runs, remember_region_echoes() over the echo memory's record runs,
+// CA-rear, OA and RCF runs, EchoRecorder::record() over the echo memory's record runs,
 // scan_flow_lines() over the AFF line cells. A new read of the image
 // must be added here too (CellsRead.ATickOnlyNeedsThoseCells and the closed loop's LoopDemand
 // tests, which render only these cells, would catch a miss).
@@ -8,8 +8,9 @@
 #include <string>
 
 #include "afnav/control/controller/layered_controller.hpp"
-#include "afnav/control/marked_cells.hpp"
 #include "afnav/control/error.hpp"
+#include "afnav/control/marked_cells.hpp"
+#include "control/controller/controller_state.hpp"
 
 namespace afnav {
 namespace {
@@ -23,7 +24,7 @@ std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
   if (sensor < 0 || sensor >= sensor_count())
     fail_argument("LayeredController.cells_read", "sensor", sensor,
                   "must be in [0, " + std::to_string(sensor_count()) + ")");
-  const SensorMasks& m = masks_[static_cast<std::size_t>(sensor)];
+  const SensorMasks& m = state_->masks[static_cast<std::size_t>(sensor)];
   std::vector<std::uint32_t> cells;
   cells.reserve(m.ca.cells + m.ca_rear.cells + m.oa.cells + m.rcf.cells + m.aff.cell.size());
   append_runs(m.ca, cells);

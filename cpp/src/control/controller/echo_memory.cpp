@@ -1,12 +1,27 @@
-#include "afnav/control/controller/echo_memory.hpp"
+#include "control/controller/echo_memory.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace afnav {
+namespace {
+// An echo's place is observable from the grid's first range + this [m] and this far inside the
+// grid's azimuth edges [rad] (2 deg): a small margin so that an echo at the very edge of what the
+// sensor sees is not dropped on one cell's evidence (raising the range margin to 0.15 m was measured
+// worse: docs/experiment_log.md).
+constexpr double kVisibleMargin_m = 0.02;
+constexpr double kVisibleMargin_rad = 0.035;
+// In the edge band, a live echo in the column speaks for a remembered one up to this much farther
+// [m]: 13 range cells of slack for the memory's lag of a moving reflector (docs/controller.md
+// "The blind range's edge").
+constexpr double kEdgeTolerance_m = 0.05;
+// The approach gain's largest factor [dimensionless]: keeps a remembered echo's weight finite as its
+// range goes to 0 (with the wall's n = 1: an echo seen at 0.9 m counts at most 8x once within 0.11 m).
+constexpr double kApproachGainMax = 8.0;
+}  // namespace
 
 EchoMemory::EchoMemory(const EchoMemoryParams& params) : params_(params) {
-  echoes_.reserve(static_cast<std::size_t>(std::max(params_.capacity, 0)));
+  echoes_.reserve(kEchoMemoryCapacity);
 }
 
 void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
@@ -42,11 +57,11 @@ void EchoMemory::forget_observable(const std::vector<SensorMount>& layout, const
 
 void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row) {
   if (echoes_.empty()) return;
-  const double r_lo = grid.r_min_m + params_.visible_margin_m, r_hi = grid.r_max_m;
+  const double r_lo = grid.r_min_m + kVisibleMargin_m, r_hi = grid.r_max_m;
   const double r_band = r_lo + params_.edge_band_m;  // below it: the blind range's edge band
   const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi, r2_band = r_band * r_band;
-  const double az_lo = grid.az_min_rad + params_.visible_margin_rad;
-  const double az_hi = grid.az_max_rad - params_.visible_margin_rad;
+  const double az_lo = grid.az_min_rad + kVisibleMargin_rad;
+  const double az_hi = grid.az_max_rad - kVisibleMargin_rad;
   // A field of view narrower than pi is the set of directions counter-clockwise of az_lo and
   // clockwise of az_hi: two cross products instead of an atan2 per echo.
   const bool narrow = az_hi - az_lo < M_PI;
@@ -59,7 +74,7 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
     const int k = grid.nearest_azimuth_index(std::atan2(q.y(), q.x()));
     if (k < 0) return false;
     for (int c = std::max(k - 1, 0); c <= std::min(k + 1, grid.n_azimuths - 1); ++c)
-      if (first_row[c] >= 0 && grid.range_m(first_row[c]) <= r_m + params_.edge_tolerance_m) return true;
+      if (first_row[c] >= 0 && grid.range_m(first_row[c]) <= r_m + kEdgeTolerance_m) return true;
     return false;
   };
   auto observable = [&](const RememberedEcho& e) {
@@ -83,13 +98,12 @@ void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid&
 
 void EchoMemory::add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m,
                      const Eigen::Vector2d& sensor_m) {
-  if (params_.capacity <= 0) return;
   RememberedEcho e;
   e.position_m = position_m;
   e.amplitude = amplitude;
   e.seen_range_m = seen_range_m;
   e.sensor_m = sensor_m;
-  if (echoes_.size() < static_cast<std::size_t>(params_.capacity)) {
+  if (echoes_.size() < kEchoMemoryCapacity) {
     echoes_.push_back(e);
     return;
   }
@@ -102,7 +116,7 @@ double EchoMemory::approach_gain(const RememberedEcho& e) const {
   const double n = params_.approach_gain_exponent;
   if (n <= 0.0 || !(e.seen_range_m > 0.f)) return 1.0;
   const double range_now_m = std::max((e.position_m - e.sensor_m).norm(), 0.05);
-  return std::min(std::pow(static_cast<double>(e.seen_range_m) / range_now_m, n), params_.approach_gain_max);
+  return std::min(std::pow(static_cast<double>(e.seen_range_m) / range_now_m, n), kApproachGainMax);
 }
 
 void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
@@ -117,42 +131,6 @@ void EchoMemory::add_to(const Region& region, RegionSums& sums) const {
     sums.signed_inv_r2 += side * a / (r * r);
     ++sums.remembered;
   }
-}
-
-void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
-                            float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
-                            float* first_amplitude, EchoMemory& memory, SidelobeFilter* ghosts) {
-  const int n_az = grid.n_azimuths;
-  if (ghosts != nullptr && !ghosts->enabled()) ghosts = nullptr;
-  if (ghosts != nullptr && !mask.runs.empty()) {
-    // The lowest level a recorded cell can have: no strong cell below it can matter.
-    float min_floor = row_floor[mask.runs.front().row];
-    for (const MaskRun& run : mask.runs) min_floor = std::min(min_floor, row_floor[run.row]);
-    ghosts->begin(mask, energyscape, cap, min_floor + threshold);
-  }
-  std::fill(first_row, first_row + n_az, -1);
-  for (const MaskRun& run : mask.runs) {  // ascending rows: the first hit of a column is its nearest
-    // A cell counts when its raw value exceeds floor + threshold (NaN and negatives never do; the
-    // cap applies to the amplitude kept). Most cells do not: skip four at a time.
-    const float level = row_floor[run.row] + threshold;
-    const float* e = energyscape + run.start;
-    const int az0 = static_cast<int>(run.start - run.row * static_cast<std::uint32_t>(n_az));
-    const int row = static_cast<int>(run.row);
-    int c = 0;
-    for (; c + 4 <= run.length; c += 4)
-      if (e[c] > level || e[c + 1] > level || e[c + 2] > level || e[c + 3] > level) break;
-    for (; c < run.length; ++c) {
-      const int az = az0 + c;
-      if (!(e[c] > level) || first_row[az] >= 0) continue;
-      if (ghosts != nullptr && !(e[c] > ghosts->bound(row, az))) continue;  // a sidelobe: look further
-      first_row[az] = row;
-      first_amplitude[az] = above_floor(sanitise_amplitude(e[c], cap), row_floor[run.row]);
-    }
-  }
-  for (int az = 0; az < n_az; ++az)
-    if (first_row[az] >= 0)
-      memory.add(mount.to_robot(grid.range_m(first_row[az]), grid.azimuth_rad(az)), first_amplitude[az],
-                 static_cast<float>(grid.range_m(first_row[az])), mount.position_m());
 }
 
 }  // namespace afnav

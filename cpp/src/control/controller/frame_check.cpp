@@ -1,4 +1,4 @@
-#include "afnav/control/controller/frame_check.hpp"
+#include "control/controller/frame_check.hpp"
 
 #include <cstring>
 

@@ -1,4 +1,4 @@
-#include "afnav/control/controller/layer_laws.hpp"
+#include "control/controller/layer_laws.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,10 +12,10 @@ int collision_turn_sign(const RegionSums& ca, int previous) {
 }
 
 Command collision_avoidance(int consecutive_ticks, int turn_sign, bool rear_occupied,
-                            const CollisionAvoidanceParams& p) {
+                            const CollisionAvoidanceParams& p, double reverse_v_m_s) {
   Command c;
   const bool reverse = consecutive_ticks >= p.reverse_after_ticks && !(p.rear_guard && rear_occupied);
-  c.v_m_s = reverse ? p.reverse_v_m_s : 0.0;
+  c.v_m_s = reverse ? reverse_v_m_s : 0.0;
   c.omega_rad_s = (turn_sign >= 0 ? 1.0 : -1.0) * p.omega_rad_s;
   return c;
 }

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <string>
 
-#include "afnav/control/controller/arc_guard.hpp"
-#include "afnav/control/controller/layer_laws.hpp"
-#include "afnav/control/controller/wall_peaks.hpp"
 #include "afnav/control/error.hpp"
+#include "control/controller/arc_guard.hpp"
+#include "control/controller/controller_state.hpp"
+#include "control/controller/layer_laws.hpp"
+#include "control/controller/region_sums.hpp"
+#include "control/controller/wall_peaks.hpp"
 
 namespace afnav {
 namespace {
@@ -32,6 +34,10 @@ void validate_grid_size(const PolarGrid& grid) {
     fail_argument("LayeredController", "grid.n_ranges", grid.n_ranges, "makes more than 4e9 cells");
 }
 
+// CA follows an input turn of at least this [rad/s]; a smaller one is no choice of side (a guidance
+// that steers to free headings turns by more), so CA keeps the paper's rule for it.
+constexpr double kCaFollowsInputTurnMin_rad_s = 0.05;
+
 // No timing (the firmware path) or steady_clock timing (the benchmark path).
 struct NoClock {
   using time_point = int;
@@ -48,13 +54,12 @@ struct SteadyClock {
 }  // namespace
 
 LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid grid, ControllerParams params)
-    : layout_(std::move(layout)),
-      grid_(grid),
-      params_(std::move(params)),
-      memory_(params_.memory) {
+    : layout_(std::move(layout)), grid_(grid), params_(std::move(params)) {
   validate_layout(layout_);
   validate_grid_size(grid_);
   params_.validate();
+  state_ = std::make_unique<State>(grid_, params_);
+  State& st = *state_;
   const FlowFollowingParams& aff = params_.aff;
   const int per_side = aff.lateral_distance_count() / 2;
   n_lateral_ = 2 * per_side;
@@ -63,23 +68,23 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     lateral_m_[static_cast<std::size_t>(per_side - 1 - q)] = -d;  // right side, ascending
     lateral_m_[static_cast<std::size_t>(per_side + q)] = d;       // left side, ascending
   }
-  regions_ = params_.regions();
-  const ControllerRegions& regions = regions_;
-  masks_.reserve(layout_.size());
+  st.regions = params_.regions();
+  const ControllerRegions& regions = st.regions;
+  st.masks.reserve(layout_.size());
   Region record;
   record.include = {Disc{params_.memory.record_radius_m, 0.0, 0.0}};
   const bool remember = params_.memory.horizon_s > 0.0;
   for (const SensorMount& mount : layout_)
-    masks_.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_, aff,
-                                        remember ? &record : nullptr));
-  read_runs_.reserve(layout_.size());
-  unscanned_runs_.reserve(layout_.size());
+    st.masks.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_,
+                                          remember ? &record : nullptr));
+  st.read_runs.reserve(layout_.size());
+  st.unscanned_runs.reserve(layout_.size());
   for (int j = 0; j < sensor_count(); ++j) {
     const std::vector<std::uint32_t> read = cells_read(j);
-    read_runs_.push_back(CellRuns::from_sorted(read));
+    st.read_runs.push_back(CellRuns::from_sorted(read));
     // The cells no region or flow-line scan reads (the echo memory's record disc): a frame whose
     // scans clamped nothing needs only these checked.
-    const SensorMasks& m = masks_[static_cast<std::size_t>(j)];
+    const SensorMasks& m = st.masks[static_cast<std::size_t>(j)];
     std::vector<unsigned char> scanned(grid_.size(), 0);
     for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf})
       for (const MaskRun& run : r->runs)
@@ -88,47 +93,61 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     std::vector<std::uint32_t> rest;
     for (std::uint32_t c : read)
       if (!scanned[c]) rest.push_back(c);
-    unscanned_runs_.push_back(CellRuns::from_sorted(rest));
+    st.unscanned_runs.push_back(CellRuns::from_sorted(rest));
   }
-  row_floor_.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
-  first_row_.assign(static_cast<std::size_t>(grid_.n_azimuths), -1);
-  first_amplitude_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.f);
-  if (params_.memory.ghost_margin > 0.0 && !params_.memory.sidelobe_envelope.empty())
-    ghosts_ = SidelobeFilter(params_.memory.sidelobe_envelope, params_.memory.sidelobe_du, grid_,
-                             params_.memory.ghost_window_m, params_.memory.ghost_margin);
+  st.row_floor.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
 }
+
+LayeredController::LayeredController(const LayeredController& o)
+    : layout_(o.layout_), grid_(o.grid_), params_(o.params_), n_lateral_(o.n_lateral_), lateral_m_(o.lateral_m_),
+      state_(std::make_unique<State>(*o.state_)) {}
+
+LayeredController& LayeredController::operator=(const LayeredController& o) {
+  if (this != &o) *this = LayeredController(o);
+  return *this;
+}
+
+LayeredController::LayeredController(LayeredController&&) noexcept = default;
+LayeredController& LayeredController::operator=(LayeredController&&) noexcept = default;
+LayeredController::~LayeredController() = default;
+
+const std::vector<RememberedEcho>& LayeredController::remembered_echoes() const { return state_->memory.echoes(); }
+int LayeredController::ca_consecutive() const { return state_->ca_consecutive; }
+bool LayeredController::has_previous_wall() const { return state_->has_d_p; }
+double LayeredController::previous_wall_m() const { return state_->d_p_m; }
 
 bool LayeredController::set_stale(int sensor, bool stale) {
   if (sensor < 0 || sensor >= sensor_count()) return false;
-  stale_[static_cast<std::size_t>(sensor)] = stale;
+  state_->stale[static_cast<std::size_t>(sensor)] = stale;
   return true;
 }
 
 void LayeredController::set_odometry(double v_m_s, double omega_rad_s) {
   if (!std::isfinite(v_m_s) || !std::isfinite(omega_rad_s)) return;
-  odometry_ = Command{v_m_s, omega_rad_s};
-  has_odometry_ = true;
+  state_->odometry = Command{v_m_s, omega_rad_s};
+  state_->has_odometry = true;
 }
 
 bool LayeredController::stale(int sensor) const {
-  return sensor >= 0 && sensor < sensor_count() && stale_[static_cast<std::size_t>(sensor)];
+  return sensor >= 0 && sensor < sensor_count() && state_->stale[static_cast<std::size_t>(sensor)];
 }
 
 void LayeredController::reset() {
-  ca_consecutive_ = 0;
-  ca_turn_sign_ = 1;
-  ca_acted_last_seen_tick_ = false;
-  has_d_p_ = false;
-  d_p_m_ = 0.0;
-  memory_.clear();
-  last_command_ = Command{};
-  has_odometry_ = false;
+  State& st = *state_;
+  st.ca_consecutive = 0;
+  st.ca_turn_sign = 1;
+  st.ca_acted_last_seen_tick = false;
+  st.has_d_p = false;
+  st.d_p_m = 0.0;
+  st.memory.clear();
+  st.last_command = Command{};
+  st.has_odometry = false;
 }
 
 MaskStatistics LayeredController::mask_statistics(int sensor) const {
   MaskStatistics s;
   if (sensor < 0 || sensor >= sensor_count()) return s;
-  const SensorMasks& m = masks_[static_cast<std::size_t>(sensor)];
+  const SensorMasks& m = state_->masks[static_cast<std::size_t>(sensor)];
   s.ca_cells = m.ca.cells;
   s.ca_rear_cells = m.ca_rear.cells;
   s.oa_cells = m.oa.cells;
@@ -153,7 +172,8 @@ template <typename Clock>
 ControllerOutput LayeredController::step_impl(const float* const* energyscapes, double v_in,
                                               double omega_in, TickProfile* profile) {
   const ControllerParams& p = params_;
-  const float cap = static_cast<float>(p.energy_cap);
+  State& st = *state_;
+  const float cap = kEnergyCap;
   ControllerOutput out;
   out.n_lateral = n_lateral_;
 
@@ -172,8 +192,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // adds this tick's echoes and drops the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
   if (remember) {
-    const Command& moved = has_odometry_ ? odometry_ : last_command_;
-    memory_.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
+    const Command& moved = st.has_odometry ? st.odometry : st.last_command;
+    st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
   }
   std::array<double, kMaxLateralDistances> gamma_j{};
   std::array<bool, kMaxLateralDistances> visible_j{};
@@ -181,11 +201,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   for (int j = 0; j < n_sensors; ++j) {
     const std::size_t sj = static_cast<std::size_t>(j);
     const float* e = energyscapes != nullptr ? energyscapes[j] : nullptr;
-    SensorState state = e == nullptr ? SensorState::missing : stale_[sj] ? SensorState::stale : SensorState::used;
+    SensorState state = e == nullptr ? SensorState::missing : st.stale[sj] ? SensorState::stale : SensorState::used;
     RegionSums sums[4];
     std::uint32_t sensor_line_sanitised = 0;
-    const SensorMasks& m = masks_[sj];
-    const float* row_floor = row_floor_.data();  // the clutter floor, per range row
+    const SensorMasks& m = st.masks[sj];
+    const float* row_floor = st.row_floor.data();  // the clutter floor, per range row
     if (state == SensorState::used) {
       const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
       for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, cap, row_floor);
@@ -198,7 +218,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       // otherwise every cell read is (and its negatives counted).
       const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
                                     sensor_line_sanitised;
-      const FrameCheck c = check_frame(clamped > 0 ? read_runs_[sj] : unscanned_runs_[sj], e);
+      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj], e);
       if (!c.valid()) {
         state = SensorState::invalid;
         out.sensors_invalid |= 1u << j;
@@ -220,13 +240,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     for (int q = 0; q < 4; ++q) reports[q]->sums.add(sums[q]);
     line_sanitised += sensor_line_sanitised;
     for (int n = 0; n < n_lateral_; ++n) out.gamma[static_cast<std::size_t>(n)] += gamma_j[static_cast<std::size_t>(n)];
-    if (remember)
-      remember_region_echoes(m.record, e, cap, row_floor, static_cast<float>(p.oa.threshold),
-                             layout_[sj], grid_, first_row_.data(), first_amplitude_.data(),
-                             memory_, &ghosts_);
-    // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
-    if (remember)
-      memory_.forget_observable_by(layout_[sj], grid_, first_row_.data());
+    if (remember) {
+      st.recorder.record(m.record, layout_[sj], e, st.memory);
+      // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
+      st.memory.forget_observable_by(layout_[sj], grid_, st.recorder.first_rows());
+    }
   }
   const auto t1 = Clock::now();
 
@@ -234,11 +252,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
   // corridor, reads the live images alone.
   if (remember) {
-    memory_.add_to(regions_.ca, out.ca.sums);
-    memory_.add_to(regions_.ca_rear, out.ca_rear.sums);
-    memory_.add_to(regions_.oa, out.oa.sums);
+    st.memory.add_to(st.regions.ca, out.ca.sums);
+    st.memory.add_to(st.regions.ca_rear, out.ca_rear.sums);
+    st.memory.add_to(st.regions.oa, out.oa.sums);
   }
-  out.remembered_echoes = static_cast<int>(memory_.size());
+  out.remembered_echoes = static_cast<int>(st.memory.size());
   const auto t2 = Clock::now();
 
   out.sanitised_cells = out.ca.sums.sanitised + out.ca_rear.sums.sanitised + out.oa.sums.sanitised +
@@ -259,22 +277,22 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     out.status = StepStatus::blind;
     out.layer = ActiveLayer::blind;
     command = p.stop_when_blind ? Command{0.0, 0.0} : input;
-    ca_consecutive_ = 0;
+    st.ca_consecutive = 0;
   } else if (out.ca.active) {
     // A CA episode that blind ticks alone interrupted keeps its turn.
-    if (ca_consecutive_ == 0 && !ca_acted_last_seen_tick_) {
-      ca_turn_sign_ = p.ca.turn_toward_input && std::abs(input.omega_rad_s) >= p.ca.turn_toward_input_min_rad_s
+    if (st.ca_consecutive == 0 && !st.ca_acted_last_seen_tick) {
+      st.ca_turn_sign = p.ca.turn_toward_input && std::abs(input.omega_rad_s) >= kCaFollowsInputTurnMin_rad_s
                           ? (input.omega_rad_s > 0.0 ? 1 : -1)
-                          : collision_turn_sign(out.ca.sums, ca_turn_sign_);
+                          : collision_turn_sign(out.ca.sums, st.ca_turn_sign);
     }
-    if (ca_consecutive_ < 1000000) ++ca_consecutive_;
-    ca_acted_last_seen_tick_ = true;
+    if (st.ca_consecutive < 1000000) ++st.ca_consecutive;
+    st.ca_acted_last_seen_tick = true;
     out.layer = ActiveLayer::collision_avoidance;
-    out.ca_turn_sign = ca_turn_sign_;
-    command = collision_avoidance(ca_consecutive_, ca_turn_sign_, out.ca_rear.active, p.ca);
+    out.ca_turn_sign = st.ca_turn_sign;
+    command = collision_avoidance(st.ca_consecutive, st.ca_turn_sign, out.ca_rear.active, p.ca, p.limits.v_min_m_s);
   } else {
-    ca_consecutive_ = 0;
-    ca_acted_last_seen_tick_ = false;
+    st.ca_consecutive = 0;
+    st.ca_acted_last_seen_tick = false;
     const WallPeak& l = out.peaks.left;
     const WallPeak& r = out.peaks.right;
     if (out.oa.active) {
@@ -297,25 +315,25 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
         out.layer = ActiveLayer::flow_single_wall;
         out.has_d_s = true;
         out.d_s_m = best->d_m;
-        const bool same_side = has_d_p_ && ((d_p_m_ > 0.0) == (best->d_m > 0.0));
-        out.has_d_p = same_side && std::abs(best->d_m - d_p_m_) <= p.aff.max_wall_jump_m;
-        out.d_p_m = out.has_d_p ? d_p_m_ : 0.0;
-        command = flow_single_wall(best->d_m, out.has_d_p, d_p_m_, p.aff, input);
-        d_p_m_ = best->d_m;
+        const bool same_side = st.has_d_p && ((st.d_p_m > 0.0) == (best->d_m > 0.0));
+        out.has_d_p = same_side && std::abs(best->d_m - st.d_p_m) <= p.aff.max_wall_jump_m;
+        out.d_p_m = out.has_d_p ? st.d_p_m : 0.0;
+        command = flow_single_wall(best->d_m, out.has_d_p, st.d_p_m, p.aff, input);
+        st.d_p_m = best->d_m;
         single_wall_acted = true;
       }
     }
   }
-  if (!single_wall_acted) has_d_p_ = false;
-  else has_d_p_ = true;
-  out.ca_consecutive = ca_consecutive_;
+  if (!single_wall_acted) st.has_d_p = false;
+  else st.has_d_p = true;
+  out.ca_consecutive = st.ca_consecutive;
 
   LimitedCommand limited = limit_command(command, p.limits);
   out.v_unguarded_m_s = limited.command.v_m_s;
   if (remember && out.n_sensors_used > 0) {
     // The arc guard: V no larger than leaves guard.horizon_s of the commanded arc free of every
     // obstacle point the memory holds (this tick's echoes included); omega is kept.
-    const GuardedSpeed g = guard_speed(memory_.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
+    const GuardedSpeed g = guard_speed(st.memory.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
                                        p.geometry.robot_radius_m, p.guard);
     out.arc_guarded = g.limited;
     // Within the limits again: the guard's V at its top step is v x steps / steps, which can round
@@ -324,8 +342,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   }
   out.v_m_s = limited.command.v_m_s;
   out.omega_rad_s = limited.command.omega_rad_s;
-  last_command_ = limited.command;
-  has_odometry_ = false;
+  st.last_command = limited.command;
+  st.has_odometry = false;
   out.v_limited = limited.v_limited;
   out.omega_limited = limited.omega_limited;
   const auto t3 = Clock::now();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "afnav/control/error.hpp"
+#include "control/controller/region_sums.hpp"
 
 namespace afnav {
 
@@ -20,10 +21,7 @@ void CollisionAvoidanceParams::validate() const {
   const char* where = "CollisionAvoidanceParams";
   require_positive(where, "threshold", threshold);
   require_positive(where, "omega_rad_s", omega_rad_s);
-  require_finite(where, "reverse_v_m_s", reverse_v_m_s);
-  if (reverse_v_m_s > 0.0) fail_argument(where, "reverse_v_m_s", reverse_v_m_s, "must be <= 0");
   if (reverse_after_ticks < 1) fail_argument(where, "reverse_after_ticks", reverse_after_ticks, "must be >= 1");
-  require_non_negative(where, "turn_toward_input_min_rad_s", turn_toward_input_min_rad_s);
 }
 
 void ObstacleAvoidanceParams::validate() const {
@@ -59,7 +57,6 @@ void FlowFollowingParams::validate() const {
     fail_argument(where, "d_step_m", d_step_m,
                   "gives " + detail::to_text(n) + " lateral distances; need 3.." +
                       detail::to_text(kMaxLateralDistances / 2) + " per side");
-  if (min_line_cells < 1) fail_argument(where, "min_line_cells", min_line_cells, "must be >= 1");
   require_positive(where, "max_wall_jump_m", max_wall_jump_m);
 }
 
@@ -71,12 +68,7 @@ void EchoMemoryParams::validate() const {
   require_positive(where, "max_distance_m", max_distance_m);
   if (!(record_radius_m <= max_distance_m))
     fail_argument(where, "record_radius_m", record_radius_m, "must be <= max_distance_m = " + detail::to_text(max_distance_m));
-  require_non_negative(where, "visible_margin_m", visible_margin_m);
-  require_non_negative(where, "visible_margin_rad", visible_margin_rad);
-  if (visible_margin_rad > 0.5) fail_argument(where, "visible_margin_rad", visible_margin_rad, "must be <= 0.5");
   require_non_negative(where, "edge_band_m", edge_band_m);
-  require_non_negative(where, "edge_tolerance_m", edge_tolerance_m);
-  if (capacity < 1 || capacity > 1000000) fail_argument(where, "capacity", capacity, "must be in [1, 1000000]");
   if (!sidelobe_envelope.empty() && sidelobe_envelope.size() % 2 == 0)
     fail_argument(where, "sidelobe_envelope length", sidelobe_envelope.size(),
                   "length must be odd (du = 0 in the middle)");
@@ -84,13 +76,8 @@ void EchoMemoryParams::validate() const {
     if (!(sidelobe_envelope[j] >= 0.f && sidelobe_envelope[j] <= 2.f))
       fail_argument(where, "sidelobe_envelope[" + std::to_string(j) + "]",
                     static_cast<double>(sidelobe_envelope[j]), "must be in [0, 2]");
-  require_positive(where, "sidelobe_du", sidelobe_du);
   if (!(approach_gain_exponent >= 0.0 && approach_gain_exponent <= 2.0))
     fail_argument(where, "approach_gain_exponent", approach_gain_exponent, "must be in [0, 2]");
-  if (!(approach_gain_max >= 1.0 && approach_gain_max <= 1000.0))
-    fail_argument(where, "approach_gain_max", approach_gain_max, "must be in [1, 1000]");
-  if (!(ghost_window_m > 0.0 && ghost_window_m <= 0.5))
-    fail_argument(where, "ghost_window_m", ghost_window_m, "must be in (0, 0.5]");
   require_non_negative(where, "ghost_margin", ghost_margin);
 }
 
@@ -98,7 +85,6 @@ void ArcGuardParams::validate() const {
   const char* where = "ArcGuardParams";
   require_non_negative(where, "horizon_s", horizon_s);
   require_non_negative(where, "margin_m", margin_m);
-  if (speed_steps < 1 || speed_steps > 1000) fail_argument(where, "speed_steps", speed_steps, "must be in [1, 1000]");
 }
 
 void ControllerParams::validate() const {
@@ -112,17 +98,13 @@ void ControllerParams::validate() const {
   geometry.validate();
   if (custom_regions) custom_regions->validate();
   const char* where = "ControllerParams";
-  require_positive(where, "energy_cap", energy_cap);
   require_non_negative(where, "clutter_floor", clutter_floor);
   require_non_negative(where, "steering_full_speed_m_s", steering_full_speed_m_s);
-  if (!(clutter_floor < energy_cap)) fail_argument(where, "clutter_floor", clutter_floor, "must be < energy_cap");
-  if (energy_cap > 1.0e6) fail_argument(where, "energy_cap", energy_cap, "must be <= 1e6 (float sums stay finite)");
+  if (!(clutter_floor < kEnergyCap))
+    fail_argument(where, "clutter_floor", clutter_floor, "must be < " + detail::to_text(kEnergyCap) + " (the energy cap)");
   if (ca.omega_rad_s > limits.omega_max_rad_s)
     fail_argument(where, "ca.omega_rad_s", ca.omega_rad_s,
                   "must be <= limits.omega_max_rad_s = " + detail::to_text(limits.omega_max_rad_s));
-  if (ca.reverse_v_m_s < limits.v_min_m_s)
-    fail_argument(where, "ca.reverse_v_m_s", ca.reverse_v_m_s,
-                  "must be >= limits.v_min_m_s = " + detail::to_text(limits.v_min_m_s));
 }
 
 }  // namespace afnav

@@ -1,4 +1,4 @@
-#include "afnav/control/controller/region_sums.hpp"
+#include "control/controller/region_sums.hpp"
 
 #include <algorithm>
 #include <cstring>

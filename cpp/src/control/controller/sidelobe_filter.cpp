@@ -1,9 +1,9 @@
-#include "afnav/control/controller/sidelobe_filter.hpp"
+#include "control/controller/sidelobe_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "afnav/control/controller/region_sums.hpp"
+#include "control/controller/region_sums.hpp"
 
 namespace afnav {
 

@@ -1,4 +1,4 @@
-#include "afnav/control/controller/sparse_mask.hpp"
+#include "control/controller/sparse_mask.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,12 @@
 #include "afnav/control/flow.hpp"
 
 namespace afnav {
+namespace {
+// A sensor that sees fewer cells of a flow line than this ignores the line [cells]: a line that only
+// grazes the field of view (at d beyond a side sensor's range) averages over a few cells of one
+// wall point and would read as a wall along the whole line.
+constexpr std::size_t kMinLineCells = 10;
+}  // namespace
 
 RunMask run_mask(const TernaryMask& mask) {
   const PolarGrid& g = mask.grid;
@@ -40,8 +46,7 @@ RunMask run_mask(const TernaryMask& mask) {
   return out;
 }
 
-LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n,
-                          const FlowFollowingParams& aff) {
+LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n) {
   LineMasks out;
   out.begin.reserve(static_cast<std::size_t>(n) + 1);
   out.begin.push_back(0);
@@ -56,7 +61,7 @@ LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const
       out.cell.push_back(static_cast<std::uint32_t>(grid.index(i, k)));
       out.sqrt_r.push_back(static_cast<float>(std::sqrt(grid.range_m(i))));
     }
-    if (out.cell.size() - first < static_cast<std::size_t>(aff.min_line_cells)) {
+    if (out.cell.size() - first < kMinLineCells) {
       out.cell.resize(first);
       out.sqrt_r.resize(first);
     }
@@ -112,7 +117,7 @@ std::vector<TernaryMask> region_masks(const std::vector<const Region*>& regions,
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
                                const ControllerRegions& regions, const double* d_m, int n,
-                               const FlowFollowingParams& aff, const Region* record) {
+                               const Region* record) {
   mount.validate();
   grid.validate();
   const Region empty{};
@@ -135,7 +140,7 @@ SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
   m.oa = std::move(runs[2]);
   m.rcf = std::move(runs[3]);
   m.record = std::move(runs[4]);
-  m.aff = flow_line_masks(mount, grid, d_m, n, aff);
+  m.aff = flow_line_masks(mount, grid, d_m, n);
   return m;
 }
 

@@ -1,4 +1,4 @@
-#include "afnav/control/controller/wall_peaks.hpp"
+#include "control/controller/wall_peaks.hpp"
 
 #include <algorithm>
 #include <cmath>

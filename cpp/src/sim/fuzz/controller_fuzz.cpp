@@ -77,10 +77,7 @@ bool make_controller(Draw& d, std::vector<LayeredController>& slot) {
   if (d.chance(0.2)) p.clutter_floor = d.uniform(0.0, 0.2);
   if (d.chance(0.2)) p.steering_full_speed_m_s = 0.0;
   if (d.chance(0.2)) p.stop_when_blind = false;
-  if (d.chance(0.2)) p.energy_cap = d.uniform(0.5, 1e6);
-  if (d.chance(0.2)) p.aff.min_line_cells = d.integer(1, 20);
   if (d.chance(0.2)) p.guard.horizon_s = d.uniform(0.0, 3.0);
-  if (d.chance(0.1)) p.memory.capacity = d.integer(1, 64);
   if (d.chance(0.1)) p.limits.v_min_m_s = d.uniform(-0.5, 0.0), p.limits.v_max_m_s = d.uniform(0.05, 2.0);
   try {
     slot.clear();

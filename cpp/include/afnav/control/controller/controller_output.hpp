@@ -4,11 +4,39 @@
 #include <array>
 #include <cstdint>
 
-#include "afnav/control/controller/capacity.hpp"
-#include "afnav/control/controller/region_sums.hpp"
-#include "afnav/control/controller/wall_peaks.hpp"
-
 namespace afnav {
+
+// Fixed capacities of the controller's per-tick data, so that a tick never touches the heap.
+inline constexpr int kMaxSensors = 8;             // sensors per layout [sensors]
+inline constexpr int kMaxLateralDistances = 128;  // AFF lateral distances d, both sides together [count]
+
+// The sums a region layer needs from the masked energyscapes (cells clamped into [0, 1000] as they
+// are read, then counted above the clutter floor), fused over the sensors used.
+struct RegionSums {
+  double peak = 0.0;             // largest cell amplitude E |M| (activation: peak > T) [amplitude]
+  double sum = 0.0;              // sum E |M| (unsigned mask) [amplitude]
+  double signed_sum = 0.0;       // sum E M (+ left) [amplitude]
+  double signed_inv_r2 = 0.0;    // sum E M / r^2, the steering numerator [amplitude / m^2]
+  std::uint32_t cells = 0;       // mask cells read
+  std::uint32_t sanitised = 0;   // of those, NaN, negative, or above the cap
+  std::uint32_t remembered = 0;  // echoes from the echo memory counted in
+
+  void add(const RegionSums& other);  // fusion over sensors (the paper's sum over j; max for peak)
+  // sum(E M / r^2) / sum(E |M|) [1/m^2], in [-max 1/r^2, max 1/r^2]; 0 when the region is empty.
+  double steering_ratio_per_m2() const;
+};
+
+// The best peak of the fused alignment profile Gamma(d) on one side of the robot (AFF layer).
+struct WallPeak {
+  bool found = false;
+  int index = -1;      // index into the lateral distances of the grid peak
+  double d_m = 0.0;    // refined lateral distance, signed (+ left) [m]
+  double gamma = 0.0;  // Gamma at the grid peak [amplitude sqrt(m)]
+};
+
+struct WallPeaks {
+  WallPeak left, right;
+};
 
 enum class ActiveLayer : std::uint8_t {
   input = 0,            // no layer active: the input velocities (limited) pass through
@@ -54,7 +82,7 @@ struct ControllerOutput {
   bool input_sanitised = false;   // v_in or omega_in was not finite
   bool v_limited = false;         // the layer's V was outside [v_min, v_max]
   bool omega_limited = false;     // the layer's |omega| exceeded omega_max
-  bool arc_guarded = false;       // the arc guard lowered V (arc_guard.hpp)
+  bool arc_guarded = false;       // the arc guard lowered V (docs/controller.md "The arc guard")
   double v_unguarded_m_s = 0.0;   // V before the arc guard (within the limits) [m/s]
 
   LayerReport ca, ca_rear, oa, rcf;

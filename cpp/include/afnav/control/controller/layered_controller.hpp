@@ -10,14 +10,12 @@
 // never throws and never allocates. Energyscapes: float32, row-major [range, azimuth] over the grid.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "afnav/control/controller/controller_output.hpp"
-#include "afnav/control/controller/echo_memory.hpp"
-#include "afnav/control/controller/frame_check.hpp"
-#include "afnav/control/controller/layer_laws.hpp"
 #include "afnav/control/controller/params.hpp"
-#include "afnav/control/controller/sparse_mask.hpp"
+#include "afnav/control/controller/remembered_echo.hpp"
 #include "afnav/control/polar_grid.hpp"
 #include "afnav/control/sensor_mount.hpp"
 
@@ -34,6 +32,12 @@ class LayeredController {
  public:
   // 1..kMaxSensors mounts. Throws InvalidArgument on an invalid layout, grid or parameters.
   LayeredController(std::vector<SensorMount> layout, PolarGrid grid = {}, ControllerParams params = {});
+  // Copies are independent controllers in the same state (masks, echo memory, layer state).
+  LayeredController(const LayeredController& other);
+  LayeredController& operator=(const LayeredController& other);
+  LayeredController(LayeredController&& other) noexcept;
+  LayeredController& operator=(LayeredController&& other) noexcept;
+  ~LayeredController();
 
   // One tick. energyscapes[j] for j < sensor_count(): sensor j's energyscape, or nullptr when it is
   // missing this tick. v_in / omega_in: the input velocities [m/s], [rad/s]. A frame with a NaN or
@@ -62,17 +66,22 @@ class LayeredController {
   int lateral_distance_count() const { return n_lateral_; }
   double lateral_distance_m(int i) const { return lateral_m_[static_cast<std::size_t>(i)]; }
   MaskStatistics mask_statistics(int sensor) const;
-  const SensorMasks& masks(int sensor) const { return masks_[static_cast<std::size_t>(sensor)]; }
   // Every cell a tick can read from sensor j's energyscape (the CA, CA-rear, OA and RCF region runs,
-  // the echo memory's record region and the AFF flow-line cells): flat indices range * n_azimuths + azimuth, sorted, unique. A renderer may leave
-  // every other cell out. Throws InvalidArgument for a sensor out of range.
+  // the echo memory's record region and the AFF flow-line cells): flat indices range * n_azimuths +
+  // azimuth, sorted, unique. A renderer may leave every other cell out. Throws InvalidArgument for
+  // a sensor out of range.
   std::vector<std::uint32_t> cells_read(int sensor) const;
 
   // State carried between ticks.
-  const EchoMemory& memory() const { return memory_; }
-  int ca_consecutive() const { return ca_consecutive_; }
-  bool has_previous_wall() const { return has_d_p_; }
-  double previous_wall_m() const { return d_p_m_; }
+  // The echo memory's points after the last tick: this tick's echoes (age 0) and the remembered ones.
+  const std::vector<RememberedEcho>& remembered_echoes() const;
+  int ca_consecutive() const;
+  bool has_previous_wall() const;
+  double previous_wall_m() const;
+
+  // The precomputed masks and the state between ticks (private to afnav::control and its tests).
+  struct State;
+  const State& state() const { return *state_; }
 
  private:
   template <typename Clock>
@@ -82,27 +91,9 @@ class LayeredController {
   std::vector<SensorMount> layout_;
   PolarGrid grid_;
   ControllerParams params_;
-  std::vector<SensorMasks> masks_;
-  std::vector<CellRuns> read_runs_;       // per sensor: cells_read() as runs (the frame check)
-  std::vector<CellRuns> unscanned_runs_;  // per sensor: those of them no region or flow-line scan reads
-  ControllerRegions regions_;     // the regions in effect (the echo memory tests its echoes against them)
-  std::vector<float> row_floor_;  // clutter floor per range row (ControllerParams::clutter_floor)
-  std::vector<int> first_row_;    // scratch of remember_region_echoes, one per azimuth
-  std::vector<float> first_amplitude_;
-  SidelobeFilter ghosts_;         // the memory's sidelobe ghost test (off without an envelope)
-  EchoMemory memory_;
-  Command last_command_;          // the previous tick's output (what the robot did since)
-  bool has_odometry_ = false;     // set_odometry() since the last step
-  Command odometry_;              // its measured (v, omega)
   int n_lateral_ = 0;
   std::array<double, kMaxLateralDistances> lateral_m_{};
-  std::array<bool, kMaxSensors> stale_{};
-  // State (paper: consecutive CA activations, previous wall distance d_p).
-  int ca_consecutive_ = 0;
-  int ca_turn_sign_ = 1;
-  bool ca_acted_last_seen_tick_ = false;  // CA acted on the last tick that had a usable sensor
-  bool has_d_p_ = false;
-  double d_p_m_ = 0.0;
+  std::unique_ptr<State> state_;  // allocated once, at construction
 };
 
 }  // namespace afnav

@@ -24,12 +24,12 @@ class LayeredPolicy final : public CommandPolicy {
   // The echo memory's points: the nearest echoes round the robot seen this tick, and the remembered ones.
   void obstacle_points(std::vector<Eigen::Vector2d>& points) const override {
     points.clear();
-    for (const RememberedEcho& e : ctrl_.memory().echoes())
+    for (const RememberedEcho& e : ctrl_.remembered_echoes())
       points.push_back(e.position_m);
   }
   void obstacle_point_ages(std::vector<float>& ages_s) const override {
     ages_s.clear();
-    for (const RememberedEcho& e : ctrl_.memory().echoes())
+    for (const RememberedEcho& e : ctrl_.remembered_echoes())
       ages_s.push_back(e.age_s);
   }
 

@@ -41,9 +41,8 @@ struct LineMasks {
 
 // For each lateral distance d_m[n] (robot frame, + left) the cells of the sensor's grid on the
 // linear-motion flow line of y = d: at every azimuth the range cell nearest to the exact line. A
-// line with fewer than min_line_cells cells is left empty.
-LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n,
-                          const FlowFollowingParams& aff);
+// line with fewer than 10 cells is left empty (the sensor barely sees it).
+LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n);
 
 // Everything one sensor's tick reads.
 struct SensorMasks {
@@ -54,6 +53,6 @@ struct SensorMasks {
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
                                const ControllerRegions& regions, const double* d_m, int n,
-                               const FlowFollowingParams& aff, const Region* record = nullptr);
+                               const Region* record = nullptr);
 
 }  // namespace afnav

@@ -2,7 +2,7 @@
 // The control laws of the layers (paper Eqs. 12-17), as pure functions of the fused sums.
 // Signs: mask +1 = left of the robot, omega > 0 = turn left.
 #include "afnav/control/controller/params.hpp"
-#include "afnav/control/controller/region_sums.hpp"
+#include "control/controller/region_sums.hpp"
 
 namespace afnav {
 
@@ -15,10 +15,10 @@ struct Command {
 // inverse-square weight makes the closest reflector decide); `previous` when that sum is 0.
 int collision_turn_sign(const RegionSums& ca, int previous);
 
-// CA: V = 0 for the first reverse_after_ticks - 1 consecutive ticks, then reverse_v (0 while the rear
-// guard is occupied); omega = turn_sign * omega_rad_s.
+// CA: V = 0 for the first reverse_after_ticks - 1 consecutive ticks, then reverse_v_m_s (the
+// robot's v_min; 0 while the rear guard is occupied); omega = turn_sign * omega_rad_s.
 Command collision_avoidance(int consecutive_ticks, int turn_sign, bool rear_occupied,
-                            const CollisionAvoidanceParams& p);
+                            const CollisionAvoidanceParams& p, double reverse_v_m_s);
 
 // steer_scale multiplies every layer's steering correction (the lambda term): 1 is the paper's law;
 // the controller passes clamp(V_i / ControllerParams::steering_full_speed_m_s, 0, 1) (see there).

@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "afnav/control/controller/echo_memory.hpp"
 #include "afnav/control/controller/params.hpp"
+#include "afnav/control/controller/remembered_echo.hpp"
 
 namespace afnav {
 
@@ -27,7 +27,7 @@ struct GuardedSpeed {
   bool limited = false;  // smaller than the layers' V
 };
 
-// The largest V among v_m_s x k / speed_steps (k = speed_steps .. 1, or 0) whose arc with omega_rad_s
+// The largest V among v_m_s x k / 10 (k = 10 .. 1, or 0) whose arc with omega_rad_s
 // leaves V x horizon_s free of every echo, for a robot of robot_radius_m. V <= 0 is returned unchanged.
 GuardedSpeed guard_speed(const std::vector<RememberedEcho>& echoes, double v_m_s, double omega_rad_s,
                          double robot_radius_m, const ArcGuardParams& params);

@@ -5,7 +5,7 @@
 // obstacle that the CA, OA or RCF regions saw vanishes from every image once it comes closer than
 // that, or slips beside the robot; the guidance then steers into it (docs/controller.md, "Echo
 // memory"). The memory keeps the robot-frame position of the nearest echo of every azimuth within
-// record_radius_m of the robot's centre and above T_OA, moves it with the robot's own motion as the
+// record_radius_m of the robot's centre and above T_OA (EchoRecorder), moves it with the robot's own motion as the
 // acoustic-flow model moves a stationary reflector, and hands it to the CA and OA regions while no
 // used sensor can observe its place. An echo is forgotten as soon
 // as a sensor can observe its place again (the live image is then the truth; at the blind range's
@@ -16,22 +16,18 @@
 
 #include <Eigen/Core>
 
+#include "afnav/control/controller/controller_output.hpp"
 #include "afnav/control/controller/params.hpp"
-#include "afnav/control/controller/region_sums.hpp"
-#include "afnav/control/controller/sidelobe_filter.hpp"
+#include "afnav/control/controller/remembered_echo.hpp"
 #include "afnav/control/polar_grid.hpp"
 #include "afnav/control/regions.hpp"
 #include "afnav/control/sensor_mount.hpp"
 
 namespace afnav {
 
-struct RememberedEcho {
-  Eigen::Vector2d position_m{0.0, 0.0};  // robot frame (x forward, y left) [m]
-  float amplitude = 0.f;                 // above its row's clutter floor when seen [amplitude]
-  float age_s = 0.f;                     // time since it was last seen [s]
-  float seen_range_m = 0.f;              // its range from the sensor that saw it, then [m]; 0: unknown
-  Eigen::Vector2d sensor_m{0.0, 0.0};    // that sensor's position, robot frame [m]
-};
+// Most echoes held [echoes]: room for one echo per azimuth column (181) of 3 sensors over 7 ticks;
+// when full, a new echo replaces the oldest. Reserved once, so a tick never allocates.
+inline constexpr std::size_t kEchoMemoryCapacity = 4096;
 
 class EchoMemory {
  public:
@@ -42,11 +38,11 @@ class EchoMemory {
   // dropped.
   void predict(double v_m_s, double omega_rad_s, double dt_s);
   // Drops the echoes older than this tick (age > 0) that the sensor at `mount` can observe: range
-  // in the grid and azimuth within it, both with the params' margins; the live image speaks for
-  // those places. Within edge_band_m of the blind range's edge an echo is dropped only if the
-  // sensor's image shows an echo in its column (+-1 azimuth bin) no farther than its range +
-  // edge_tolerance_m: first_row[k] is the first row of column k with an echo this tick (-1: none;
-  // remember_region_echoes fills it). first_row == nullptr: no image, the band's echoes are kept.
+  // in the grid from its first range + 2 cm, azimuth 2 deg inside its edges; the live image speaks
+  // for those places. Within edge_band_m of the blind range's edge an echo is dropped only if the
+  // sensor's image shows an echo in its column (+-1 azimuth bin) no farther than its range + 5 cm:
+  // first_row[k] is the first row of column k with an echo this tick (-1: none;
+  // EchoRecorder::first_rows()). first_row == nullptr: no image, the band's echoes are kept.
   void forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row);
   // forget_observable_by() for every sensor flagged in `used`, without their images.
   void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
@@ -55,7 +51,7 @@ class EchoMemory {
   void add(const Eigen::Vector2d& position_m, float amplitude, float seen_range_m = 0.f,
            const Eigen::Vector2d& sensor_m = Eigen::Vector2d::Zero());
   // The factor an echo's amplitude counts with now: (seen range / range now from the same sensor,
-  // at least 0.05 m)^approach_gain_exponent, at most approach_gain_max; 1 when off or unknown.
+  // at least 0.05 m)^approach_gain_exponent, at most 8; 1 when off or unknown.
   double approach_gain(const RememberedEcho& e) const;
   // Adds the echoes inside `region` to `sums` as cells of their amplitude x approach_gain (side by
   // y, 1/r^2 by the distance from the robot's centre, at least 0.1 m), and counts them in
@@ -70,14 +66,5 @@ class EchoMemory {
   EchoMemoryParams params_;
   std::vector<RememberedEcho> echoes_;  // capacity reserved once: no allocation per tick
 };
-
-// The nearest cell of every azimuth column of a run mask (the sensor's record region) whose amplitude is above its row's
-// floor by more than `threshold`, as robot-frame points with that above-floor amplitude, into
-// memory. first_row is scratch of grid.n_azimuths ints. With an enabled `ghosts` filter, a cell the
-// array's sidelobes can explain (at most ghosts->bound()) is no echo: the column's first cell above
-// it is recorded instead.
-void remember_region_echoes(const RunMask& mask, const float* energyscape, float cap, const float* row_floor,
-                            float threshold, const SensorMount& mount, const PolarGrid& grid, int* first_row,
-                            float* first_amplitude, EchoMemory& memory, SidelobeFilter* ghosts = nullptr);
 
 }  // namespace afnav

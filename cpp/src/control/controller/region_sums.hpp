@@ -1,26 +1,17 @@
 #pragma once
-// The sums a region layer needs from the masked energyscapes, and the per-tick kernels that read the
-// precomputed masks. Cells are sanitised as they are read: NaN and negative -> 0, above the cap
+// The per-tick kernels that read the precomputed masks into RegionSums (controller_output.hpp) and
+// the flow lines' Gamma. Cells are sanitised as they are read: NaN and negative -> 0, above the cap
 // (and +inf) -> the cap; every such cell read is counted.
 #include <cstdint>
 
-#include "afnav/control/controller/sparse_mask.hpp"
+#include "afnav/control/controller/controller_output.hpp"
+#include "control/controller/sparse_mask.hpp"
 
 namespace afnav {
 
-struct RegionSums {
-  double peak = 0.0;           // largest cell amplitude E |M| (activation: peak > T)
-  double sum = 0.0;            // sum E |M| (unsigned mask)
-  double signed_sum = 0.0;     // sum E M (+ left)
-  double signed_inv_r2 = 0.0;  // sum E M / r^2 [1/m^2] (steering numerator)
-  std::uint32_t cells = 0;     // mask cells read
-  std::uint32_t sanitised = 0; // of those, NaN, negative, or above the cap
-  std::uint32_t remembered = 0;  // echoes from the echo memory counted in (echo_memory.hpp)
-
-  void add(const RegionSums& other);  // fusion over sensors (the paper's sum over j; max for peak)
-  // sum(E M / r^2) / sum(E |M|) [1/m^2], in [-max 1/r^2, max 1/r^2]; 0 when the region is empty.
-  double steering_ratio_per_m2() const;
-};
+// Every cell read above this (and +inf) counts as this [amplitude]: 250x a unit reflector at 0.5 m,
+// far above any echo, and float sums of a whole image stay finite.
+inline constexpr float kEnergyCap = 1000.f;
 
 inline float sanitise_amplitude(float e, float cap) { return e >= 0.f ? (e <= cap ? e : cap) : 0.f; }
 // The part of a (sanitised) amplitude above the clutter floor.

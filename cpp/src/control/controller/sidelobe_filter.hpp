@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "afnav/control/controller/sparse_mask.hpp"
 #include "afnav/control/polar_grid.hpp"
+#include "control/controller/sparse_mask.hpp"
 
 namespace afnav {
 

@@ -1,17 +1,8 @@
 #pragma once
 // Peaks of the fused alignment profile Gamma(d) on each side of the robot (AFF layer).
+#include "afnav/control/controller/controller_output.hpp"
+
 namespace afnav {
-
-struct WallPeak {
-  bool found = false;
-  int index = -1;        // index into the lateral distances of the grid peak
-  double d_m = 0.0;      // refined lateral distance, signed (+ left) [m]
-  double gamma = 0.0;    // Gamma at the grid peak [amplitude sqrt(m)]
-};
-
-struct WallPeaks {
-  WallPeak left, right;
-};
 
 // d_m: the lateral distances in ascending order, the first half right (< 0), the second left
 // (> 0), uniformly spaced on each side; gamma: the fused profile. On each side a peak is an interior
