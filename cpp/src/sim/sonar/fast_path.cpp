@@ -241,6 +241,15 @@ bool FastPath::echo_taps(const PointReflector& reflector, EchoTaps& e) {
 
 void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
                             float scale, float* out) {
+  fill_noise_whole(seed, noise_std);
+  sort_by_arrival(reflectors, n);
+  EchoTaps e;
+  for (const auto& visit : order_)
+    if (echo_taps(reflectors[static_cast<std::size_t>(visit.second)], e)) add_echo_whole(e);
+  magnitudes_whole(scale, out);
+}
+
+void FastPath::fill_noise_whole(std::uint64_t seed, float noise_std) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   if (noise_std > 0.0f && n_tiles_ > 0) {
     std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
@@ -261,53 +270,56 @@ void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std
   } else {
     std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
   }
-  sort_by_arrival(reflectors, n);
-  EchoTaps e;
-  for (const auto& visit : order_) {
-    if (!echo_taps(reflectors[static_cast<std::size_t>(visit.second)], e)) continue;
-    const int nb = e.nb, s = e.s;
-    const int* bins = e.bins;
-    const int* jt = e.jt;
-    const int* taps = e.taps;
-    const bool contiguous = e.contiguous;
-    const float cr = e.phases[0].real(), ci = e.phases[0].imag();
-    const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
-    const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
-    const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
-    for (int k = 0; k < na; ++k) {
-      const int q = col_q_[static_cast<std::size_t>(k)];
-      if (q < 0 || q + 1 >= n_du_) continue;
-      int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
-      if (contiguous) {     // from the tabulated bounds of this phase, without scanning
-        b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
-        b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
-      } else {
-        const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
-        const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-        if (lo > hi) continue;  // both rows below the threshold
-        while (b0 < b1 && jt[b0] < lo) ++b0;
-        while (b1 > b0 && jt[b1 - 1] > hi) --b1;
-      }
-      if (b0 >= b1) continue;
-      const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
-      float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
-      if (contiguous) {
-        const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
-        const float* r1 = r0 + 2 * n_sub_;
-        fast_path_two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
-                     b1 - b0);
-        continue;
-      }
-      const float* ph = reinterpret_cast<const float*>(e.phases);
-      for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
-        const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
-        const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
-        const float pr = ph[2 * b], pi = ph[2 * b + 1];
-        d[2 * bins[b]] += pr * wr - pi * wi;
-        d[2 * bins[b] + 1] += pr * wi + pi * wr;
-      }
+}
+
+void FastPath::add_echo_whole(const EchoTaps& e) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
+  const int nb = e.nb, s = e.s;
+  const int* bins = e.bins;
+  const int* jt = e.jt;
+  const int* taps = e.taps;
+  const bool contiguous = e.contiguous;
+  const float cr = e.phases[0].real(), ci = e.phases[0].imag();
+  const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
+  const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
+  const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
+  for (int k = 0; k < na; ++k) {
+    const int q = col_q_[static_cast<std::size_t>(k)];
+    if (q < 0 || q + 1 >= n_du_) continue;
+    int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
+    if (contiguous) {     // from the tabulated bounds of this phase, without scanning
+      b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
+      b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
+    } else {
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;  // both rows below the threshold
+      while (b0 < b1 && jt[b0] < lo) ++b0;
+      while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+    }
+    if (b0 >= b1) continue;
+    const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
+    float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
+    if (contiguous) {
+      const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
+      const float* r1 = r0 + 2 * n_sub_;
+      fast_path_two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                   b1 - b0);
+      continue;
+    }
+    const float* ph = reinterpret_cast<const float*>(e.phases);
+    for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
+      const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
+      const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
+      const float pr = ph[2 * b], pi = ph[2 * b + 1];
+      d[2 * bins[b]] += pr * wr - pi * wi;
+      d[2 * bins[b] + 1] += pr * wi + pi * wr;
     }
   }
+}
+
+void FastPath::magnitudes_whole(float scale, float* out) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
   // transpose to the energyscape's [range][azimuth].
   fast_path_magnitudes(reinterpret_cast<const float*>(acc_.data()), mag_.data(), nr * na, scale);

@@ -94,6 +94,27 @@ bool SceneReflectors::visible(const Eigen::Vector2d& p, int skip_a, int skip_b, 
 const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, const Pose2D& pose) {
   out_.clear();
   dropped_ = 0;
+  to_sensor_frame(scene, pose);
+  find_joints();
+  for (int i = 0; i < static_cast<int>(a_.size()); ++i) {
+    const WallSegment& seg = scene.segments[i];
+    const Eigen::Vector2d a = a_[i], e = b_[i] - a_[i];
+    const double len = e.norm();
+    const Eigen::Vector2d n(-e.y() / len, e.x() / len);  // a unit normal
+    // Nearest point of the segment; skip segments entirely out of range.
+    const double t = std::clamp(-a.dot(e) / (len * len), 0.0, 1.0);
+    const Eigen::Vector2d q = a + t * e;
+    const double d = q.norm();
+    if (d > params_.max_range_m || d <= 0.0) continue;
+    add_specular(i, seg, n, q, t, d);
+    add_diffuse(i, seg, a, e, n, len);
+    add_endpoints(i, scene);
+  }
+  add_circles(scene);
+  return out_;
+}
+
+void SceneReflectors::to_sensor_frame(const Scene& scene, const Pose2D& pose) {
   const double ch = std::cos(pose.heading_rad), sh = std::sin(pose.heading_rad);
   auto to_sensor = [&](const Eigen::Vector2d& w) {
     const double dx = w.x() - pose.x_m, dy = w.y() - pose.y_m;
@@ -102,8 +123,6 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
   const int ns = static_cast<int>(scene.segments.size()), nc = static_cast<int>(scene.circles.size());
   a_.resize(ns);
   b_.resize(ns);
-  joint_a_.assign(ns, -1);
-  joint_b_.assign(ns, -1);
   const std::size_t padded = static_cast<std::size_t>((ns + kSegmentLanes - 1) / kSegmentLanes * kSegmentLanes);
   seg_ax_.assign(padded, 0.0);
   seg_ay_.assign(padded, 0.0);
@@ -123,6 +142,12 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
     centers_[i] = to_sensor(scene.circles[i].center_m);
     radii_[i] = scene.circles[i].radius_m;
   }
+}
+
+void SceneReflectors::find_joints() {
+  const int ns = static_cast<int>(a_.size());
+  joint_a_.assign(ns, -1);
+  joint_b_.assign(ns, -1);
   const double tol = params_.joint_tolerance_m;
   for (int i = 0; i < ns; ++i)
     for (int j = 0; j < ns; ++j) {
@@ -133,74 +158,69 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
         if (slot < 0 && (near(p, a_[j], tol) || near(p, b_[j], tol))) slot = j;
       }
     }
+}
 
+void SceneReflectors::add_specular(int i, const WallSegment& seg, const Eigen::Vector2d& n, const Eigen::Vector2d& q,
+                                   double t, double d) {
+  // The mirror (image-source) echo 1 / (2 d), i.e. strength d / 2; off the segment's ends a lobe.
   const double b2 = 2.0 * params_.specular_lobe_rad * params_.specular_lobe_rad;
-  for (int i = 0; i < ns; ++i) {
-    const WallSegment& seg = scene.segments[i];
-    const Eigen::Vector2d a = a_[i], e = b_[i] - a_[i];
-    const double len = e.norm();
-    const Eigen::Vector2d n(-e.y() / len, e.x() / len);  // a unit normal
-    // Nearest point of the segment; skip segments entirely out of range.
-    const double t = std::clamp(-a.dot(e) / (len * len), 0.0, 1.0);
-    const Eigen::Vector2d q = a + t * e;
-    const double d = q.norm();
-    if (d > params_.max_range_m || d <= 0.0) continue;
-
-    // Specular point: the mirror (image-source) echo 1 / (2 d), i.e. strength d / 2.
-    {
-      double lobe = 1.0;
-      if (t <= 0.0 || t >= 1.0) {
-        const double cos_a = std::min(1.0, std::abs(n.dot(q)) / d);
-        const double ang = std::acos(cos_a);
-        lobe = std::exp(-ang * ang / b2);
-      }
-      const int partner = t <= 0.0 ? joint_a_[i] : (t >= 1.0 ? joint_b_[i] : -1);
-      if (lobe > 1e-3 && visible(q, i, partner, -1))
-        add(q, params_.specular_gain * seg.reflectivity * 0.5 * d * lobe, ReflectorKind::specular);
-    }
-
-    // Rough-surface scatterers, fixed along the segment.
-    if (seg.roughness > 0.0 && params_.diffuse_strength > 0.0) {
-      const double spacing = params_.diffuse_spacing_m;
-      const double base = params_.diffuse_strength * std::sqrt(spacing / 0.05) * seg.roughness;
-      const int count = static_cast<int>(std::floor(len / spacing));
-      for (int j = 0; j < count; ++j) {
-        const double s = (j + 0.5 + 0.8 * (unit_hash(i, j, 1) - 0.5)) * spacing;
-        const Eigen::Vector2d p = a + (s / len) * e;
-        const double r = p.norm();
-        if (r < params_.min_range_m || r > params_.max_range_m) continue;
-        const double cos_inc = std::abs(n.dot(p)) / r;
-        const double w = std::sqrt(-std::log(std::max(1e-12, 1.0 - unit_hash(i, j, 2))));  // Rayleigh, E[w^2] = 1
-        const double strength = base * cos_inc * w;
-        if (strength > 0.0 && visible(p, i, -1, -1)) add(p, strength, ReflectorKind::diffuse);
-      }
-    }
-
-    // Endpoints: free ends are edges; joints are concave corners or convex edges (once per joint).
-    for (int end = 0; end < 2; ++end) {
-      const Eigen::Vector2d v = end == 0 ? a_[i] : b_[i];
-      const Eigen::Vector2d other = end == 0 ? b_[i] : a_[i];
-      const int partner = end == 0 ? joint_a_[i] : joint_b_[i];
-      if (partner < 0) {
-        if (visible(v, i, -1, -1)) add(v, params_.edge_strength * seg.reflectivity, ReflectorKind::edge);
-        continue;
-      }
-      if (partner < i) continue;
-      const Eigen::Vector2d far = (a_[partner] - v).norm() < tol ? b_[partner] : a_[partner];
-      const Eigen::Vector2d u1 = other - v, u2 = far - v, s = -v;  // s: from the joint to the sensor
-      const double wedge = cross(u1, u2);
-      if (std::abs(wedge) < 1e-9 * u1.norm() * u2.norm()) continue;  // straight continuation
-      const bool inside = (cross(u1, s) * wedge > 0.0) && (cross(s, u2) * wedge > 0.0);
-      const double refl = std::min(seg.reflectivity, scene.segments[partner].reflectivity);
-      if (!visible(v, i, partner, -1)) continue;
-      if (inside)
-        add(v, params_.corner_gain * refl * 0.5 * v.norm(), ReflectorKind::corner);
-      else
-        add(v, params_.edge_strength * refl, ReflectorKind::edge);
-    }
+  double lobe = 1.0;
+  if (t <= 0.0 || t >= 1.0) {
+    const double cos_a = std::min(1.0, std::abs(n.dot(q)) / d);
+    const double ang = std::acos(cos_a);
+    lobe = std::exp(-ang * ang / b2);
   }
+  const int partner = t <= 0.0 ? joint_a_[i] : (t >= 1.0 ? joint_b_[i] : -1);
+  if (lobe > 1e-3 && visible(q, i, partner, -1))
+    add(q, params_.specular_gain * seg.reflectivity * 0.5 * d * lobe, ReflectorKind::specular);
+}
 
-  for (int i = 0; i < nc; ++i) {
+void SceneReflectors::add_diffuse(int i, const WallSegment& seg, const Eigen::Vector2d& a, const Eigen::Vector2d& e,
+                                  const Eigen::Vector2d& n, double len) {
+  if (!(seg.roughness > 0.0 && params_.diffuse_strength > 0.0)) return;
+  const double spacing = params_.diffuse_spacing_m;
+  const double base = params_.diffuse_strength * std::sqrt(spacing / 0.05) * seg.roughness;
+  const int count = static_cast<int>(std::floor(len / spacing));
+  for (int j = 0; j < count; ++j) {
+    const double s = (j + 0.5 + 0.8 * (unit_hash(i, j, 1) - 0.5)) * spacing;
+    const Eigen::Vector2d p = a + (s / len) * e;
+    const double r = p.norm();
+    if (r < params_.min_range_m || r > params_.max_range_m) continue;
+    const double cos_inc = std::abs(n.dot(p)) / r;
+    const double w = std::sqrt(-std::log(std::max(1e-12, 1.0 - unit_hash(i, j, 2))));  // Rayleigh, E[w^2] = 1
+    const double strength = base * cos_inc * w;
+    if (strength > 0.0 && visible(p, i, -1, -1)) add(p, strength, ReflectorKind::diffuse);
+  }
+}
+
+void SceneReflectors::add_endpoints(int i, const Scene& scene) {
+  const WallSegment& seg = scene.segments[i];
+  const double tol = params_.joint_tolerance_m;
+  for (int end = 0; end < 2; ++end) {
+    const Eigen::Vector2d v = end == 0 ? a_[i] : b_[i];
+    const Eigen::Vector2d other = end == 0 ? b_[i] : a_[i];
+    const int partner = end == 0 ? joint_a_[i] : joint_b_[i];
+    if (partner < 0) {
+      if (visible(v, i, -1, -1)) add(v, params_.edge_strength * seg.reflectivity, ReflectorKind::edge);
+      continue;
+    }
+    if (partner < i) continue;  // once per joint
+    const Eigen::Vector2d far = (a_[partner] - v).norm() < tol ? b_[partner] : a_[partner];
+    const Eigen::Vector2d u1 = other - v, u2 = far - v, s = -v;  // s: from the joint to the sensor
+    const double wedge = cross(u1, u2);
+    if (std::abs(wedge) < 1e-9 * u1.norm() * u2.norm()) continue;  // straight continuation
+    const bool inside = (cross(u1, s) * wedge > 0.0) && (cross(s, u2) * wedge > 0.0);
+    const double refl = std::min(seg.reflectivity, scene.segments[partner].reflectivity);
+    if (!visible(v, i, partner, -1)) continue;
+    if (inside)
+      add(v, params_.corner_gain * refl * 0.5 * v.norm(), ReflectorKind::corner);
+    else
+      add(v, params_.edge_strength * refl, ReflectorKind::edge);
+  }
+}
+
+void SceneReflectors::add_circles(const Scene& scene) {
+  for (int i = 0; i < static_cast<int>(centers_.size()); ++i) {
     const double dc = centers_[i].norm(), a = radii_[i];
     if (dc <= a) continue;
     const Eigen::Vector2d q = centers_[i] * (1.0 - a / dc);
@@ -209,7 +229,6 @@ const std::vector<PointReflector>& SceneReflectors::extract(const Scene& scene, 
       add(q, params_.circle_gain * scene.circles[i].reflectivity * 0.5 * d * std::sqrt(a / (a + d)),
           ReflectorKind::circle);
   }
-  return out_;
 }
 
 }  // namespace afnav::sim

@@ -2,9 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace afnav::sim::detail {
 namespace {
+
+// Moves m.target on to the next waypoint (the first after the last if the path loops); false, and
+// m.stopped, when a non-looping path has no next one.
+bool advance_target(const AgentSpec& spec, AgentMotion& m) {
+  if (m.target + 1 < static_cast<int>(spec.waypoints_m.size())) {
+    ++m.target;
+  } else if (spec.loop) {
+    m.target = 0;
+  } else {
+    m.stopped = true;
+    return false;
+  }
+  return true;
+}
 
 // The velocity [m/s] that carries the agent speed_m_s * dt_s along its path in one step of dt_s
 // from position p_m at time t_s, turning at waypoints within the step (their corners are cut by
@@ -24,14 +39,7 @@ Eigen::Vector2d agent_velocity(const AgentSpec& spec, AgentMotion& m, const Eige
     }
     q = spec.waypoints_m[m.target];
     left_m -= dist;
-    if (m.target + 1 < n) {
-      ++m.target;
-    } else if (spec.loop) {
-      m.target = 0;
-    } else {
-      m.stopped = true;
-      break;
-    }
+    if (!advance_target(spec, m)) break;
   }
   return (q - p_m) / dt_s;
 }
@@ -125,122 +133,170 @@ bool plan_sidestep(const AgentSpec& spec, const Eigen::Vector2d& p_m, const Eige
   return false;
 }
 
+// One physics step of an agent: what agent_step's phases share. along_m, on_path and lateral_m
+// place the agent relative to the path of its side step (phases kOut .. kBack).
+struct AgentStep {
+  const AgentSpec& spec;
+  AgentMotion& m;
+  const Eigen::Vector2d& p_m;
+  double t_s, dt_s;
+  const Eigen::Vector2d& robot_m;
+  double robot_radius_m;
+  const SidestepFree& free;
+  double side_speed;           // the sideways moves' speed [m/s]
+  Eigen::Vector2d n;           // the path's left normal
+  double along_m;              // along the path from its origin [m]
+  Eigen::Vector2d on_path;     // the agent's foot point on the path [m]
+  double lateral_m;            // off the path towards the lane [m], >= 0 on the lane's side
+
+  Eigen::Vector2d hold() {
+    m.held_s += dt_s;
+    return Eigen::Vector2d::Zero();
+  }
+  bool waited_enough() const { return m.held_s >= spec.yield_patience_s - 0.5 * dt_s; }
+  bool blocks_path() const { return robot_blocks_path(spec, on_path, m.u, robot_m, robot_radius_m); }
+  bool in_path(const Eigen::Vector2d& u) const { return robot_in_path(spec, p_m, u, robot_m, robot_radius_m); }
+  bool in_sideways_path(const Eigen::Vector2d& d) const {
+    return robot_in_sideways_path(spec, p_m, d, robot_m, robot_radius_m);
+  }
+};
+
+// Each phase's step: a velocity [m/s] for this step, or none when the phase has ended and the next
+// one (kOut -> kPass -> kBack -> kWalk) takes this step.
+using PhaseStep = std::optional<Eigen::Vector2d>;
+
+// kOut: sideways to the lane, holding for a robot in the way; back once the robot no longer
+// blocks the path, or after yield_patience_s of holding.
+PhaseStep step_out(AgentStep& a) {
+  AgentMotion& m = a.m;
+  if (!a.blocks_path()) {
+    m.phase = AgentPhase::kBack;
+    return std::nullopt;
+  }
+  if (a.lateral_m >= m.offset_m - kSidestepTolerance) {
+    m.phase = AgentPhase::kPass;
+    return std::nullopt;
+  }
+  const Eigen::Vector2d dir = m.side * a.n;
+  if (a.in_sideways_path(dir)) {
+    if (a.waited_enough()) m.phase = AgentPhase::kBack;
+    return a.hold();
+  }
+  m.held_s = 0.0;
+  return std::min(a.side_speed, (m.offset_m - a.lateral_m) / a.dt_s) * dir;
+}
+
+// kPass: along the lane past the robot, holding for one ahead; back at the lane's planned end, once
+// the robot no longer blocks the path, or after yield_patience_s of holding.
+PhaseStep step_pass(AgentStep& a) {
+  AgentMotion& m = a.m;
+  if (a.along_m >= m.pass_m - kSidestepTolerance || !a.blocks_path()) {
+    m.phase = AgentPhase::kBack;
+    return std::nullopt;
+  }
+  if (a.in_path(m.u)) {
+    if (a.waited_enough()) m.phase = AgentPhase::kBack;
+    return a.hold();
+  }
+  m.held_s = 0.0;
+  return std::min(a.spec.speed_m_s, (m.pass_m - a.along_m) / a.dt_s) * m.u;
+}
+
+// kBack, the robot in the way back: walk on, parallel to the path (inside the rectangle the static
+// world was checked for), if the robot is not ahead there either, else wait; blocked for
+// yield_patience_s, give up stepping back and walk on from here, straight to the waypoint, or,
+// level with it (a turning point the robot stands at), to the next.
+Eigen::Vector2d step_back_blocked(AgentStep& a) {
+  AgentMotion& m = a.m;
+  if (a.along_m < m.lane_m - kSidestepTolerance && !a.in_path(m.u)) {
+    m.held_s = 0.0;
+    return std::min(a.spec.speed_m_s, (m.lane_m - a.along_m) / a.dt_s) * m.u;
+  }
+  if (!a.waited_enough()) return a.hold();
+  const double target_along_m = (a.spec.waypoints_m[m.target] - m.origin).dot(m.u);
+  if (a.along_m >= target_along_m - kSidestepTolerance) advance_target(a.spec, m);
+  m.phase = AgentPhase::kWalk;
+  m.held_s = 0.0;
+  return Eigen::Vector2d::Zero();
+}
+
+// kBack: sideways onto the path; there, walks on.
+PhaseStep step_back(AgentStep& a) {
+  AgentMotion& m = a.m;
+  if (a.lateral_m > kSidestepTolerance) {
+    const Eigen::Vector2d dir = -m.side * a.n;
+    if (a.in_sideways_path(dir)) return step_back_blocked(a);
+    m.held_s = 0.0;
+    return std::min(a.side_speed, a.lateral_m / a.dt_s) * dir;
+  }
+  m.phase = AgentPhase::kWalk;  // back on its path: walks on (and yields again if need be)
+  m.held_s = 0.0;
+  return std::nullopt;
+}
+
+// Yielding on its path (the robot in the strip ahead, the agent moving along u), after
+// yield_patience_s: plans a side step round the robot; with no room and the robot level with or
+// beyond the waypoint it walks to (a turning point), it turns round there and then, to the next
+// waypoint, as a person would, instead of waiting for ever (an AGV turning at a hall's corner, the
+// robot in the corner). Returns whether it did either (it then stands still this step).
+bool give_way(AgentStep& a, const Eigen::Vector2d& u_walk) {
+  AgentMotion& m = a.m;
+  const AgentSpec& spec = a.spec;
+  const Eigen::Vector2d to_target = spec.waypoints_m[m.target] - a.p_m;
+  const Eigen::Vector2d u = to_target.norm() > 0.0 ? Eigen::Vector2d(to_target.normalized()) : u_walk;
+  SidestepPlan plan;
+  if (plan_sidestep(spec, a.p_m, u, spec.waypoints_m[m.target], a.robot_m, a.robot_radius_m, a.free, plan)) {
+    m.phase = AgentPhase::kOut;
+    m.origin = plan.origin;
+    m.u = plan.u;
+    m.side = plan.side;
+    m.offset_m = plan.offset_m;
+    m.pass_m = plan.pass_m;
+    m.lane_m = plan.lane_m;
+    m.held_s = 0.0;
+    return true;  // starts stepping out on the next step
+  }
+  if ((spec.waypoints_m[m.target] - a.p_m).dot(u) <= (a.robot_m - a.p_m).dot(u) &&
+      (m.target + 1 < static_cast<int>(spec.waypoints_m.size()) || spec.loop)) {
+    m.target = m.target + 1 < static_cast<int>(spec.waypoints_m.size()) ? m.target + 1 : 0;
+    m.held_s = 0.0;
+    return true;
+  }
+  return false;
+}
+
+// kWalk: along its path; yields (holds still, its path state unchanged) while the robot is in the
+// strip ahead, and after yield_patience_s gives way.
+Eigen::Vector2d step_walk(AgentStep& a) {
+  AgentMotion next = a.m;
+  const Eigen::Vector2d v = agent_velocity(a.spec, next, a.p_m, a.t_s, a.dt_s);
+  const double speed = v.norm();
+  if (speed > 0.0 && a.in_path(v / speed)) {
+    const bool patient = a.spec.yield_patience_s > 0.0 && a.spec.yield_distance_m > 0.0;
+    if (patient && a.waited_enough() && give_way(a, Eigen::Vector2d(v / speed))) return Eigen::Vector2d::Zero();
+    return a.hold();
+  }
+  next.held_s = 0.0;
+  a.m = next;
+  return v;
+}
+
 }  // namespace
 
 Eigen::Vector2d agent_step(const AgentSpec& spec, AgentMotion& m, const Eigen::Vector2d& p_m, double t_s, double dt_s,
                            const Eigen::Vector2d& robot_m, double robot_radius_m, const SidestepFree& free) {
-  const double side_speed = kSidestepSpeedShare * spec.speed_m_s;
-  const double patience_s = spec.yield_patience_s;
-  const bool patient = patience_s > 0.0 && spec.yield_distance_m > 0.0;
-  auto hold = [&]() -> Eigen::Vector2d {
-    m.held_s += dt_s;
-    return Eigen::Vector2d::Zero();
-  };
-  auto waited_enough = [&] { return m.held_s >= patience_s - 0.5 * dt_s; };
   const Eigen::Vector2d n(-m.u.y(), m.u.x());
-  // Where the agent is relative to its path (phases kOut .. kBack).
   const double along_m = (p_m - m.origin).dot(m.u);
   const Eigen::Vector2d on_path = m.origin + along_m * m.u;
-  const double lateral_m = (p_m - on_path).dot(n) * m.side;  // >= 0 towards the lane
-
-  if (m.phase == AgentPhase::kOut) {
-    if (!robot_blocks_path(spec, on_path, m.u, robot_m, robot_radius_m)) {
-      m.phase = AgentPhase::kBack;
-    } else if (lateral_m >= m.offset_m - kSidestepTolerance) {
-      m.phase = AgentPhase::kPass;
-    } else {
-      const Eigen::Vector2d dir = m.side * n;
-      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) {
-        if (waited_enough()) m.phase = AgentPhase::kBack;
-        return hold();
-      }
-      m.held_s = 0.0;
-      return std::min(side_speed, (m.offset_m - lateral_m) / dt_s) * dir;
-    }
-  }
-  if (m.phase == AgentPhase::kPass) {
-    if (along_m >= m.pass_m - kSidestepTolerance || !robot_blocks_path(spec, on_path, m.u, robot_m, robot_radius_m)) {
-      m.phase = AgentPhase::kBack;
-    } else {
-      if (robot_in_path(spec, p_m, m.u, robot_m, robot_radius_m)) {
-        if (waited_enough()) m.phase = AgentPhase::kBack;
-        return hold();
-      }
-      m.held_s = 0.0;
-      return std::min(spec.speed_m_s, (m.pass_m - along_m) / dt_s) * m.u;
-    }
-  }
-  if (m.phase == AgentPhase::kBack) {
-    if (lateral_m > kSidestepTolerance) {
-      const Eigen::Vector2d dir = -m.side * n;
-      if (robot_in_sideways_path(spec, p_m, dir, robot_m, robot_radius_m)) {
-        // The robot is in the way back: walk on, parallel to its path (inside the rectangle the
-        // static world was checked for), if the robot is not ahead there either, else wait.
-        if (along_m < m.lane_m - kSidestepTolerance && !robot_in_path(spec, p_m, m.u, robot_m, robot_radius_m)) {
-          m.held_s = 0.0;
-          return std::min(spec.speed_m_s, (m.lane_m - along_m) / dt_s) * m.u;
-        }
-        if (waited_enough()) {
-          // Blocked for yield_patience_s: it gives up stepping back and walks on from here, straight
-          // to its waypoint, or, level with it (a turning point the robot stands at), to the next.
-          const double target_along_m = (spec.waypoints_m[m.target] - m.origin).dot(m.u);
-          if (along_m >= target_along_m - kSidestepTolerance) {
-            if (m.target + 1 < static_cast<int>(spec.waypoints_m.size())) {
-              ++m.target;
-            } else if (spec.loop) {
-              m.target = 0;
-            } else {
-              m.stopped = true;
-            }
-          }
-          m.phase = AgentPhase::kWalk;
-          m.held_s = 0.0;
-          return Eigen::Vector2d::Zero();
-        }
-        return hold();
-      }
-      m.held_s = 0.0;
-      return std::min(side_speed, lateral_m / dt_s) * dir;
-    }
-    m.phase = AgentPhase::kWalk;  // back on its path: walks on (and yields again if need be)
-    m.held_s = 0.0;
-  }
-
-  AgentMotion next = m;
-  const Eigen::Vector2d v = agent_velocity(spec, next, p_m, t_s, dt_s);
-  const double speed = v.norm();
-  if (speed > 0.0 && robot_in_path(spec, p_m, v / speed, robot_m, robot_radius_m)) {
-    // Yields: holds still, its path state unchanged; after yield_patience_s, steps round the robot.
-    if (patient && waited_enough()) {
-      const Eigen::Vector2d to_target = spec.waypoints_m[m.target] - p_m;
-      const Eigen::Vector2d u = to_target.norm() > 0.0 ? Eigen::Vector2d(to_target.normalized()) : Eigen::Vector2d(v / speed);
-      SidestepPlan plan;
-      if (plan_sidestep(spec, p_m, u, spec.waypoints_m[m.target], robot_m, robot_radius_m, free, plan)) {
-        m.phase = AgentPhase::kOut;
-        m.origin = plan.origin;
-        m.u = plan.u;
-        m.side = plan.side;
-        m.offset_m = plan.offset_m;
-        m.pass_m = plan.pass_m;
-        m.lane_m = plan.lane_m;
-        m.held_s = 0.0;
-        return Eigen::Vector2d::Zero();  // starts stepping out on the next step
-      }
-      // No room to step round, and the robot stands level with or beyond the waypoint it walks to
-      // (a turning point): it turns round there and then, to the next waypoint, as a person would,
-      // instead of waiting for ever (an AGV turning at a hall's corner, the robot in the corner).
-      if ((spec.waypoints_m[m.target] - p_m).dot(u) <= (robot_m - p_m).dot(u) &&
-          (m.target + 1 < static_cast<int>(spec.waypoints_m.size()) || spec.loop)) {
-        m.target = m.target + 1 < static_cast<int>(spec.waypoints_m.size()) ? m.target + 1 : 0;
-        m.held_s = 0.0;
-        return Eigen::Vector2d::Zero();
-      }
-    }
-    return hold();
-  }
-  next.held_s = 0.0;
-  m = next;
-  return v;
+  AgentStep a{spec, m, p_m, t_s, dt_s, robot_m, robot_radius_m, free, kSidestepSpeedShare * spec.speed_m_s,
+              n, along_m, on_path, (p_m - on_path).dot(n) * m.side};
+  if (m.phase == AgentPhase::kOut)
+    if (const PhaseStep v = step_out(a)) return *v;
+  if (m.phase == AgentPhase::kPass)
+    if (const PhaseStep v = step_pass(a)) return *v;
+  if (m.phase == AgentPhase::kBack)
+    if (const PhaseStep v = step_back(a)) return *v;
+  return step_walk(a);
 }
 
 }  // namespace afnav::sim::detail

@@ -98,6 +98,11 @@ class FastPath {
   NoiseMix next_noise_mix(std::uint64_t& state, float noise_std) const;
   void render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
                     float scale, float* out);
+  // render_whole's steps: acc_ = the frame's noise (0 without), + each echo's PSF share (echo_taps'
+  // e and col_q_ / col_w1_), then out = scale x |acc_| transposed to [range][azimuth].
+  void fill_noise_whole(std::uint64_t noise_seed, float noise_std);
+  void add_echo_whole(const EchoTaps& e);
+  void magnitudes_whole(float scale, float* out);
   // With a demand (fast_path_cells.cpp): one compact accumulator per demanded cell, in the
   // demand's bin-major order (acc_'s first cell_count() entries); each cell gets the same float
   // operations in the same order as in render_whole.

@@ -53,6 +53,18 @@ class SceneReflectors {
  private:
   bool visible(const Eigen::Vector2d& p, int skip_segment_a, int skip_segment_b, int skip_circle) const;
   void add(const Eigen::Vector2d& p, double strength, ReflectorKind kind);
+  // The steps of extract(), in order: the scene in the sensor frame (a_, b_, seg_*, centers_,
+  // radii_), the segments' joints, then per segment i (its sensor-frame start a, direction e = b - a
+  // of length len, unit normal n, nearest point q at parameter t and distance d [m]) its
+  // reflectors, then the circles'.
+  void to_sensor_frame(const Scene& scene_world, const Pose2D& sensor_pose_world);
+  void find_joints();
+  void add_specular(int i, const WallSegment& seg, const Eigen::Vector2d& n, const Eigen::Vector2d& q, double t,
+                    double d);
+  void add_diffuse(int i, const WallSegment& seg, const Eigen::Vector2d& a, const Eigen::Vector2d& e,
+                   const Eigen::Vector2d& n, double len);
+  void add_endpoints(int i, const Scene& scene_world);  // free ends: edges; joints: corners or edges
+  void add_circles(const Scene& scene_world);
 
   ReflectorModelParams params_;
   std::size_t capacity_;
