@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "afnav/control/error.hpp"
 #include "afnav/sim/fuzz/controller_fuzz.hpp"
@@ -23,38 +25,39 @@ namespace {
 using namespace afnav::sim;
 using DoubleArray = WorldDoubleArray;
 
-// The per-tick series and the agents' per tick, into d.
+template <typename T>
+py::array series_array(const std::vector<T>& v) {
+  if constexpr (std::is_same_v<T, int>) return to_int_array(v);
+  else return to_array(v);
+}
+
+// The per-tick series (run_series.hpp) into d: one array per tick, the agents' as (ticks, agents).
 void series_into(py::dict& d, const RunResult& r) {
-  d["t_s"] = to_array(r.t_s);
-  d["x_m"] = to_array(r.x_m);
-  d["y_m"] = to_array(r.y_m);
-  d["heading_rad"] = to_array(r.heading_rad);
-  d["v_m_s"] = to_array(r.v_m_s);
-  d["omega_rad_s"] = to_array(r.omega_rad_s);
-  d["v_cmd_m_s"] = to_array(r.v_cmd_m_s);
-  d["omega_cmd_rad_s"] = to_array(r.omega_cmd_rad_s);
-  d["v_in_m_s"] = to_array(r.v_in_m_s);
-  d["omega_in_rad_s"] = to_array(r.omega_in_rad_s);
-  d["layer_id"] = to_int_array(r.layer);
-  d["waypoint_index"] = to_int_array(r.waypoint_index);
-  d["detour_side"] = to_int_array(r.detour_side);
-  d["slide_side"] = to_int_array(r.slide_side);
-  d["stalled_turn"] = to_int_array(r.stalled_turn);
-  d["arc_guarded"] = to_int_array(r.arc_guarded);
-  d["sensors_used"] = to_int_array(r.sensors_used);
-  d["clearance_m"] = to_array(r.clearance_m);
   const py::ssize_t n_t = static_cast<py::ssize_t>(r.t_s.size()), n_a = r.n_agents;
   auto agents = [&](const std::vector<double>& v) {
     py::array_t<double> a({n_t, n_a});
     std::copy(v.begin(), v.end(), a.mutable_data());
     return a;
   };
-  d["agent_x_m"] = agents(r.agent_x_m);
-  d["agent_y_m"] = agents(r.agent_y_m);
-  d["agent_heading_rad"] = agents(r.agent_heading_rad);
-  d["agent_memory_gap_m"] = agents(r.agent_memory_gap_m);  // outline to the nearest obstacle point [m]; inf: none
-  d["agent_seen_gap_m"] = agents(r.agent_seen_gap_m);      // to the nearest seen this tick [m]; inf: none
-  d["agent_memory_clearance_m"] = agents(r.agent_memory_clearance_m);  // robot body to the nearest point on it [m]
+#define AFNAV_SERIES_INTO(type, name, meaning) d[#name] = series_array(r.name);
+#define AFNAV_AGENT_SERIES_INTO(type, name, meaning) d[#name] = agents(r.name);
+  AFNAV_RUN_SERIES(AFNAV_SERIES_INTO)
+  AFNAV_AGENT_SERIES(AFNAV_AGENT_SERIES_INTO)
+#undef AFNAV_SERIES_INTO
+#undef AFNAV_AGENT_SERIES_INTO
+}
+
+// The series' names, in run_series.hpp's order.
+py::tuple series_names(bool agents) {
+  py::list names;
+#define AFNAV_SERIES_NAME(type, name, meaning) names.append(#name);
+  if (agents) {
+    AFNAV_AGENT_SERIES(AFNAV_SERIES_NAME)
+  } else {
+    AFNAV_RUN_SERIES(AFNAV_SERIES_NAME)
+  }
+#undef AFNAV_SERIES_NAME
+  return py::tuple(names);
 }
 
 py::dict result_dict(const RunResult& r) {
@@ -271,6 +274,10 @@ void bind_loop_runs(py::module_& m) {
         }, py::arg("seed"), py::arg("ticks"), py::arg("ticks_per_config") = 200,
         "afnav bench fuzz: a randomised run of LayeredController.step (sim/fuzz/controller_fuzz.hpp); counts.");
   bind_run_closed_loop(m);
+  // The run's per-tick series (run_series.hpp): run_closed_loop's arrays of one value per tick, and
+  // of one per tick and agent.
+  m.attr("RUN_SERIES") = series_names(false);
+  m.attr("AGENT_SERIES") = series_names(true);
 }
 
 }  // namespace afnav::bindings

@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AgentSpec', 'GuidanceParams', 'LoopParams', 'RobotParams', 'SensorFault', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
+__all__: list[str] = ['AGENT_SERIES', 'AgentSpec', 'GuidanceParams', 'LoopParams', 'RUN_SERIES', 'RobotParams', 'SensorFault', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
 class RobotParams:
     """
     Differential-drive robot: a disc with speed, turn-rate and acceleration limits.
@@ -482,3 +482,5 @@ def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone,
     """
     One closed-loop run in C++ (the GIL is released). route_costs: the static map's route cost grid (afnav.floors.grid.Grid.costs, cells of route_cell_m [m] from route_origin_m) for planned guidance; None: the waypoint guidance alone. faults: SensorFaults of the sensors (ignored with reactive=False). reactive=False: the guidance input alone (no sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or 'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file mic_csv) and the layered controller (`controller`, or None for default parameters) commands the robot. Returns a dict of per-tick arrays, collisions, reached waypoints and the outcome.
     """
+AGENT_SERIES: tuple = ('agent_x_m', 'agent_y_m', 'agent_heading_rad', 'agent_memory_gap_m', 'agent_seen_gap_m', 'agent_memory_clearance_m')
+RUN_SERIES: tuple = ('t_s', 'x_m', 'y_m', 'heading_rad', 'v_m_s', 'omega_rad_s', 'v_cmd_m_s', 'omega_cmd_rad_s', 'v_in_m_s', 'omega_in_rad_s', 'layer_id', 'waypoint_index', 'detour_side', 'slide_side', 'stalled_turn', 'arc_guarded', 'sensors_used', 'clearance_m')

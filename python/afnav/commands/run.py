@@ -86,7 +86,7 @@ def main(args) -> int:
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     series = result.series()
-    agents = run_dir.agent_columns(result.raw["agent_x_m"], result.raw["agent_y_m"], result.raw["agent_heading_rad"])
+    agents = run_dir.agent_columns(result.agent_series())
     written = [run_dir.write_series(out, {**series, **agents})]
     summary = result.summary()
     summary["scenario_source"] = sc.source

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
+from ..export.run_dir import agent_columns
 from .failures import contact_details, deadlock_details, missed_leg
 from .metrics import DeadlockRule, run_metrics
 from .plan import GUIDANCE_ONLY, RunSpec
@@ -30,11 +31,6 @@ def _atomic_write(path: Path, write) -> None:
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
-
-
-# Per agent and tick: its pose, and what the controller knew of it (failures.perception).
-AGENT_SERIES = ("agent_x_m", "agent_y_m", "agent_heading_rad", "agent_memory_gap_m", "agent_seen_gap_m",
-                "agent_memory_clearance_m")
 
 
 def scenario_of(spec: RunSpec, scenario):
@@ -64,17 +60,7 @@ def simulate(spec: RunSpec, scenario):
     scenario = scenario_of(spec, scenario)
     result = run_scenario(scenario, seed=spec.seed, layout=None if spec.variant == GUIDANCE_ONLY else spec.layout,
                           fast=spec.fast, reactive=spec.variant != GUIDANCE_ONLY)
-    agents = {k: result.raw[k] for k in AGENT_SERIES}
-    return result.series(), result.summary(), agents
-
-
-def _agent_columns(agents: dict) -> dict:
-    """The agents' poses as parquet columns agent_<i>_x_m, agent_<i>_y_m, agent_<i>_heading_rad."""
-    cols = {}
-    for name, a in agents.items():
-        for i in range(a.shape[1]):
-            cols[name.replace("agent_", f"agent_{i}_", 1)] = a[:, i]
-    return cols
+    return result.series(), result.summary(), result.agent_series()
 
 
 def run_one(spec: RunSpec, scenario, out_dir: str, rule: DeadlockRule = DeadlockRule()) -> dict:
@@ -86,7 +72,7 @@ def run_one(spec: RunSpec, scenario, out_dir: str, rule: DeadlockRule = Deadlock
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.table({**series, **_agent_columns(agents)})
+    table = pa.table({**series, **agent_columns(agents)})
     _atomic_write(series_path, lambda p: pq.write_table(table, p))
     reached_t_s = [w["t_s"] for w in summary["reached_waypoints"]]
     metrics = run_metrics(series, reached_t_s, summary["waypoints_total"], len(summary["collisions"]),

@@ -1,7 +1,8 @@
 """What a run folder holds (``afnav run``, ``afnav replay``) and how it is read back.
 
-    series.parquet     one row per tick: t_s (from 0), pose, speeds, command, guidance input, layer,
-                       ..., and agent_<i>_x_m / _y_m / _heading_rad per moving agent
+    series.parquet     one row per tick: the series of afnav.scenario.RUN_SERIES (t_s from 0, pose,
+                       speeds, command, guidance input, layer id, ...), layer (its name), and per
+                       moving agent i those of AGENT_SERIES as agent_<i>_x_m, agent_<i>_y_m, ...
     summary.json       outcome, collisions, waypoints, sensors (alpha_rad, beta_rad, l_m), ...;
                        t0_unix_s for a replayed recording (its first frame's time)
     scenario.json      the scenario as run (every --set applied): the map for the MCAP file
@@ -65,13 +66,14 @@ def pool_ranges(images: np.ndarray, pool: int) -> np.ndarray:
     return np.maximum.reduceat(a, starts, axis=-2)
 
 
-def agent_columns(agent_x_m, agent_y_m, agent_heading_rad) -> dict:
-    """(ticks, agents) arrays as series columns agent_<i>_x_m, agent_<i>_y_m, agent_<i>_heading_rad."""
+def agent_columns(agents: dict) -> dict:
+    """Per-agent series (name -> (ticks, agents) array, e.g. ``RunResult.agent_series()``) as
+    columns agent_<i>_x_m, agent_<i>_y_m, ... (``agent_x_m`` of agent i is ``agent_<i>_x_m``)."""
     cols = {}
-    for name, a in (("x_m", agent_x_m), ("y_m", agent_y_m), ("heading_rad", agent_heading_rad)):
+    for name, a in agents.items():
         a = np.asarray(a)
         for i in range(a.shape[1] if a.ndim == 2 else 0):
-            cols[f"agent_{i}_{name}"] = a[:, i]
+            cols[name.replace("agent_", f"agent_{i}_", 1)] = a[:, i]
     return cols
 
 

@@ -16,11 +16,11 @@ from .faults import FAULT_KINDS
 from .load import load_scenario, names, parse_scenario
 from .overrides import apply_overrides, parse_override
 from .reader import ScenarioError
-from .run import LAYER_NAMES, RunResult, run_scenario
+from .run import AGENT_SERIES, LAYER_NAMES, RUN_SERIES, RunResult, run_scenario
 from .spec import _TOP_KEYS, GUIDANCE_TURN_SHARE, Scenario  # noqa: F401
 
 # The per-process caches and the parts run_scenario builds, for tests and benches that look inside.
 from .run import _controller_prototype, _mic_csv, _reactive_parts, _simulator, _with_sidelobe_envelope  # noqa: F401,E402
 
-__all__ = ["FAULT_KINDS", "GUIDANCE_TURN_SHARE", "LAYER_NAMES", "RunResult", "Scenario", "ScenarioError",
-           "apply_overrides", "load_scenario", "names", "parse_override", "parse_scenario", "run_scenario"]
+__all__ = ["AGENT_SERIES", "FAULT_KINDS", "GUIDANCE_TURN_SHARE", "LAYER_NAMES", "RUN_SERIES", "RunResult",
+           "Scenario", "ScenarioError", "apply_overrides", "load_scenario", "names", "parse_override", "parse_scenario", "run_scenario"]

@@ -17,6 +17,11 @@ from .load import load_scenario
 from .reader import ScenarioError, _Reader
 from .spec import Scenario, _sonar_settings
 
+# The run's per-tick series, listed once in C++ (cpp/include/afnav/sim/loop/run_series.hpp): one
+# value per tick, and one per tick and agent.
+RUN_SERIES = _core.world.RUN_SERIES
+AGENT_SERIES = _core.world.AGENT_SERIES
+
 # afnav::ActiveLayer, in order (layer ids of RunResult.layer_id).
 LAYER_NAMES = ("input", "CA", "OA", "RCF", "AFF_single", "AFF_corridor", "blind")
 
@@ -51,13 +56,15 @@ class RunResult:
         return np.array([LAYER_NAMES[i] if 0 <= i < len(LAYER_NAMES) else str(i) for i in self.raw["layer_id"]])
 
     def series(self) -> dict:
-        """Columns over time (equal length): t, pose, speeds, command, input, layer, clearance."""
-        keys = ("t_s", "x_m", "y_m", "heading_rad", "v_m_s", "omega_rad_s", "v_cmd_m_s", "omega_cmd_rad_s",
-                "v_in_m_s", "omega_in_rad_s", "layer_id", "waypoint_index", "detour_side", "slide_side",
-                "stalled_turn", "arc_guarded", "clearance_m")
-        out = {k: np.asarray(self.raw[k]) for k in keys}
+        """Columns over time (equal length): every series of ``RUN_SERIES`` (t, pose, speeds, command,
+        input, layer id, guidance states, sensors used, clearance), and ``layer``, the layer's name."""
+        out = {k: np.asarray(self.raw[k]) for k in RUN_SERIES}
         out["layer"] = self.layer
         return out
+
+    def agent_series(self) -> dict:
+        """Every series of ``AGENT_SERIES``, a (ticks, agents) array each."""
+        return {k: np.asarray(self.raw[k]) for k in AGENT_SERIES}
 
     def obstacle_points(self, tick: int, frame: str = "world") -> np.ndarray:
         """(n, 2) obstacle points the guidance got at ``tick`` (run with record_obstacle_points):

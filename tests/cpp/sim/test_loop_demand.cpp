@@ -48,7 +48,7 @@ void expect_same_run(const RunResult& a, const RunResult& b, const char* what) {
   EXPECT_EQ(a.heading_rad, b.heading_rad) << what;
   EXPECT_EQ(a.v_cmd_m_s, b.v_cmd_m_s) << what;
   EXPECT_EQ(a.omega_cmd_rad_s, b.omega_cmd_rad_s) << what;
-  EXPECT_EQ(a.layer, b.layer) << what;
+  EXPECT_EQ(a.layer_id, b.layer_id) << what;
   EXPECT_EQ(a.clearance_m, b.clearance_m) << what;
   EXPECT_EQ(a.outcome, b.outcome) << what;
 }
@@ -68,7 +68,7 @@ TEST(LoopDemand, RenderingOnlyTheReadCellsLeavesTheRunUnchanged) {
     const char* what = mode == SonarMode::fast_path ? "fast path" : "full chain";
     expect_same_run(a, b, what);
     bool some_layer = false;
-    for (int l : a.layer) some_layer |= l != 0;
+    for (int l : a.layer_id) some_layer |= l != 0;
     EXPECT_TRUE(some_layer) << what << ": the layers act";
   }
 }

@@ -53,7 +53,7 @@ TEST(WorldClosedLoop, ForwardAndSideSonarsDriveDownACorridorWithoutCollision) {
     EXPECT_TRUE(r.collisions.empty()) << "seed " << seed << ": " << r.collisions.size() << " collisions";
     EXPECT_GT(r.min_clearance_m, 0.1) << "seed " << seed;
     bool some_layer = false;
-    for (int l : r.layer) some_layer |= l != 0;
+    for (int l : r.layer_id) some_layer |= l != 0;
     EXPECT_TRUE(some_layer);  // the layers act (the corridor is seen)
   }
 }

@@ -67,7 +67,7 @@ TEST(WorldLoop, GuidanceAloneDrivesDownAnEmptyCorridor) {
   // About 7.5 m at 0.3 m/s
   EXPECT_NEAR(r.duration_s, 7.6 / 0.3, 3.0);
   EXPECT_NEAR(r.path_length_m, std::hypot(7.6 - r.start.x_m, r.start.y_m), 0.3);
-  for (std::size_t k = 0; k < r.t_s.size(); ++k) EXPECT_EQ(r.layer[k], 0);
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) EXPECT_EQ(r.layer_id[k], 0);
 }
 
 TEST(WorldLoop, StartPoseIsDrawnFromTheSeedInsideTheZone) {
@@ -108,7 +108,7 @@ TEST(WorldLoop, SensorsSeeTheSceneFromTheirPosesAndRunsRepeatBitForBit) {
   EXPECT_EQ(policy.resets, 1);
   EXPECT_EQ(source.calls, 2 * static_cast<int>(a.t_s.size()));
   EXPECT_EQ(source.last_segments, 2u);
-  EXPECT_EQ(a.layer[0], 3);
+  EXPECT_EQ(a.layer_id[0], 3);
   EXPECT_EQ(a.frame_ranges, 5);
   EXPECT_EQ(a.frame_ticks.size(), (a.t_s.size() + 9) / 10);
   EXPECT_EQ(a.frames.size(), a.frame_ticks.size() * 2 * 5 * 9);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "afnav/sim/loop/run_series.hpp"
 #include "afnav/sim/scene.hpp"
 #include "afnav/sim/world/collision_event.hpp"
 
@@ -18,25 +19,11 @@ struct WaypointReached {
 };
 
 struct RunResult {
-  // One row per tick, at its start (the command then holds for the tick).
-  std::vector<double> t_s, x_m, y_m, heading_rad;
-  std::vector<double> v_m_s, omega_rad_s;            // what the wheels did at the tick's start
-  std::vector<double> v_cmd_m_s, omega_cmd_rad_s;    // the policy's command
-  std::vector<double> v_in_m_s, omega_in_rad_s;      // the guidance input
-  std::vector<int> layer;                            // the layer that acted (0 = input)
-  std::vector<int> waypoint_index;                   // the waypoint steered to
-  std::vector<int> detour_side;                      // guidance detour: 0 none, +1 left, -1 right
-  std::vector<int> slide_side;                       // guidance sliding round an obstacle: 0 none, +1 left, -1 right
-  std::vector<int> stalled_turn;                     // guidance turning on the spot through a stalled turn: 1, else 0
-  std::vector<int> arc_guarded;                      // the controller's arc guard lowered V: 1, else 0
-  std::vector<int> sensors_used;                     // bit j: the policy used sensor j's frame (PolicyCommand)
-  std::vector<double> clearance_m;                   // smallest over the tick's physics steps
-  std::vector<double> agent_x_m, agent_y_m, agent_heading_rad;  // [tick * n_agents + i]
-  // What the policy knew of agent i after its step (AgentGaps, agent_perception.hpp): the distance
-  // [m] from the agent's outline to the nearest of its obstacle points, to the nearest seen this
-  // tick, and from the robot's body to the nearest point on the agent; +infinity: none.
-  // [tick * n_agents + i]
-  std::vector<double> agent_memory_gap_m, agent_seen_gap_m, agent_memory_clearance_m;
+  // One vector per series of run_series.hpp (one row per tick, at its start).
+#define AFNAV_DECLARE_SERIES(type, name, meaning) std::vector<type> name;
+  AFNAV_RUN_SERIES(AFNAV_DECLARE_SERIES)
+  AFNAV_AGENT_SERIES(AFNAV_DECLARE_SERIES)  // [tick * n_agents + i]
+#undef AFNAV_DECLARE_SERIES
   int n_agents = 0;
 
   std::vector<CollisionEvent> collisions;
