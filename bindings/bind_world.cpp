@@ -105,7 +105,8 @@ void bind_agents(py::module_& m) {
            py::arg("label"), py::arg("shape"), py::arg("waypoints_m"), py::arg("speed_m_s") = AgentSpec{}.speed_m_s,
            py::arg("radius_m") = AgentSpec{}.radius_m, py::arg("length_m") = AgentSpec{}.length_m,
            py::arg("width_m") = AgentSpec{}.width_m, py::arg("turn_rate_rad_s") = AgentSpec{}.turn_rate_rad_s,
-           py::arg("start_delay_s") = 0.0, py::arg("loop") = true, py::arg("reflectivity") = 1.0,
+           py::arg("start_delay_s") = AgentSpec{}.start_delay_s, py::arg("loop") = AgentSpec{}.loop,
+           py::arg("reflectivity") = AgentSpec{}.reflectivity,
            py::arg("yield_distance_m") = AgentSpec{}.yield_distance_m,
            py::arg("yield_side_margin_m") = AgentSpec{}.yield_side_margin_m,
            py::arg("yield_patience_s") = AgentSpec{}.yield_patience_s,
@@ -116,6 +117,10 @@ void bind_agents(py::module_& m) {
       .def_readonly("length_m", &AgentSpec::length_m)
       .def_readonly("width_m", &AgentSpec::width_m)
       .def_readonly("speed_m_s", &AgentSpec::speed_m_s)
+      .def_readonly("turn_rate_rad_s", &AgentSpec::turn_rate_rad_s)
+      .def_readonly("start_delay_s", &AgentSpec::start_delay_s)
+      .def_readonly("loop", &AgentSpec::loop)
+      .def_readonly("reflectivity", &AgentSpec::reflectivity)
       .def_readonly("yield_distance_m", &AgentSpec::yield_distance_m)
       .def_readonly("yield_side_margin_m", &AgentSpec::yield_side_margin_m)
       .def_readonly("yield_patience_s", &AgentSpec::yield_patience_s)
@@ -127,14 +132,28 @@ void bind_agents(py::module_& m) {
             return w;
           });
 
-  m.attr("AgentSpec").attr("DEFAULT_YIELD_DISTANCE_M") = AgentSpec{}.yield_distance_m;
-  m.attr("AgentSpec").attr("DEFAULT_YIELD_SIDE_MARGIN_M") = AgentSpec{}.yield_side_margin_m;
-  m.attr("AgentSpec").attr("DEFAULT_YIELD_PATIENCE_S") = AgentSpec{}.yield_patience_s;
-  m.attr("AgentSpec").attr("DEFAULT_SIDESTEP_MAX_M") = AgentSpec{}.sidestep_max_m;
+  // The C++ defaults of every field but label, shape and waypoints_m (the scenario reader's defaults).
+  const AgentSpec d;
+  py::dict defaults;
+  defaults["speed_m_s"] = d.speed_m_s;
+  defaults["radius_m"] = d.radius_m;
+  defaults["length_m"] = d.length_m;
+  defaults["width_m"] = d.width_m;
+  defaults["turn_rate_rad_s"] = d.turn_rate_rad_s;
+  defaults["start_delay_s"] = d.start_delay_s;
+  defaults["loop"] = d.loop;
+  defaults["reflectivity"] = d.reflectivity;
+  defaults["yield_distance_m"] = d.yield_distance_m;
+  defaults["yield_side_margin_m"] = d.yield_side_margin_m;
+  defaults["yield_patience_s"] = d.yield_patience_s;
+  defaults["sidestep_max_m"] = d.sidestep_max_m;
+  m.attr("AgentSpec").attr("DEFAULTS") = defaults;
 }
 
 // WorldSpec: the static map and the agents.
 void bind_world_spec(py::module_& m) {
+  const WallSegment wall;  // the defaults of a wall's and a circle's surface
+  const CircleObstacle circle;
   py::class_<WorldSpec>(m, "WorldSpec", "Static walls (segments), circles and moving agents, world frame [m].")
       .def(py::init<>())
       .def("add_wall", [](WorldSpec& s, std::pair<double, double> a, std::pair<double, double> b, const std::string& label,
@@ -146,20 +165,20 @@ void bind_world_spec(py::module_& m) {
              w.segment.roughness = roughness;
              w.label = label;
              s.walls.push_back(w);
-           }, py::arg("a_m"), py::arg("b_m"), py::arg("label") = "wall", py::arg("reflectivity") = 1.0,
-           py::arg("roughness") = 1.0)
+           }, py::arg("a_m"), py::arg("b_m"), py::arg("label") = "wall", py::arg("reflectivity") = wall.reflectivity,
+           py::arg("roughness") = wall.roughness)
       .def("add_polygon", [](WorldSpec& s, const DoubleArray& v, const std::string& label, double refl, double rough) {
              append_polygon(s, points(v, "vertices_m"), label, SurfaceProps{refl, rough});
-           }, py::arg("vertices_m"), py::arg("label") = "polygon", py::arg("reflectivity") = 1.0, py::arg("roughness") = 1.0)
+           }, py::arg("vertices_m"), py::arg("label") = "polygon", py::arg("reflectivity") = wall.reflectivity, py::arg("roughness") = wall.roughness)
       .def("add_box", [](WorldSpec& s, std::pair<double, double> c, double l, double w, double h, const std::string& label,
                          double refl, double rough) { append_box(s, xy(c), l, w, h, label, SurfaceProps{refl, rough}); },
            py::arg("center_m"), py::arg("length_m"), py::arg("width_m"), py::arg("heading_rad") = 0.0,
-           py::arg("label") = "box", py::arg("reflectivity") = 1.0, py::arg("roughness") = 1.0)
+           py::arg("label") = "box", py::arg("reflectivity") = wall.reflectivity, py::arg("roughness") = wall.roughness)
       .def("add_thick_wall", [](WorldSpec& s, std::pair<double, double> a, std::pair<double, double> b, double t,
                                 const std::string& label, double refl, double rough) {
              append_thick_wall(s, xy(a), xy(b), t, label, SurfaceProps{refl, rough});
            }, py::arg("a_m"), py::arg("b_m"), py::arg("thickness_m"), py::arg("label") = "single wall",
-           py::arg("reflectivity") = 1.0, py::arg("roughness") = 1.0)
+           py::arg("reflectivity") = wall.reflectivity, py::arg("roughness") = wall.roughness)
       .def("add_circle", [](WorldSpec& s, std::pair<double, double> c, double r, const std::string& label, double refl) {
              StaticCircle k;
              k.circle.center_m = xy(c);
@@ -167,7 +186,7 @@ void bind_world_spec(py::module_& m) {
              k.circle.reflectivity = refl;
              k.label = label;
              s.circles.push_back(k);
-           }, py::arg("center_m"), py::arg("radius_m"), py::arg("label") = "circle", py::arg("reflectivity") = 1.0)
+           }, py::arg("center_m"), py::arg("radius_m"), py::arg("label") = "circle", py::arg("reflectivity") = circle.reflectivity)
       .def("add_agent", [](WorldSpec& s, const AgentSpec& a) { s.agents.push_back(a); }, py::arg("agent"))
       .def("validate", &WorldSpec::validate)
       .def_property_readonly("walls_m", [](const WorldSpec& s) {
@@ -197,6 +216,12 @@ void bind_world_spec(py::module_& m) {
             return l;
           })
       .def_readonly("agents", &WorldSpec::agents);
+  py::dict wall_defaults, circle_defaults;  // the scenario reader's defaults
+  wall_defaults["reflectivity"] = wall.reflectivity;
+  wall_defaults["roughness"] = wall.roughness;
+  circle_defaults["reflectivity"] = circle.reflectivity;
+  m.attr("WorldSpec").attr("WALL_DEFAULTS") = wall_defaults;
+  m.attr("WorldSpec").attr("CIRCLE_DEFAULTS") = circle_defaults;
 }
 
 // World: Box2D with the robot, the agents, collisions and clearance.

@@ -50,8 +50,9 @@ class Door:
 
 
 def corridor(spec: WorldSpec, start_m, end_m, width_m: float, doors=(), closed_start: bool = False,
-             closed_end: bool = False, label: str = "corridor wall", reflectivity: float = 1.0,
-             roughness: float = 1.0) -> None:
+             closed_end: bool = False, label: str = "corridor wall",
+             reflectivity: float = WorldSpec.WALL_DEFAULTS["reflectivity"],
+             roughness: float = WorldSpec.WALL_DEFAULTS["roughness"]) -> None:
     """Add the walls of a straight corridor whose centre line runs from ``start_m`` to ``end_m``.
 
     Each wall is cut where a door is; a door with depth becomes a recess of three walls. The walls are

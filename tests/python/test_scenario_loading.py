@@ -108,8 +108,8 @@ AGENT = "[[agents]]\nwaypoints = [[1.0, 0.0], [2.0, 0.0]]\n"
 def test_agent_patience_and_sidestep_keys(tmp_path):
     sc = S.load_scenario(write(tmp_path, GOOD.replace("[sensors]", AGENT + "[sensors]")))
     a = sc.world_spec().agents[0]
-    assert a.yield_patience_s == afnav.world.AgentSpec.DEFAULT_YIELD_PATIENCE_S == 3.0
-    assert a.sidestep_max_m == afnav.world.AgentSpec.DEFAULT_SIDESTEP_MAX_M == 1.0
+    assert a.yield_patience_s == afnav.world.AgentSpec.DEFAULTS["yield_patience_s"] == 3.0
+    assert a.sidestep_max_m == afnav.world.AgentSpec.DEFAULTS["sidestep_max_m"] == 1.0
     sc = S.load_scenario(write(tmp_path, GOOD.replace(
         "[sensors]", AGENT + "yield_patience_s = 0\nsidestep_max_m = 0.8\n[sensors]")))
     a = sc.world_spec().agents[0]

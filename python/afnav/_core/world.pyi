@@ -353,10 +353,7 @@ class AgentSpec:
     """
     A person (circle) or AGV (box) walking its own waypoint loop.
     """
-    DEFAULT_SIDESTEP_MAX_M: typing.ClassVar[float] = 1.0
-    DEFAULT_YIELD_DISTANCE_M: typing.ClassVar[float] = 0.5
-    DEFAULT_YIELD_PATIENCE_S: typing.ClassVar[float] = 3.0
-    DEFAULT_YIELD_SIDE_MARGIN_M: typing.ClassVar[float] = 0.15
+    DEFAULTS: typing.ClassVar[dict] = {'speed_m_s': 1.0, 'radius_m': 0.25, 'length_m': 0.8, 'width_m': 0.5, 'turn_rate_rad_s': 3.0, 'start_delay_s': 0.0, 'loop': True, 'reflectivity': 1.0, 'yield_distance_m': 0.5, 'yield_side_margin_m': 0.15, 'yield_patience_s': 3.0, 'sidestep_max_m': 1.0}
     def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, yield_side_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.15, yield_patience_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, sidestep_max_m: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     @property
@@ -366,7 +363,13 @@ class AgentSpec:
     def length_m(self) -> float:
         ...
     @property
+    def loop(self) -> bool:
+        ...
+    @property
     def radius_m(self) -> float:
+        ...
+    @property
+    def reflectivity(self) -> float:
         ...
     @property
     def shape(self) -> str:
@@ -376,6 +379,12 @@ class AgentSpec:
         ...
     @property
     def speed_m_s(self) -> float:
+        ...
+    @property
+    def start_delay_s(self) -> float:
+        ...
+    @property
+    def turn_rate_rad_s(self) -> float:
         ...
     @property
     def waypoints_m(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -396,6 +405,8 @@ class WorldSpec:
     """
     Static walls (segments), circles and moving agents, world frame [m].
     """
+    CIRCLE_DEFAULTS: typing.ClassVar[dict] = {'reflectivity': 1.0}
+    WALL_DEFAULTS: typing.ClassVar[dict] = {'reflectivity': 1.0, 'roughness': 1.0}
     def __init__(self) -> None:
         ...
     def add_agent(self, agent: AgentSpec) -> None:

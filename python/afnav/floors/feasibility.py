@@ -19,6 +19,7 @@ import numpy as np
 from shapely.geometry import LineString, box
 
 from ..scenario import ScenarioError
+from ..world import AgentSpec
 from .difficulty import Difficulty, measure
 from .geometry import StaticMap
 from .grid import Grid, Router
@@ -57,13 +58,13 @@ def _doors(sc) -> int:
 def _agent_problems(sc, geom) -> list:
     out = []
     for i, a in enumerate(sc.data.get("agents", [])):
-        # The reader's defaults (afnav.scenario): a person of radius 0.25 m, an AGV of 0.8 x 0.5 m, looping.
+        d = AgentSpec.DEFAULTS  # what the reader fills in for a key left out (the C++ defaults)
         if a.get("shape", "circle") == "circle":
-            body_m = float(a.get("radius_m", 0.25))
+            body_m = float(a.get("radius_m", d["radius_m"]))
         else:
-            body_m = 0.5 * math.hypot(float(a.get("length_m", 0.8)), float(a.get("width_m", 0.5)))
+            body_m = 0.5 * math.hypot(float(a.get("length_m", d["length_m"])), float(a.get("width_m", d["width_m"])))
         wps = np.asarray(a["waypoints"], float)
-        legs = list(zip(wps[:-1], wps[1:])) + ([(wps[-1], wps[0])] if a.get("loop", True) else [])
+        legs = list(zip(wps[:-1], wps[1:])) + ([(wps[-1], wps[0])] if a.get("loop", d["loop"]) else [])
         for p, q in legs:
             d = geom.distance(LineString([p, q]))
             if d < body_m:

@@ -15,19 +15,27 @@ from .faults import _faults
 from .reader import ScenarioError, _Reader
 from .world_build import _build_world
 
-_ROBOT_FIELDS = ("radius_m", "v_max_m_s", "v_min_m_s", "omega_max_rad_s", "accel_max_m_s2",
-                 "angular_accel_max_rad_s2", "mass_kg")
-# The guidance's share of the robot's turn-rate limit unless [guidance] sets omega_max_rad_s.
-GUIDANCE_TURN_SHARE = 0.5
-_GUIDANCE_FIELDS = ("v_max_m_s", "omega_max_rad_s", "accel_max_m_s2", "angular_accel_max_rad_s2",
-                    "acceptance_radius_m", "gamma_1_s", "k_1_s", "detour_after_s", "detour_progress_m",
-                    "detour_angle_rad", "detour_max_s",
-                    "slide_look_ahead_m", "slide_half_width_m", "slide_step_rad",
-                    "slide_switch_margin_rad", "turn_stall_s", "turn_stall_rate_rad_s", "turn_stall_speed_m_s",
-                    "turn_stall_exit_rad", "turn_stall_max_s",
-                    "turn_in_place_rad")
+
+def _fields(cls) -> tuple:
+    """The fields of a bound C++ parameter struct (its read-write properties), in declaration order."""
+    return tuple(k for k, v in vars(cls).items() if isinstance(v, property) and v.fset is not None)
+
+
+def _numbers_and_flags(cls) -> tuple:
+    """(numeric fields, bool fields) of a bound C++ parameter struct, by its defaults' types."""
+    d = cls()
+    fields = _fields(cls)
+    return (tuple(k for k in fields if not isinstance(getattr(d, k), bool)),
+            tuple(k for k in fields if isinstance(getattr(d, k), bool)))
+
+
+# A [robot] and a [guidance] table's keys: every field of RobotParams and GuidanceParams.
+_ROBOT_FIELDS, _ROBOT_FLAGS = _numbers_and_flags(_world.RobotParams)
+_GUIDANCE_FIELDS, _GUIDANCE_FLAGS = _numbers_and_flags(_world.GuidanceParams)
+# The guidance's share of the robot's turn-rate limit unless [guidance] sets omega_max_rad_s: the
+# ratio of the C++ defaults (GuidanceParams::omega_max_rad_s to RobotParams::omega_max_rad_s).
+GUIDANCE_TURN_SHARE = _world.GuidanceParams().omega_max_rad_s / _world.RobotParams().omega_max_rad_s
 ROUTES = ("sparse", "planned")  # [guidance] route
-_GUIDANCE_FLAGS = ("detour_follows_slide",)
 _RUN_KEYS = {"tick_s", "physics_substeps", "timeout_s", "stop_on_collision", "odometry", "sonar"}
 _TOP_KEYS = {"name", "description", "waypoints", "world", "agents", "start", "robot", "guidance", "run", "sensors",
              "sonar", "controller", "floor", "faults"}
@@ -46,7 +54,8 @@ class Scenario:
         return _build_world(_Reader(self.source), self.data)
 
     def robot_params(self) -> _world.RobotParams:
-        return _fill(_Reader(self.source), _world.RobotParams(), self.data.get("robot", {}), _ROBOT_FIELDS, "robot")
+        return _fill(_Reader(self.source), _world.RobotParams(), self.data.get("robot", {}), _ROBOT_FIELDS, "robot",
+                     _ROBOT_FLAGS)
 
     @property
     def route(self) -> str:
@@ -80,7 +89,8 @@ class Scenario:
         z.y_min_m, z.y_max_m = rd.range_pair(st, "y_m", "start.y_m")
         h = rd.range_pair(st, "heading_deg", "start.heading_deg") if "heading_deg" in st else (0.0, 0.0)
         z.heading_min_rad, z.heading_max_rad = math.radians(h[0]), math.radians(h[1])
-        z.min_clearance_m = rd.number(st, "min_clearance_m", "start.min_clearance_m", 0.05, non_negative=True)
+        z.min_clearance_m = rd.number(st, "min_clearance_m", "start.min_clearance_m", z.min_clearance_m,
+                                      non_negative=True)
         return z
 
     @property

@@ -11,15 +11,30 @@ from .. import world as _world
 from .reader import ScenarioError, _Reader
 
 _SURFACE = {"reflectivity", "roughness", "label"}
+# What a key left out means: the C++ defaults (WallSegment, CircleObstacle, AgentSpec).
+_WALL = _world.WorldSpec.WALL_DEFAULTS
+_CIRCLE = _world.WorldSpec.CIRCLE_DEFAULTS
+_AGENT = _world.AgentSpec.DEFAULTS
 
 
-def _surface(rd: _Reader, t: dict, path: str, default_label: str) -> dict:
+# An [[agents]] entry's numbers and how each is checked; every other AgentSpec field is a key too.
+_AGENT_NUMBERS = {"speed_m_s": {"positive": True}, "radius_m": {"positive": True}, "length_m": {"positive": True},
+                  "width_m": {"positive": True}, "turn_rate_rad_s": {"positive": True},
+                  "start_delay_s": {"non_negative": True}, "yield_distance_m": {"non_negative": True},
+                  "yield_side_margin_m": {"non_negative": True}, "yield_patience_s": {"non_negative": True},
+                  "sidestep_max_m": {"positive": True}}
+AGENT_KEYS = {"label", "shape", "waypoints", "loop", "reflectivity", *_AGENT_NUMBERS}
+
+
+def _surface(rd: _Reader, t: dict, path: str, default_label: str, defaults: dict = _WALL) -> dict:
+    """label, reflectivity and (when ``defaults`` has it, as a wall's do) roughness."""
     out = {"label": rd.string(t, "label", f"{path}.label", default_label)}
-    refl = rd.number(t, "reflectivity", f"{path}.reflectivity", 1.0, non_negative=True)
+    refl = rd.number(t, "reflectivity", f"{path}.reflectivity", defaults["reflectivity"], non_negative=True)
     if refl > 1:
         rd.fail(f"{path}.reflectivity", t["reflectivity"], "must be <= 1")
     out["reflectivity"] = refl
-    out["roughness"] = rd.number(t, "roughness", f"{path}.roughness", 1.0, non_negative=True)
+    if "roughness" in defaults:
+        out["roughness"] = rd.number(t, "roughness", f"{path}.roughness", defaults["roughness"], non_negative=True)
     return out
 
 
@@ -91,7 +106,7 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
     for i, t in enumerate(_items(rd, w, "circles")):
         p = f"world.circles[{i}]"
         rd.no_unknown(t, {"center", "radius_m", "reflectivity", "label"}, p)
-        s = _surface(rd, t, p, "circle")
+        s = _surface(rd, t, p, "circle", _CIRCLE)
         spec.add_circle(rd.point(t, "center", f"{p}.center"),
                         rd.number(t, "radius_m", f"{p}.radius_m", required=True, positive=True), s["label"],
                         s["reflectivity"])
@@ -99,33 +114,18 @@ def _build_world(rd: _Reader, data: dict) -> _world.WorldSpec:
         p = f"agents[{i}]"
         if not isinstance(t, dict):
             rd.fail(p, t, "must be a table")
-        rd.no_unknown(t, {"label", "shape", "waypoints", "speed_m_s", "radius_m", "length_m", "width_m",
-                          "turn_rate_rad_s", "start_delay_s", "loop", "reflectivity", "yield_distance_m", "yield_side_margin_m",
-                          "yield_patience_s", "sidestep_max_m"}, p)
+        rd.no_unknown(t, AGENT_KEYS, p)
         wps = rd.points(t, "waypoints", f"{p}.waypoints", minimum=2)
         for j in range(len(wps)):
             if wps[j] == wps[(j + 1) % len(wps)]:
                 rd.fail(f"{p}.waypoints[{(j + 1) % len(wps)}]", t["waypoints"][(j + 1) % len(wps)],
                         "repeats the waypoint before it")
-        refl = rd.number(t, "reflectivity", f"{p}.reflectivity", 1.0, non_negative=True)
+        refl = rd.number(t, "reflectivity", f"{p}.reflectivity", _AGENT["reflectivity"], non_negative=True)
         if refl > 1:
             rd.fail(f"{p}.reflectivity", t["reflectivity"], "must be <= 1")
         spec.add_agent(_world.AgentSpec(
             label=rd.string(t, "label", f"{p}.label", f"agent {i}"),
             shape=rd.string(t, "shape", f"{p}.shape", "circle", ("circle", "box")), waypoints_m=np.array(wps),
-            speed_m_s=rd.number(t, "speed_m_s", f"{p}.speed_m_s", 1.0, positive=True),
-            radius_m=rd.number(t, "radius_m", f"{p}.radius_m", 0.25, positive=True),
-            length_m=rd.number(t, "length_m", f"{p}.length_m", 0.8, positive=True),
-            width_m=rd.number(t, "width_m", f"{p}.width_m", 0.5, positive=True),
-            turn_rate_rad_s=rd.number(t, "turn_rate_rad_s", f"{p}.turn_rate_rad_s", 3.0, positive=True),
-            start_delay_s=rd.number(t, "start_delay_s", f"{p}.start_delay_s", 0.0, non_negative=True),
-            loop=rd.boolean(t, "loop", f"{p}.loop", True), reflectivity=refl,
-            yield_distance_m=rd.number(t, "yield_distance_m", f"{p}.yield_distance_m",
-                                       _world.AgentSpec.DEFAULT_YIELD_DISTANCE_M, non_negative=True),
-            yield_side_margin_m=rd.number(t, "yield_side_margin_m", f"{p}.yield_side_margin_m",
-                                          _world.AgentSpec.DEFAULT_YIELD_SIDE_MARGIN_M, non_negative=True),
-            yield_patience_s=rd.number(t, "yield_patience_s", f"{p}.yield_patience_s",
-                                       _world.AgentSpec.DEFAULT_YIELD_PATIENCE_S, non_negative=True),
-            sidestep_max_m=rd.number(t, "sidestep_max_m", f"{p}.sidestep_max_m",
-                                     _world.AgentSpec.DEFAULT_SIDESTEP_MAX_M, positive=True)))
+            loop=rd.boolean(t, "loop", f"{p}.loop", _AGENT["loop"]), reflectivity=refl,
+            **{k: rd.number(t, k, f"{p}.{k}", _AGENT[k], **check) for k, check in _AGENT_NUMBERS.items()}))
     return spec

@@ -11,8 +11,8 @@
 namespace afnav::sim {
 
 struct SurfaceProps {
-  double reflectivity = 1.0;  // in [0, 1]
-  double roughness = 1.0;     // >= 0
+  double reflectivity = WallSegment{}.reflectivity;  // in [0, 1]
+  double roughness = WallSegment{}.roughness;        // >= 0
 };
 
 // A closed polygon (>= 3 vertices, either winding; stored counter-clockwise) as one wall per edge,
