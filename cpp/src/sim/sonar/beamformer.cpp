@@ -148,11 +148,32 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
   }
   if (!(carrier_hz >= 0.0 && carrier_hz < 0.5 * fs))
     fail_argument("Beamformer", "carrier_hz", carrier_hz, "must be in [0, fs / 2)");
+  int k_min = 0, k_max = 0;
+  const std::vector<int> k = steer(array, c, fs, directions, carrier_hz, steering, single_tap_max_abs_azimuth_rad,
+                                   k_min, k_max);
+  duplicate_weights();
+  decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
+  n_lo_ = n.front() + k_min;
+  length_ = n.back() + k_max - n_lo_ + 1;
+  poly_length_ = length_ / decimation_ + 2 + kChunk;
+
+  cut_runs(n, k, range_block_bins);
+  lin_.assign(static_cast<std::size_t>(n_mics_) * length_, {0.0f, 0.0f});
+  poly_.assign(static_cast<std::size_t>(n_mics_) * decimation_ * poly_length_, {0.0f, 0.0f});
+  int longest = 0;
+  for (const Run& r : runs_) longest = std::max(longest, r.count);
+  beam_.assign(2 * static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
+  span_cursor_.assign(static_cast<std::size_t>(n_dirs_), 0);
+}
+
+std::vector<int> Beamformer::steer(const ArrayParams& array, double c, double fs,
+                                   const std::vector<Eigen::Vector3d>& directions, double carrier_hz, Steering steering,
+                                   double single_tap_max_abs_azimuth_rad, int& k_min, int& k_max) {
   // Tap 0 at whole-sample delay k (tap 1 at k + 1), with the complex weights of the header comment.
   std::vector<int> k(static_cast<std::size_t>(n_dirs_) * n_mics_);
   weights_.assign(static_cast<std::size_t>(n_dirs_) * n_mics_ * 2 * n_taps_, 0.0f);
   const double w0 = 2.0 * M_PI * carrier_hz / fs;
-  int k_min = INT_MAX, k_max = INT_MIN;
+  k_min = INT_MAX, k_max = INT_MIN;
   // Directions within single_tap_max_abs_azimuth_rad of boresight take one tap (carrier phase),
   // stored compactly at the start of their blocks of offsets and weights.
   taps_.assign(static_cast<std::size_t>(n_dirs_), n_taps_);
@@ -193,6 +214,10 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       k_min = std::min(k_min, kk);
       k_max = std::max(k_max, kk + taps_[d] - 1);
     }
+  return k;
+}
+
+void Beamformer::duplicate_weights() {
   // The same weights as {wr, wr, wi, wi} per (direction, run j < taps * mics), for sum_beam_cells().
   weights_dup_.assign(2 * weights_.size(), 0.0f);
   for (int d = 0; d < n_dirs_; ++d)
@@ -205,11 +230,9 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
       dup[2] = wi;
       dup[3] = wi;
     }
-  decimation_ = n_ranges_ > 1 ? std::max(1, static_cast<int>(std::lround(double(n.back() - n.front()) / (n_ranges_ - 1)))) : 1;
-  n_lo_ = n.front() + k_min;
-  length_ = n.back() + k_max - n_lo_ + 1;
-  poly_length_ = length_ / decimation_ + 2 + kChunk;
+}
 
+void Beamformer::cut_runs(const std::vector<int>& n, const std::vector<int>& k, int range_block_bins) {
   // Runs of bins whose sample indices step by exactly D, cut to cache-sized blocks.
   for (int i = 0; i < n_ranges_;) {
     int j = i + 1;
@@ -235,12 +258,6 @@ Beamformer::Beamformer(const ArrayParams& array, double c, double fs, const std:
           }
         }
     }
-  lin_.assign(static_cast<std::size_t>(n_mics_) * length_, {0.0f, 0.0f});
-  poly_.assign(static_cast<std::size_t>(n_mics_) * decimation_ * poly_length_, {0.0f, 0.0f});
-  int longest = 0;
-  for (const Run& r : runs_) longest = std::max(longest, r.count);
-  beam_.assign(2 * static_cast<std::size_t>(longest + kChunk), {0.0f, 0.0f});
-  span_cursor_.assign(static_cast<std::size_t>(n_dirs_), 0);
 }
 
 void Beamformer::clear_channels() { std::fill(lin_.begin(), lin_.end(), std::complex<float>(0.0f, 0.0f)); }

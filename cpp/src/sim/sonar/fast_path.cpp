@@ -19,6 +19,24 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
       carrier_hz_(carrier_hz),
       du_(params.fast_path.du),
       half_(params.fast_path.half_length_samples) {
+  measure_psf(params, pulses);
+  find_tap_windows(params.fast_path.psf_threshold);
+  const double c = medium_.speed_of_sound_m_s;
+  bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
+  for (int i = 0; i < grid_.n_ranges; ++i)
+    bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
+  u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
+  for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
+  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
+  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
+  acc_.assign(grid_.size(), {0.0f, 0.0f});
+  mag_.assign(grid_.size(), 0.0f);
+  order_.reserve(params.processing.max_reflectors);
+  block_ = std::min(params.fast_path.noise_block_bins, grid_.n_ranges);
+  if (noise) measure_noise_tiles(params, *noise);
+}
+
+void FastPath::measure_psf(const ErtisParams& params, const PulseTable& pulses) {
   const double c = medium_.speed_of_sound_m_s;
   const int n_half_du = static_cast<int>(std::lround(2.0 / du_));
   n_du_ = 2 * n_half_du + 1;
@@ -61,6 +79,10 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
             std::complex<float>(static_cast<float>(v.real()), static_cast<float>(v.imag()));
       }
   }
+}
+
+void FastPath::find_tap_windows(double psf_threshold) {
+  const int width = 2 * half_ + 1;
   // Significant tap window of every (slice, du) row: taps above psf_threshold x the slice's peak.
   row_lo_.assign(static_cast<std::size_t>(n_slices_) * n_du_, std::numeric_limits<std::int16_t>::max());
   row_hi_.assign(row_lo_.size(), -1);
@@ -68,7 +90,7 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     const std::complex<float>* slice = psf_.data() + static_cast<std::size_t>(s) * n_du_ * row_len_;
     float peak = 0.0f;
     for (int t = 0; t < n_du_ * row_len_; ++t) peak = std::max(peak, std::abs(slice[t]));  // slice s is contiguous
-    const float thr = static_cast<float>(params.fast_path.psf_threshold) * peak;
+    const float thr = static_cast<float>(psf_threshold) * peak;
     for (int q = 0; q < n_du_; ++q)
       for (int j = 0; j < width; ++j)
         if (std::abs(psf_[psf_at(s, q, j)]) >= thr) {
@@ -93,40 +115,30 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
         pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
       }
     }
-  bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
-  for (int i = 0; i < grid_.n_ranges; ++i)
-    bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
-  u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
-  for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
-  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
-  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
-  acc_.assign(grid_.size(), {0.0f, 0.0f});
-  mag_.assign(grid_.size(), 0.0f);
-  order_.reserve(params.processing.max_reflectors);
+}
 
-  block_ = std::min(params.fast_path.noise_block_bins, grid_.n_ranges);
-  if (noise) {
-    std::vector<double> ranges(static_cast<std::size_t>(grid_.n_ranges));
-    for (int i = 0; i < grid_.n_ranges; ++i) ranges[i] = grid_.range_m(i);
-    std::vector<Eigen::Vector3d> gdirs(static_cast<std::size_t>(grid_.n_azimuths));
-    for (int k = 0; k < grid_.n_azimuths; ++k)
-      gdirs[k] = Eigen::Vector3d(std::cos(grid_.azimuth_rad(k)), std::sin(grid_.azimuth_rad(k)), 0.0);
-    Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
-                  params.processing.steering);
-    std::vector<std::complex<float>> img(grid_.size());
-    const int na = grid_.n_azimuths, per_image = grid_.n_ranges / block_;
-    n_tiles_ = params.fast_path.noise_images * per_image;
-    tiles_.resize(static_cast<std::size_t>(n_tiles_) * na * block_);
-    for (int b = 0; b < params.fast_path.noise_images; ++b) {
-      bf.clear_channels();
-      noise->add(0xF00Du + 7919u * b, 1.0f, bf);
-      bf.run_complex(img.data());
-      for (int j = 0; j < per_image; ++j) {
-        std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
-        for (int ii = 0; ii < block_; ++ii)
-          for (int k = 0; k < na; ++k)
-            tile[static_cast<std::size_t>(ii) * na + k] = img[grid_.index(j * block_ + ii, k)];
-      }
+void FastPath::measure_noise_tiles(const ErtisParams& params, const NoiseBank& noise) {
+  const double c = medium_.speed_of_sound_m_s;
+  std::vector<double> ranges(static_cast<std::size_t>(grid_.n_ranges));
+  for (int i = 0; i < grid_.n_ranges; ++i) ranges[i] = grid_.range_m(i);
+  std::vector<Eigen::Vector3d> gdirs(static_cast<std::size_t>(grid_.n_azimuths));
+  for (int k = 0; k < grid_.n_azimuths; ++k)
+    gdirs[k] = Eigen::Vector3d(std::cos(grid_.azimuth_rad(k)), std::sin(grid_.azimuth_rad(k)), 0.0);
+  Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
+                params.processing.steering);
+  std::vector<std::complex<float>> img(grid_.size());
+  const int na = grid_.n_azimuths, per_image = grid_.n_ranges / block_;
+  n_tiles_ = params.fast_path.noise_images * per_image;
+  tiles_.resize(static_cast<std::size_t>(n_tiles_) * na * block_);
+  for (int b = 0; b < params.fast_path.noise_images; ++b) {
+    bf.clear_channels();
+    noise.add(0xF00Du + 7919u * b, 1.0f, bf);
+    bf.run_complex(img.data());
+    for (int j = 0; j < per_image; ++j) {
+      std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
+      for (int ii = 0; ii < block_; ++ii)
+        for (int k = 0; k < na; ++k)
+          tile[static_cast<std::size_t>(ii) * na + k] = img[grid_.index(j * block_ + ii, k)];
     }
   }
 }

@@ -87,6 +87,14 @@ class Beamformer {
   void run_impl(float scale, float* out_mag, std::complex<float>* out_cpx);
   void run_demand(float scale, float* out, const CellDemand& demand, bool clear_outside = true);
   void to_polyphase();
+  // The construction's steps: every (direction, mic)'s whole-sample delay k (returned, with its
+  // range k_min..k_max over the taps) and complex tap weights (weights_, taps_); weights_dup_ from
+  // weights_; the runs of bins n (sample indices) and their offsets into poly_.
+  std::vector<int> steer(const ArrayParams& array, double c, double fs, const std::vector<Eigen::Vector3d>& directions,
+                         double carrier_hz, Steering steering, double single_tap_max_abs_azimuth_rad, int& k_min,
+                         int& k_max);
+  void duplicate_weights();
+  void cut_runs(const std::vector<int>& n, const std::vector<int>& k, int range_block_bins);
 
   struct Run {
     int i_first, count;

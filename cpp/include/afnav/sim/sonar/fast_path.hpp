@@ -74,6 +74,12 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
+  // The construction's steps: the PSF measured from the full chain (psf_, its layout, slice
+  // ranges and peaks), every row's significant tap window (row_lo_ .. pair_t_hi_), and the noise
+  // tiles (tiles_, n_tiles_) from the full chain's noise.
+  void measure_psf(const ErtisParams& params, const PulseTable& pulses);
+  void find_tap_windows(double psf_threshold);
+  void measure_noise_tiles(const ErtisParams& params, const NoiseBank& noise);
   // One echo's share of the image (echo_taps): its PSF slice, the range bins within +-H samples
   // of it (ascending), their taps and carrier phases x level; contiguous: bins one apart with taps
   // D samples apart (one run per column, only phases[0] is set).
