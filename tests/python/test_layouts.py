@@ -1,6 +1,8 @@
-"""The Table I preset against the paper's table, and layout errors."""
+"""The Table I preset and the C++ tests' copy against the paper's table, and layout errors."""
 
 import math
+import re
+from pathlib import Path
 
 import pytest
 
@@ -48,3 +50,20 @@ def test_layout_file_errors_name_the_key(tmp_path):
         afnav.layouts.load("b", path=p)
     with pytest.raises(ValueError, match=r"layouts\.c\.sensors\[0\]\.alpha_deg = 'x'"):
         afnav.layouts.load("c", path=p)
+
+
+def test_the_cpp_tests_table1_is_the_papers():
+    """tests/cpp/control/table1.hpp (the C++ tests' copy, in degrees and metres) holds Table I too."""
+    text = (Path(__file__).resolve().parents[1] / "cpp" / "control" / "table1.hpp").read_text()
+    body = text[text.index("table1_layouts()"):]
+    body = body[:body.index("};")]
+    rows = re.findall(r"\{(mount_deg\(.*?)\},", body)
+    number = r"([-\d.]+)"
+    got = [[tuple(float(v) for v in m) for m in re.findall(rf"mount_deg\({number}, {number}, {number}\)", r)]
+           for r in rows]
+    want = [[(a, b, l_cm / 100) for a, b, l_cm in TABLE1[str(i)]] for i in range(1, 11)]
+
+    def rounded(layouts):
+        return [[tuple(round(v, 9) for v in m) for m in r] for r in layouts]
+
+    assert rounded(got) == rounded(want)
