@@ -159,7 +159,7 @@ def test_other_bad_values_are_named(tmp_path):
 def test_replay_drives_at_a_pole_and_collision_avoidance_takes_over(tmp_path):
     """A robot driving straight at 0.2 m/s (odometry) towards a pole dead ahead of its sonar: from
     3 m the controller keeps the input; at 0.6 m collision avoidance acts. The replay's series has
-    the odometry's pose and speed; its MCAP file the recording's Unix times."""
+    a run's columns with the odometry's pose and speed; its MCAP file the recording's Unix times."""
     sim = afnav.sonar.ErtisSimulator(noise_std=0.005)
     n = 13
     t = 1.7e9 + 0.2 * np.arange(n)                 # 5 Hz
@@ -176,6 +176,8 @@ def test_replay_drives_at_a_pole_and_collision_avoidance_takes_over(tmp_path):
     import pyarrow.parquet as pq
 
     s = pq.read_table(out / "series.parquet").to_pydict()
+    assert list(s) == [*afnav.scenario.RUN_SERIES, "layer"]  # a run's columns (run_series.hpp)
+    assert s["sensors_used"][0] == 1 and s["waypoint_index"][0] == -1
     np.testing.assert_allclose(s["t_s"], 0.2 * np.arange(n), atol=1e-6)
     np.testing.assert_allclose(s["x_m"], x, atol=1e-9)       # relative to the first frame's pose
     np.testing.assert_allclose(s["v_in_m_s"], 0.2, atol=1e-5)  # Unix times near 1.7e9 s: ~0.2 us steps

@@ -112,7 +112,7 @@ def replay(path, layout: str = "recording", sensors=None, controller: dict | Non
             v_in, w_in = np.full(n, 0.2 if v_in_m_s is None else float(v_in_m_s)), np.zeros(n)
 
         cols = {k: np.zeros(n) for k in ("v_cmd_m_s", "omega_cmd_rad_s")}
-        layer_id = np.zeros(n, dtype=np.int64)
+        layer_id, arc_guarded, sensors_used = (np.zeros(n, dtype=np.int32) for _ in range(3))
         kept_ticks, kept = [], []
         for k in tqdm(range(n), desc="replay", unit="frame", disable=not progress):
             images = [sim.process(r[k].signals) for sim, r in zip(sims, recs)]
@@ -121,19 +121,27 @@ def replay(path, layout: str = "recording", sensors=None, controller: dict | Non
             out = ctl.step(images, v_in_m_s=v_in[k], omega_in_rad_s=w_in[k])
             cols["v_cmd_m_s"][k], cols["omega_cmd_rad_s"][k] = out.v_m_s, out.omega_rad_s
             layer_id[k] = _LAYER_IDS[out.layer]
+            arc_guarded[k] = int(out.arc_guarded)
+            sensors_used[k] = sum(1 << j for j in out.sensors_used)
             if energyscapes_every > 0 and k % energyscapes_every == 0:
                 kept_ticks.append(k)
                 kept.append(pool_ranges(np.stack(images), range_pool))
     finally:
         for r in recs:
             r.close()
-    from ..scenario import LAYER_NAMES
+    from ..scenario import LAYER_NAMES, RUN_SERIES
 
     grid = sims[0].grid
-    series = {"t_s": t - t[0], "x_m": x, "y_m": y, "heading_rad": h, "v_m_s": v_meas, "omega_rad_s": w_meas,
-              **cols, "v_in_m_s": v_in, "omega_in_rad_s": w_in, "layer_id": layer_id,
-              "layer": np.array([LAYER_NAMES[i] for i in layer_id]), "waypoint_index": np.full(n, -1),
-              "clearance_m": np.full(n, np.nan)}
+    # A run's columns (RUN_SERIES): no guidance (no waypoint, detour, slide or stalled turn) and no
+    # map (clearance NaN).
+    no_guidance = np.zeros(n, dtype=np.int32)
+    known = {"t_s": t - t[0], "x_m": x, "y_m": y, "heading_rad": h, "v_m_s": v_meas, "omega_rad_s": w_meas,
+             **cols, "v_in_m_s": v_in, "omega_in_rad_s": w_in, "layer_id": layer_id,
+             "waypoint_index": np.full(n, -1, dtype=np.int32), "detour_side": no_guidance, "slide_side": no_guidance,
+             "stalled_turn": no_guidance, "arc_guarded": arc_guarded, "sensors_used": sensors_used,
+             "clearance_m": np.full(n, np.nan)}
+    series = {k: known[k] for k in RUN_SERIES}
+    series["layer"] = np.array([LAYER_NAMES[i] for i in layer_id])
     shape = (0, len(recs), len(pooled_ranges_m(grid.ranges_m, range_pool)), grid.n_azimuths)
     frames = Frames(ticks=np.asarray(kept_ticks, dtype=np.int64),
                     images=np.stack(kept) if kept else np.zeros(shape, np.float32),
