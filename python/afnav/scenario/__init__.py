@@ -23,4 +23,5 @@ from .spec import _TOP_KEYS, GUIDANCE_TURN_SHARE, Scenario  # noqa: F401
 from .run import _controller_prototype, _mic_csv, _reactive_parts, _simulator, _with_sidelobe_envelope  # noqa: F401,E402
 
 __all__ = ["AGENT_SERIES", "FAULT_KINDS", "GUIDANCE_TURN_SHARE", "LAYER_NAMES", "RUN_SERIES", "RunResult",
-           "Scenario", "ScenarioError", "apply_overrides", "load_scenario", "names", "parse_override", "parse_scenario", "run_scenario"]
+           "Scenario", "ScenarioError", "apply_overrides", "load_scenario", "names", "parse_override",
+           "parse_scenario", "run_scenario"]
