@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
-# runs.csv: an experiment's own output (its command and set-up are in the summary.json beside it).
+# runs.csv: an experiment's own output (its overrides and sonar mode are in the summary.json beside it).
 RECORDS = sorted(p for p in (DOCS / "results").rglob("*.csv") if p.name != "runs.csv")
 
 
