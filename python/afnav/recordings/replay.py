@@ -55,6 +55,20 @@ def open_sensors(path, sensors=None) -> list:
     return recs
 
 
+def _run_columns(known: dict) -> dict:
+    """A replay's series as a run's columns (RUN_SERIES, then ``layer``): no guidance (no waypoint,
+    detour, slide or stalled turn) and no map (clearance NaN)."""
+    from ..scenario import LAYER_NAMES, RUN_SERIES
+
+    n = len(known["t_s"])
+    none = np.zeros(n, dtype=np.int32)
+    known = {"waypoint_index": np.full(n, -1, dtype=np.int32), "detour_side": none, "slide_side": none,
+             "stalled_turn": none, "clearance_m": np.full(n, np.nan), **known}
+    series = {k: known[k] for k in RUN_SERIES}
+    series["layer"] = np.array([LAYER_NAMES[i] for i in known["layer_id"]])
+    return series
+
+
 def replay(path, layout: str = "recording", sensors=None, controller: dict | None = None, v_in_m_s: float | None = None,
            use_odometry: bool = True, energyscapes_every: int = 1, range_pool: int = 8,
            progress: bool = False) -> Replay:
@@ -129,19 +143,10 @@ def replay(path, layout: str = "recording", sensors=None, controller: dict | Non
     finally:
         for r in recs:
             r.close()
-    from ..scenario import LAYER_NAMES, RUN_SERIES
-
     grid = sims[0].grid
-    # A run's columns (RUN_SERIES): no guidance (no waypoint, detour, slide or stalled turn) and no
-    # map (clearance NaN).
-    no_guidance = np.zeros(n, dtype=np.int32)
-    known = {"t_s": t - t[0], "x_m": x, "y_m": y, "heading_rad": h, "v_m_s": v_meas, "omega_rad_s": w_meas,
-             **cols, "v_in_m_s": v_in, "omega_in_rad_s": w_in, "layer_id": layer_id,
-             "waypoint_index": np.full(n, -1, dtype=np.int32), "detour_side": no_guidance, "slide_side": no_guidance,
-             "stalled_turn": no_guidance, "arc_guarded": arc_guarded, "sensors_used": sensors_used,
-             "clearance_m": np.full(n, np.nan)}
-    series = {k: known[k] for k in RUN_SERIES}
-    series["layer"] = np.array([LAYER_NAMES[i] for i in layer_id])
+    series = _run_columns({"t_s": t - t[0], "x_m": x, "y_m": y, "heading_rad": h, "v_m_s": v_meas,
+                           "omega_rad_s": w_meas, **cols, "v_in_m_s": v_in, "omega_in_rad_s": w_in,
+                           "layer_id": layer_id, "arc_guarded": arc_guarded, "sensors_used": sensors_used})
     shape = (0, len(recs), len(pooled_ranges_m(grid.ranges_m, range_pool)), grid.n_azimuths)
     frames = Frames(ticks=np.asarray(kept_ticks, dtype=np.int64),
                     images=np.stack(kept) if kept else np.zeros(shape, np.float32),
