@@ -12,10 +12,12 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Circle, Wedge  # noqa: E402
 
+from ..world import RobotParams  # noqa: E402
+
 SENSOR_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown"]
 # Ternary masks: -1 right (red), 0 outside (white), +1 left (blue).
 MASK_CMAP = ListedColormap(["#d62728", "#ffffff", "#1f77b4"])
-ROBOT_RADIUS_M = 0.2
+ROBOT_RADIUS_M = RobotParams().radius_m  # the robot drawn: RobotParams' default body [m]
 
 
 def sensor_colour(j: int) -> str:
