@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AgentSpec', 'GuidanceParams', 'LoopParams', 'RobotParams', 'SensorFault', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
+__all__: list[str] = ['AGENT_SERIES', 'AgentSpec', 'GuidanceParams', 'LoopParams', 'RUN_SERIES', 'RobotParams', 'SensorFault', 'StartZone', 'WaypointGuidance', 'World', 'WorldSpec', 'draw_start_pose', 'run_closed_loop']
 class RobotParams:
     """
     Differential-drive robot: a disc with speed, turn-rate and acceleration limits.
@@ -353,10 +353,7 @@ class AgentSpec:
     """
     A person (circle) or AGV (box) walking its own waypoint loop.
     """
-    DEFAULT_SIDESTEP_MAX_M: typing.ClassVar[float] = 1.0
-    DEFAULT_YIELD_DISTANCE_M: typing.ClassVar[float] = 0.5
-    DEFAULT_YIELD_PATIENCE_S: typing.ClassVar[float] = 3.0
-    DEFAULT_YIELD_SIDE_MARGIN_M: typing.ClassVar[float] = 0.15
+    DEFAULTS: typing.ClassVar[dict] = {'speed_m_s': 1.0, 'radius_m': 0.25, 'length_m': 0.8, 'width_m': 0.5, 'turn_rate_rad_s': 3.0, 'start_delay_s': 0.0, 'loop': True, 'reflectivity': 1.0, 'yield_distance_m': 0.5, 'yield_side_margin_m': 0.15, 'yield_patience_s': 3.0, 'sidestep_max_m': 1.0}
     def __init__(self, label: str, shape: str, waypoints_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speed_m_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.25, length_m: typing.SupportsFloat | typing.SupportsIndex = 0.8, width_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_rate_rad_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, start_delay_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = True, reflectivity: typing.SupportsFloat | typing.SupportsIndex = 1.0, yield_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, yield_side_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.15, yield_patience_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, sidestep_max_m: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     @property
@@ -366,7 +363,13 @@ class AgentSpec:
     def length_m(self) -> float:
         ...
     @property
+    def loop(self) -> bool:
+        ...
+    @property
     def radius_m(self) -> float:
+        ...
+    @property
+    def reflectivity(self) -> float:
         ...
     @property
     def shape(self) -> str:
@@ -376,6 +379,12 @@ class AgentSpec:
         ...
     @property
     def speed_m_s(self) -> float:
+        ...
+    @property
+    def start_delay_s(self) -> float:
+        ...
+    @property
+    def turn_rate_rad_s(self) -> float:
         ...
     @property
     def waypoints_m(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -396,6 +405,8 @@ class WorldSpec:
     """
     Static walls (segments), circles and moving agents, world frame [m].
     """
+    CIRCLE_DEFAULTS: typing.ClassVar[dict] = {'reflectivity': 1.0}
+    WALL_DEFAULTS: typing.ClassVar[dict] = {'reflectivity': 1.0, 'roughness': 1.0}
     def __init__(self) -> None:
         ...
     def add_agent(self, agent: AgentSpec) -> None:
@@ -482,3 +493,5 @@ def run_closed_loop(world: WorldSpec, robot: RobotParams, start_zone: StartZone,
     """
     One closed-loop run in C++ (the GIL is released). route_costs: the static map's route cost grid (afnav.floors.grid.Grid.costs, cells of route_cell_m [m] from route_origin_m) for planned guidance; None: the waypoint guidance alone. faults: SensorFaults of the sensors (ignored with reactive=False). reactive=False: the guidance input alone (no sonar). Otherwise every sensor's energyscape comes from the eRTIS simulator (sonar_mode 'full' or 'fast'; `sonar` a bound ErtisSimulator, or None to build the default one with the microphone file mic_csv) and the layered controller (`controller`, or None for default parameters) commands the robot. Returns a dict of per-tick arrays, collisions, reached waypoints and the outcome.
     """
+AGENT_SERIES: tuple = ('agent_x_m', 'agent_y_m', 'agent_heading_rad', 'agent_memory_gap_m', 'agent_seen_gap_m', 'agent_memory_clearance_m')
+RUN_SERIES: tuple = ('t_s', 'x_m', 'y_m', 'heading_rad', 'v_m_s', 'omega_rad_s', 'v_cmd_m_s', 'omega_cmd_rad_s', 'v_in_m_s', 'omega_in_rad_s', 'layer_id', 'waypoint_index', 'detour_side', 'slide_side', 'stalled_turn', 'arc_guarded', 'sensors_used', 'clearance_m')

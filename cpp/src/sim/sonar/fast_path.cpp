@@ -19,6 +19,24 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
       carrier_hz_(carrier_hz),
       du_(params.fast_path.du),
       half_(params.fast_path.half_length_samples) {
+  measure_psf(params, pulses);
+  find_tap_windows(params.fast_path.psf_threshold);
+  const double c = medium_.speed_of_sound_m_s;
+  bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
+  for (int i = 0; i < grid_.n_ranges; ++i)
+    bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
+  u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
+  for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
+  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
+  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
+  acc_.assign(grid_.size(), {0.0f, 0.0f});
+  mag_.assign(grid_.size(), 0.0f);
+  order_.reserve(params.processing.max_reflectors);
+  block_ = std::min(params.fast_path.noise_block_bins, grid_.n_ranges);
+  if (noise) measure_noise_tiles(params, *noise);
+}
+
+void FastPath::measure_psf(const ErtisParams& params, const PulseTable& pulses) {
   const double c = medium_.speed_of_sound_m_s;
   const int n_half_du = static_cast<int>(std::lround(2.0 / du_));
   n_du_ = 2 * n_half_du + 1;
@@ -61,6 +79,10 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
             std::complex<float>(static_cast<float>(v.real()), static_cast<float>(v.imag()));
       }
   }
+}
+
+void FastPath::find_tap_windows(double psf_threshold) {
+  const int width = 2 * half_ + 1;
   // Significant tap window of every (slice, du) row: taps above psf_threshold x the slice's peak.
   row_lo_.assign(static_cast<std::size_t>(n_slices_) * n_du_, std::numeric_limits<std::int16_t>::max());
   row_hi_.assign(row_lo_.size(), -1);
@@ -68,7 +90,7 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
     const std::complex<float>* slice = psf_.data() + static_cast<std::size_t>(s) * n_du_ * row_len_;
     float peak = 0.0f;
     for (int t = 0; t < n_du_ * row_len_; ++t) peak = std::max(peak, std::abs(slice[t]));  // slice s is contiguous
-    const float thr = static_cast<float>(params.fast_path.psf_threshold) * peak;
+    const float thr = static_cast<float>(psf_threshold) * peak;
     for (int q = 0; q < n_du_; ++q)
       for (int j = 0; j < width; ++j)
         if (std::abs(psf_[psf_at(s, q, j)]) >= thr) {
@@ -93,40 +115,30 @@ FastPath::FastPath(const ErtisParams& params, const PulseTable& pulses, const No
         pair_t_hi_[i] = static_cast<std::int16_t>(floor_div(hi - ph, dec_));
       }
     }
-  bin_samples_.resize(static_cast<std::size_t>(grid_.n_ranges));
-  for (int i = 0; i < grid_.n_ranges; ++i)
-    bin_samples_[i] = static_cast<double>(std::lround(2.0 * grid_.range_m(i) * fs_hz_ / c));
-  u_.resize(static_cast<std::size_t>(grid_.n_azimuths));
-  for (int k = 0; k < grid_.n_azimuths; ++k) u_[k] = std::sin(grid_.azimuth_rad(k));
-  col_q_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0);
-  col_w1_.assign(static_cast<std::size_t>(grid_.n_azimuths), 0.0f);
-  acc_.assign(grid_.size(), {0.0f, 0.0f});
-  mag_.assign(grid_.size(), 0.0f);
-  order_.reserve(params.processing.max_reflectors);
+}
 
-  block_ = std::min(params.fast_path.noise_block_bins, grid_.n_ranges);
-  if (noise) {
-    std::vector<double> ranges(static_cast<std::size_t>(grid_.n_ranges));
-    for (int i = 0; i < grid_.n_ranges; ++i) ranges[i] = grid_.range_m(i);
-    std::vector<Eigen::Vector3d> gdirs(static_cast<std::size_t>(grid_.n_azimuths));
-    for (int k = 0; k < grid_.n_azimuths; ++k)
-      gdirs[k] = Eigen::Vector3d(std::cos(grid_.azimuth_rad(k)), std::sin(grid_.azimuth_rad(k)), 0.0);
-    Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
-                  params.processing.steering);
-    std::vector<std::complex<float>> img(grid_.size());
-    const int na = grid_.n_azimuths, per_image = grid_.n_ranges / block_;
-    n_tiles_ = params.fast_path.noise_images * per_image;
-    tiles_.resize(static_cast<std::size_t>(n_tiles_) * na * block_);
-    for (int b = 0; b < params.fast_path.noise_images; ++b) {
-      bf.clear_channels();
-      noise->add(0xF00Du + 7919u * b, 1.0f, bf);
-      bf.run_complex(img.data());
-      for (int j = 0; j < per_image; ++j) {
-        std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
-        for (int ii = 0; ii < block_; ++ii)
-          for (int k = 0; k < na; ++k)
-            tile[static_cast<std::size_t>(ii) * na + k] = img[grid_.index(j * block_ + ii, k)];
-      }
+void FastPath::measure_noise_tiles(const ErtisParams& params, const NoiseBank& noise) {
+  const double c = medium_.speed_of_sound_m_s;
+  std::vector<double> ranges(static_cast<std::size_t>(grid_.n_ranges));
+  for (int i = 0; i < grid_.n_ranges; ++i) ranges[i] = grid_.range_m(i);
+  std::vector<Eigen::Vector3d> gdirs(static_cast<std::size_t>(grid_.n_azimuths));
+  for (int k = 0; k < grid_.n_azimuths; ++k)
+    gdirs[k] = Eigen::Vector3d(std::cos(grid_.azimuth_rad(k)), std::sin(grid_.azimuth_rad(k)), 0.0);
+  Beamformer bf(array_, c, fs_hz_, ranges, gdirs, params.processing.range_block_bins, carrier_hz_,
+                params.processing.steering);
+  std::vector<std::complex<float>> img(grid_.size());
+  const int na = grid_.n_azimuths, per_image = grid_.n_ranges / block_;
+  n_tiles_ = params.fast_path.noise_images * per_image;
+  tiles_.resize(static_cast<std::size_t>(n_tiles_) * na * block_);
+  for (int b = 0; b < params.fast_path.noise_images; ++b) {
+    bf.clear_channels();
+    noise.add(0xF00Du + 7919u * b, 1.0f, bf);
+    bf.run_complex(img.data());
+    for (int j = 0; j < per_image; ++j) {
+      std::complex<float>* tile = tiles_.data() + static_cast<std::size_t>(b * per_image + j) * na * block_;
+      for (int ii = 0; ii < block_; ++ii)
+        for (int k = 0; k < na; ++k)
+          tile[static_cast<std::size_t>(ii) * na + k] = img[grid_.index(j * block_ + ii, k)];
     }
   }
 }
@@ -241,6 +253,15 @@ bool FastPath::echo_taps(const PointReflector& reflector, EchoTaps& e) {
 
 void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t seed, float noise_std,
                             float scale, float* out) {
+  fill_noise_whole(seed, noise_std);
+  sort_by_arrival(reflectors, n);
+  EchoTaps e;
+  for (const auto& visit : order_)
+    if (echo_taps(reflectors[static_cast<std::size_t>(visit.second)], e)) add_echo_whole(e);
+  magnitudes_whole(scale, out);
+}
+
+void FastPath::fill_noise_whole(std::uint64_t seed, float noise_std) {
   const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   if (noise_std > 0.0f && n_tiles_ > 0) {
     std::uint64_t state = seed ^ 0x51ED270B27F0A5A5ull;
@@ -261,53 +282,56 @@ void FastPath::render_whole(const PointReflector* reflectors, std::size_t n, std
   } else {
     std::fill(acc_.begin(), acc_.end(), std::complex<float>(0.0f, 0.0f));
   }
-  sort_by_arrival(reflectors, n);
-  EchoTaps e;
-  for (const auto& visit : order_) {
-    if (!echo_taps(reflectors[static_cast<std::size_t>(visit.second)], e)) continue;
-    const int nb = e.nb, s = e.s;
-    const int* bins = e.bins;
-    const int* jt = e.jt;
-    const int* taps = e.taps;
-    const bool contiguous = e.contiguous;
-    const float cr = e.phases[0].real(), ci = e.phases[0].imag();
-    const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
-    const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
-    const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
-    for (int k = 0; k < na; ++k) {
-      const int q = col_q_[static_cast<std::size_t>(k)];
-      if (q < 0 || q + 1 >= n_du_) continue;
-      int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
-      if (contiguous) {     // from the tabulated bounds of this phase, without scanning
-        b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
-        b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
-      } else {
-        const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
-        const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
-        if (lo > hi) continue;  // both rows below the threshold
-        while (b0 < b1 && jt[b0] < lo) ++b0;
-        while (b1 > b0 && jt[b1 - 1] > hi) --b1;
-      }
-      if (b0 >= b1) continue;
-      const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
-      float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
-      if (contiguous) {
-        const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
-        const float* r1 = r0 + 2 * n_sub_;
-        fast_path_two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
-                     b1 - b0);
-        continue;
-      }
-      const float* ph = reinterpret_cast<const float*>(e.phases);
-      for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
-        const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
-        const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
-        const float pr = ph[2 * b], pi = ph[2 * b + 1];
-        d[2 * bins[b]] += pr * wr - pi * wi;
-        d[2 * bins[b] + 1] += pr * wi + pi * wr;
-      }
+}
+
+void FastPath::add_echo_whole(const EchoTaps& e) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
+  const int nb = e.nb, s = e.s;
+  const int* bins = e.bins;
+  const int* jt = e.jt;
+  const int* taps = e.taps;
+  const bool contiguous = e.contiguous;
+  const float cr = e.phases[0].real(), ci = e.phases[0].imag();
+  const std::complex<float>* sub = psf_.data() + psf_at(s, 0, jt[0] % dec_);  // this echo's phase
+  const std::size_t pair_base = (static_cast<std::size_t>(s) * dec_ + jt[0] % dec_) * n_du_;
+  const int taps0 = jt[0] / dec_;  // a contiguous run's bin b reads sub-table tap taps0 + b
+  for (int k = 0; k < na; ++k) {
+    const int q = col_q_[static_cast<std::size_t>(k)];
+    if (q < 0 || q + 1 >= n_du_) continue;
+    int b0 = 0, b1 = nb;  // bins whose taps lie in [lo, hi] of rows q, q + 1 (taps ascend with b)
+    if (contiguous) {     // from the tabulated bounds of this phase, without scanning
+      b0 = std::max(0, pair_t_lo_[pair_base + q] - taps0);
+      b1 = std::min(nb, pair_t_hi_[pair_base + q] - taps0 + 1);
+    } else {
+      const std::size_t rw = static_cast<std::size_t>(s) * n_du_ + q;
+      const int lo = std::min(row_lo_[rw], row_lo_[rw + 1]), hi = std::max(row_hi_[rw], row_hi_[rw + 1]);
+      if (lo > hi) continue;  // both rows below the threshold
+      while (b0 < b1 && jt[b0] < lo) ++b0;
+      while (b1 > b0 && jt[b1 - 1] > hi) --b1;
+    }
+    if (b0 >= b1) continue;
+    const float w1 = col_w1_[static_cast<std::size_t>(k)], w0 = 1.0f - w1;
+    float* d = reinterpret_cast<float*>(acc_.data() + static_cast<std::size_t>(k) * nr);
+    if (contiguous) {
+      const float* r0 = reinterpret_cast<const float*>(sub + static_cast<std::size_t>(q) * n_sub_);
+      const float* r1 = r0 + 2 * n_sub_;
+      fast_path_two_row_axpy(d + 2 * bins[b0], r0 + 2 * taps[b0], r1 + 2 * taps[b0], w0 * cr, w0 * ci, w1 * cr, w1 * ci,
+                   b1 - b0);
+      continue;
+    }
+    const float* ph = reinterpret_cast<const float*>(e.phases);
+    for (int b = b0; b < b1; ++b) {  // general case: complex multiply-add, written out
+      const std::complex<float> p0 = psf_[psf_at(s, q, jt[b])], p1 = psf_[psf_at(s, q + 1, jt[b])];
+      const float wr = w0 * p0.real() + w1 * p1.real(), wi = w0 * p0.imag() + w1 * p1.imag();
+      const float pr = ph[2 * b], pi = ph[2 * b + 1];
+      d[2 * bins[b]] += pr * wr - pi * wi;
+      d[2 * bins[b] + 1] += pr * wi + pi * wr;
     }
   }
+}
+
+void FastPath::magnitudes_whole(float scale, float* out) {
+  const int nr = grid_.n_ranges, na = grid_.n_azimuths;
   // Magnitudes in the accumulator's [azimuth][range] order (contiguous, vectorised), then a tiled
   // transpose to the energyscape's [range][azimuth].
   fast_path_magnitudes(reinterpret_cast<const float*>(acc_.data()), mag_.data(), nr * na, scale);

@@ -74,6 +74,12 @@ class FastPath {
   const PulseTable* pulses_;
   double fs_hz_, carrier_hz_, du_;
   int nearest_slice(double r_m) const;
+  // The construction's steps: the PSF measured from the full chain (psf_, its layout, slice
+  // ranges and peaks), every row's significant tap window (row_lo_ .. pair_t_hi_), and the noise
+  // tiles (tiles_, n_tiles_) from the full chain's noise.
+  void measure_psf(const ErtisParams& params, const PulseTable& pulses);
+  void find_tap_windows(double psf_threshold);
+  void measure_noise_tiles(const ErtisParams& params, const NoiseBank& noise);
   // One echo's share of the image (echo_taps): its PSF slice, the range bins within +-H samples
   // of it (ascending), their taps and carrier phases x level; contiguous: bins one apart with taps
   // D samples apart (one run per column, only phases[0] is set).
@@ -98,6 +104,11 @@ class FastPath {
   NoiseMix next_noise_mix(std::uint64_t& state, float noise_std) const;
   void render_whole(const PointReflector* reflectors, std::size_t n, std::uint64_t noise_seed, float noise_std,
                     float scale, float* out);
+  // render_whole's steps: acc_ = the frame's noise (0 without), + each echo's PSF share (echo_taps'
+  // e and col_q_ / col_w1_), then out = scale x |acc_| transposed to [range][azimuth].
+  void fill_noise_whole(std::uint64_t noise_seed, float noise_std);
+  void add_echo_whole(const EchoTaps& e);
+  void magnitudes_whole(float scale, float* out);
   // With a demand (fast_path_cells.cpp): one compact accumulator per demanded cell, in the
   // demand's bin-major order (acc_'s first cell_count() entries); each cell gets the same float
   // operations in the same order as in render_whole.
