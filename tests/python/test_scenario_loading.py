@@ -137,3 +137,26 @@ def test_agent_spec_validates_patience_and_sidestep():
         afnav.world.AgentSpec("p", "circle", np.array([[0.0, 0.0], [1.0, 0.0]]), yield_patience_s=-2.0)
     with pytest.raises(ValueError, match="sidestep_max_m = 0"):
         afnav.world.AgentSpec("p", "circle", np.array([[0.0, 0.0], [1.0, 0.0]]), sidestep_max_m=0.0)
+
+
+def test_narrow_passages_has_the_passages_its_name_promises():
+    """narrow_passages: a 0.8 m doorway, 1.2 m corridors with a 90 degree turn, one person (exact
+    distances between the walls' faces, from the file's 0.15 m thick wall centre lines)."""
+    import shapely
+    from shapely.geometry import LineString, Point
+
+    sc = S.load_scenario("narrow_passages")
+    walls = sc.data["world"]["thick_walls"]
+    solid = {i: LineString([w["a"], w["b"]]).buffer(w["thickness_m"] / 2, cap_style="flat") for i, w in enumerate(walls)}
+    by_label = lambda label: shapely.union_all([solid[i] for i, w in enumerate(walls) if w["label"] == label])  # noqa: E731
+    assert by_label("door jamb").geoms[0].distance(by_label("door jamb").geoms[1]) == pytest.approx(0.8)
+    corridor = [solid[i] for i, w in enumerate(walls) if w["label"] == "corridor wall"]
+    # Along x (y = 0) and along y (x = 12): 1.2 m between the faces.
+    for line in (LineString([(8.0, -2.0), (8.0, 2.0)]), LineString([(10.0, 4.0), (14.0, 4.0)])):
+        hits = [s for s in corridor if s.intersects(line)]
+        assert len(hits) == 2 and hits[0].distance(hits[1]) == pytest.approx(1.2)
+    assert len(sc.world_spec().agents) == 1
+    # The route turns 90 degrees: waypoints along x, then along y.
+    wp = sc.waypoints_m
+    assert wp[1][1] == wp[0][1] and wp[2][0] == wp[1][0]
+    assert all(Point(p).distance(shapely.union_all(list(solid.values()))) >= 0.4 for p in wp)

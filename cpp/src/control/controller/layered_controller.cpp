@@ -38,6 +38,15 @@ void validate_grid_size(const PolarGrid& grid) {
 // that steers to free headings turns by more), so CA keeps the paper's rule for it.
 constexpr double kCaFollowsInputTurnMin_rad_s = 0.05;
 
+// The speed of region level k [m/s]: v_max x k / (kSpeedLevels - 1).
+double level_speed_m_s(int k, double v_max_m_s) { return v_max_m_s * k / (kSpeedLevels - 1); }
+// The smallest level whose speed is at least v (the lane never narrower than at the robot's speed).
+int speed_level(double v_m_s, double v_max_m_s) {
+  for (int k = 0; k < kSpeedLevels - 1; ++k)
+    if (v_m_s <= level_speed_m_s(k, v_max_m_s) + 1e-9) return k;
+  return kSpeedLevels - 1;
+}
+
 // No timing (the firmware path) or steady_clock timing (the benchmark path).
 struct NoClock {
   using time_point = int;
@@ -68,32 +77,38 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     lateral_m_[static_cast<std::size_t>(per_side - 1 - q)] = -d;  // right side, ascending
     lateral_m_[static_cast<std::size_t>(per_side + q)] = d;       // left side, ascending
   }
-  st.regions = params_.regions();
-  const ControllerRegions& regions = st.regions;
+  for (int k = 0; k < kSpeedLevels; ++k)
+    st.regions[static_cast<std::size_t>(k)] = params_.regions(level_speed_m_s(k, params_.limits.v_max_m_s));
   st.masks.reserve(layout_.size());
   Region record;
   record.include = {Disc{params_.memory.record_radius_m, 0.0, 0.0}};
   const bool remember = params_.memory.horizon_s > 0.0;
   for (const SensorMount& mount : layout_)
-    st.masks.push_back(build_sensor_masks(mount, grid_, regions, lateral_m_.data(), n_lateral_,
+    st.masks.push_back(build_sensor_masks(mount, grid_, st.regions, lateral_m_.data(), n_lateral_,
                                           remember ? &record : nullptr));
   st.read_runs.reserve(layout_.size());
   st.unscanned_runs.reserve(layout_.size());
   for (int j = 0; j < sensor_count(); ++j) {
     const std::vector<std::uint32_t> read = cells_read(j);
     st.read_runs.push_back(CellRuns::from_sorted(read));
-    // The cells no region or flow-line scan reads (the echo memory's record disc): a frame whose
-    // scans clamped nothing needs only these checked.
+    // Per speed level, the cells that level's region scans and the flow lines do not read (the
+    // echo memory's record disc, the other levels' cells): a frame whose scans clamped nothing
+    // needs only these checked.
     const SensorMasks& m = st.masks[static_cast<std::size_t>(j)];
-    std::vector<unsigned char> scanned(grid_.size(), 0);
-    for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf})
-      for (const MaskRun& run : r->runs)
-        for (std::uint32_t c = 0; c < run.length; ++c) scanned[run.start + c] = 1;
-    for (std::uint32_t c : m.aff.cell) scanned[c] = 1;
-    std::vector<std::uint32_t> rest;
-    for (std::uint32_t c : read)
-      if (!scanned[c]) rest.push_back(c);
-    st.unscanned_runs.push_back(CellRuns::from_sorted(rest));
+    std::array<CellRuns, kSpeedLevels> per_level;
+    for (int k = 0; k < kSpeedLevels; ++k) {
+      const RegionRuns& l = m.level[static_cast<std::size_t>(k)];
+      std::vector<unsigned char> scanned(grid_.size(), 0);
+      for (const RunMask* r : {&l.ca, &l.ca_rear, &l.oa, &l.rcf})
+        for (const MaskRun& run : r->runs)
+          for (std::uint32_t c = 0; c < run.length; ++c) scanned[run.start + c] = 1;
+      for (std::uint32_t c : m.aff.cell) scanned[c] = 1;
+      std::vector<std::uint32_t> rest;
+      for (std::uint32_t c : read)
+        if (!scanned[c]) rest.push_back(c);
+      per_level[static_cast<std::size_t>(k)] = CellRuns::from_sorted(rest);
+    }
+    st.unscanned_runs.push_back(std::move(per_level));
   }
   st.row_floor.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
 }
@@ -148,12 +163,13 @@ MaskStatistics LayeredController::mask_statistics(int sensor) const {
   MaskStatistics s;
   if (sensor < 0 || sensor >= sensor_count()) return s;
   const SensorMasks& m = state_->masks[static_cast<std::size_t>(sensor)];
-  s.ca_cells = m.ca.cells;
-  s.ca_rear_cells = m.ca_rear.cells;
-  s.oa_cells = m.oa.cells;
-  s.rcf_cells = m.rcf.cells;
+  const RegionRuns& l = m.level[kSpeedLevels - 1];  // at the top speed
+  s.ca_cells = l.ca.cells;
+  s.ca_rear_cells = l.ca_rear.cells;
+  s.oa_cells = l.oa.cells;
+  s.rcf_cells = l.rcf.cells;
   s.aff_cells = m.aff.cell.size();
-  s.region_runs = m.ca.runs.size() + m.ca_rear.runs.size() + m.oa.runs.size() + m.rcf.runs.size();
+  s.region_runs = l.ca.runs.size() + l.ca_rear.runs.size() + l.oa.runs.size() + l.rcf.runs.size();
   for (int n = 0; n < m.aff.lines(); ++n) s.aff_lines_seen += m.aff.count(n) > 0 ? 1 : 0;
   return s;
 }
@@ -191,10 +207,11 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // Echo memory (echo_memory.hpp): move what it holds by the last command; below, each used sensor
   // adds this tick's echoes and drops the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
-  if (remember) {
-    const Command& moved = st.has_odometry ? st.odometry : st.last_command;
-    st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
-  }
+  const Command& moved = st.has_odometry ? st.odometry : st.last_command;
+  if (remember) st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
+  // The regions of the robot's current speed (layer_regions.hpp, kSpeedLevels).
+  const int level = speed_level(moved.v_m_s, p.limits.v_max_m_s);
+  const std::size_t lk = static_cast<std::size_t>(level);
   std::array<double, kMaxLateralDistances> gamma_j{};
   std::array<bool, kMaxLateralDistances> visible_j{};
   std::uint32_t line_sanitised = 0;
@@ -207,7 +224,8 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     const SensorMasks& m = st.masks[sj];
     const float* row_floor = st.row_floor.data();  // the clutter floor, per range row
     if (state == SensorState::used) {
-      const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
+      const RegionRuns& l = m.level[lk];
+      const RunMask* region_masks[4] = {&l.ca, &l.ca_rear, &l.oa, &l.rcf};
       for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, cap, row_floor);
       const auto l0 = Clock::now();
       scan_flow_lines(m.aff, e, cap, gamma_j.data(), visible_j.data(), &sensor_line_sanitised);
@@ -218,7 +236,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       // otherwise every cell read is (and its negatives counted).
       const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
                                     sensor_line_sanitised;
-      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj], e);
+      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj][lk], e);
       if (!c.valid()) {
         state = SensorState::invalid;
         out.sensors_invalid |= 1u << j;
@@ -252,9 +270,9 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
   // corridor, reads the live images alone.
   if (remember) {
-    st.memory.add_to(st.regions.ca, out.ca.sums);
-    st.memory.add_to(st.regions.ca_rear, out.ca_rear.sums);
-    st.memory.add_to(st.regions.oa, out.oa.sums);
+    st.memory.add_to(st.regions[lk].ca, out.ca.sums);
+    st.memory.add_to(st.regions[lk].ca_rear, out.ca_rear.sums);
+    st.memory.add_to(st.regions[lk].oa, out.oa.sums);
   }
   out.remembered_echoes = static_cast<int>(st.memory.size());
   const auto t2 = Clock::now();
