@@ -121,11 +121,10 @@ void bind_layer_params(py::module_& m) {
                      "mu_OA [1/(amplitude x cell)]");
   params_class<EchoMemoryParams>(m, "EchoMemoryParams",
                                  "Echo memory: obstacles seen, moved with the robot's motion, kept while unobservable.")
-      .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept this long [s]; 0: off")
+      .def_readwrite("horizon_s", &EchoMemoryParams::horizon_s, "an unobservable echo is kept at most this long [s]; 0: off")
       .def_readwrite("tick_period_s", &EchoMemoryParams::tick_period_s, "time between ticks [s]")
       .def_readwrite("record_radius_m", &EchoMemoryParams::record_radius_m, "echoes this close to the centre and above T_OA are remembered [m]")
       .def_readwrite("max_distance_m", &EchoMemoryParams::max_distance_m, "dropped beyond this distance from the centre [m]")
-      .def_readwrite("edge_band_m", &EchoMemoryParams::edge_band_m, "within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off")
       .def_readwrite("sidelobe_envelope", &EchoMemoryParams::sidelobe_envelope,
                      "the sonar's sidelobe envelope G(du) (odd length, step SIDELOBE_ENVELOPE_STEP in u; empty: no ghost test)")
       .def_readwrite("ghost_margin", &EchoMemoryParams::ghost_margin,

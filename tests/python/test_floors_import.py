@@ -78,8 +78,9 @@ def test_the_imported_floor_runs(tmp_path, floor):
                                            f"x_m = {floor['start']['x_m']}\ny_m = {floor['start']['y_m']}\n")
     out = tmp_path / "floor.toml"
     assert main(["scenario", "import-map", str(yaml_path), "--out", str(out)]) == 0
-    r = run_scenario(load_scenario(out), seed=2, layout="1", fast=True, timeout_s=10.0)
-    assert r.t_s[-1] == pytest.approx(9.9) and np.hypot(r.x_m[-1] - r.x_m[0], r.y_m[-1] - r.y_m[0]) > 0.5
+    # The robot starts by a wall here and CA holds it turning for about 20 s; 30 s sees it leave.
+    r = run_scenario(load_scenario(out), seed=2, layout="1", fast=True, timeout_s=30.0)
+    assert r.t_s[-1] == pytest.approx(29.9) and np.hypot(r.x_m[-1] - r.x_m[0], r.y_m[-1] - r.y_m[0]) > 0.5
 
 
 def test_the_example_map_imports_and_is_feasible(tmp_path):

@@ -161,14 +161,6 @@ class EchoMemoryParams:
     def approach_gain_exponent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def edge_band_m(self) -> float:
-        """
-        within this of the blind range's edge, forgotten only if its column shows a live echo [m]; 0: off
-        """
-    @edge_band_m.setter
-    def edge_band_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def ghost_margin(self) -> float:
         """
         > 0: an echo at most this x the sidelobes there is a ghost and not recorded [dimensionless]; 0: off
@@ -179,7 +171,7 @@ class EchoMemoryParams:
     @property
     def horizon_s(self) -> float:
         """
-        an unobservable echo is kept this long [s]; 0: off
+        an unobservable echo is kept at most this long [s]; 0: off
         """
     @horizon_s.setter
     def horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -141,120 +141,56 @@ TEST(EchoMemory, ForgetsOnlyWhatAUsedSensorCanObserve) {
   for (const RememberedEcho& e : mem.echoes()) EXPECT_NE(e.position_m.x(), 1.18);
 }
 
-// A person walks straight at a still robot's forward sonar (layout 1) at 0.5 m/s, heard at 0.80,
-// 0.75, 0.70, 0.65 and 0.60 m, then gone into the blind range (its column empty): the band keeps
-// its last echo where it was heard.
-TEST(EchoMemory, AnEchoTheBandKeepsStaysWhereItWasHeard) {
-  const std::vector<SensorMount> layout = table1_layout(1);
-  const SensorMount& sonar = layout[0];
-  const PolarGrid grid;
-  const int ahead = grid.nearest_azimuth_index(0.0);
-  std::vector<int> first_row(static_cast<std::size_t>(grid.n_azimuths), -1);
-  EchoMemoryParams off = on();
-  EchoMemory still(off);
-  for (const double rr : {0.80, 0.75, 0.70, 0.65, 0.60}) {
-    still.predict(0.0, 0.0, off.tick_period_s);
-    first_row[static_cast<std::size_t>(ahead)] = grid.nearest_range_index(rr);
-    const double rq = grid.range_m(first_row[static_cast<std::size_t>(ahead)]);
-    still.add(sonar.to_robot(rq, 0.0), 1.f, static_cast<float>(rq), sonar.position_m());
-    still.forget_observable_by(sonar, grid, first_row.data());
-  }
-  ASSERT_EQ(still.size(), 1u) << "each tick's echo replaces the last: the image speaks for it";
-  const Eigen::Vector2d last = still.echoes()[0].position_m;
-  still.predict(0.0, 0.0, off.tick_period_s);
-  first_row[static_cast<std::size_t>(ahead)] = -1;
-  still.forget_observable_by(sonar, grid, first_row.data());
-  ASSERT_EQ(still.size(), 1u);
-  EXPECT_NEAR((still.echoes()[0].position_m - last).norm(), 0.0, 1e-12);
-}
-
-// The blind range's edge band (EchoMemoryParams::edge_band_m, 0.12 m; a tolerance of 0.05 m): one
-// forward sonar 0.18 m ahead, first range 0.5 m + a margin of 0.02 m, so the band is sensor ranges
-// [0.52, 0.64) m. There an observable echo goes only when its column (+-1 bin) shows a live echo no
-// farther than its range + 0.05 m; beyond the band it goes whatever the image shows.
-TEST(EchoMemory, TheBlindRangesEdgeBandForgetsAnEchoOnlyWhereItsColumnShowsOne) {
+// Forgetting on evidence: one forward sonar 0.18 m ahead, first range 0.5 m + a margin of 0.02 m.
+// An echo it can observe (sensor range >= 0.52 m, inside its field of view) goes, whatever the
+// image shows there: an echo still there is recorded anew by the tick. One inside the blind range
+// stays; one seen this tick stays.
+TEST(EchoMemory, ForgetsEveryObservableEchoAtTheBlindRangesEdge) {
   const std::vector<SensorMount> layout = table1_layout(1);
   const SensorMount& sonar = layout[0];
   const PolarGrid grid;
   auto at = [&](double range_m, double azimuth_deg) { return sonar.to_robot(range_m, deg(azimuth_deg)); };
-  auto row_of = [&](double range_m) { return grid.nearest_range_index(range_m); };
-  auto column_of = [&](double azimuth_deg) { return grid.nearest_azimuth_index(deg(azimuth_deg)); };
-  auto count_near = [](const EchoMemory& m, const Eigen::Vector2d& p) {
-    return std::count_if(m.echoes().begin(), m.echoes().end(),
-                         [&](const RememberedEcho& e) { return (e.position_m - p).norm() < 1e-9; });
-  };
-  const Eigen::Vector2d ahead = at(0.58, 0.0), aside = at(0.58, 30.0), far = at(0.80, 0.0);
-  auto fresh = [&](const EchoMemoryParams& params) {
-    EchoMemory m(params);
-    for (const Eigen::Vector2d* p : {&ahead, &aside, &far}) m.add(*p, 1.f);
-    m.predict(0.0, 0.0, 0.1);  // older than this tick
-    return m;
-  };
-  std::vector<int> first_row(static_cast<std::size_t>(grid.n_azimuths), -1);
-
-  EchoMemory mem = fresh(on());
-  mem.forget_observable_by(sonar, grid, first_row.data());  // an empty image
-  EXPECT_EQ(count_near(mem, far), 0) << "beyond the band: observable, forgotten";
-  EXPECT_EQ(count_near(mem, ahead), 1) << "in the band, nothing in its column: kept";
-  EXPECT_EQ(count_near(mem, aside), 1);
-
-  first_row[static_cast<std::size_t>(column_of(0.0))] = row_of(0.60);  // within 0.58 + 0.05
-  first_row[static_cast<std::size_t>(column_of(30.0))] = row_of(0.90);  // farther than 0.63
-  mem.forget_observable_by(sonar, grid, first_row.data());
-  EXPECT_EQ(count_near(mem, ahead), 0) << "its column shows an echo at 0.60 m: the image speaks";
-  EXPECT_EQ(count_near(mem, aside), 1) << "its column's echo is 0.32 m beyond it: no evidence";
-  first_row[static_cast<std::size_t>(column_of(31.0))] = row_of(0.55);  // the next bin
-  mem.forget_observable_by(sonar, grid, first_row.data());
-  EXPECT_EQ(count_near(mem, aside), 0) << "an echo one bin over counts";
-
-  EchoMemory none = fresh(on());
-  none.forget_observable_by(sonar, grid, nullptr);  // no image at all: the band is kept
-  EXPECT_EQ(none.size(), 2u);
-
-  EchoMemoryParams off = on();
-  off.edge_band_m = 0.0;
-  EchoMemory plain = fresh(off);
-  std::fill(first_row.begin(), first_row.end(), -1);
-  plain.forget_observable_by(sonar, grid, first_row.data());
-  EXPECT_EQ(plain.size(), 0u) << "band off: every observable echo goes";
-
+  EchoMemory mem(on());
+  mem.add(at(0.53, 0.0), 1.f);   // just beyond the first range + margin: observable
+  mem.add(at(0.58, 30.0), 1.f);  // observable
+  mem.add(at(0.51, 0.0), 1.f);   // within the margin: not observable
+  mem.add(at(0.30, -20.0), 1.f);  // in the blind range
+  mem.predict(0.0, 0.0, 0.1);    // older than this tick
+  mem.forget_observable_by(sonar, grid);
+  ASSERT_EQ(mem.size(), 2u);
+  for (const RememberedEcho& e : mem.echoes()) EXPECT_LT((e.position_m - sonar.position_m()).norm(), 0.52);
   EchoMemory now(on());
-  now.add(far, 1.f);  // seen this tick (age 0): never forgotten by the tick that saw it
-  now.forget_observable_by(sonar, grid, first_row.data());
+  now.add(at(0.8, 0.0), 1.f);  // seen this tick (age 0): never forgotten by the tick that saw it
+  now.forget_observable_by(sonar, grid);
   EXPECT_EQ(now.size(), 1u);
 }
 
-// In the controller: a person 0.56 m ahead of layout 1's sonar is seen once, then walks 0.12 m
-// towards the robot, which stands still (odometry 0), into the sonar's 0.5 m blind range. Its
-// remembered echoes, 0.56 m from the sonar, are in the edge band and their columns are empty: kept,
-// and they hold the robot in OA or CA. Without the band they are "observable", forgotten, and the
-// robot drives on at the input's 0.3 m/s into the person.
-TEST(EchoMemory, TheEdgeBandKeepsAPersonWhoWalkedIntoTheBlindRange) {
-  auto run = [](double edge_band_m) {
-    ControllerParams params;
-    params.memory.edge_band_m = edge_band_m;
-    LayeredController c(table1_layout(1), PolarGrid{}, params);
-    double person_x_m = 0.18 + 0.56;
-    auto tick = [&] {
-      const auto scene = render_scene(c.layout(), c.grid(), {{person_x_m, 0.0, 0.3}}, 1e-3);
-      return c.step(scene.data(), 0.3, 0.0);
-    };
-    const ControllerOutput seen = tick();
-    EXPECT_NE(seen.layer, ActiveLayer::input) << "the person is seen";
+// In the controller: a point 0.56 m ahead of layout 1's sonar is seen once; the robot then drives
+// 0.12 m towards it (odometry), so its place is 0.44 m from the sonar, inside the blind range, and
+// the live image shows nothing. The remembered echo, moved by the robot's motion, is unobservable,
+// so it is kept and holds the robot (CA or OA, V below the input's 0.3 m/s), until the horizon.
+TEST(EchoMemory, KeepsAnObstacleTheRobotDroveIntoTheBlindRangeUntilTheHorizon) {
+  ControllerParams params;
+  LayeredController c(table1_layout(1), PolarGrid{}, params);
+  const auto scene = render_scene(c.layout(), c.grid(), {{0.18 + 0.56, 0.0, 0.3}}, 1e-3);
+  const ControllerOutput seen = c.step(scene.data(), 0.3, 0.0);
+  EXPECT_NE(seen.layer, ActiveLayer::input) << "the point is seen";
+  const auto empty = render_scene(c.layout(), c.grid(), {}, 1e-3);
+  c.set_odometry(1.2, 0.0);  // 0.12 m in the 0.1 s tick
+  const ControllerOutput held = c.step(empty.data(), 0.3, 0.0);
+  EXPECT_GT(held.ca.sums.remembered + held.oa.sums.remembered, 0);
+  EXPECT_TRUE(held.layer == ActiveLayer::collision_avoidance || held.layer == ActiveLayer::obstacle_avoidance);
+  EXPECT_LT(held.v_m_s, 0.3);
+  // Standing still with nothing in view, the echo is kept for the horizon (10 s) and then dropped.
+  const int ticks = static_cast<int>(std::lround(params.memory.horizon_s / params.memory.tick_period_s));
+  std::size_t before_horizon = 0;
+  for (int k = 0; k < ticks + 2; ++k) {
     c.set_odometry(0.0, 0.0);
-    person_x_m -= 0.12;  // 0.44 m from the sonar
-    const ControllerOutput out = tick();
-    return std::make_pair(out, c.remembered_echoes().size());
-  };
-  const auto [kept, kept_size] = run(0.12);
-  EXPECT_GT(kept_size, 0u);
-  EXPECT_GT(kept.ca.sums.remembered + kept.oa.sums.remembered, 0);
-  EXPECT_TRUE(kept.layer == ActiveLayer::collision_avoidance || kept.layer == ActiveLayer::obstacle_avoidance);
-  EXPECT_LT(kept.v_m_s, 0.3);
-  const auto [gone, gone_size] = run(0.0);
-  EXPECT_EQ(gone_size, 0u);
-  EXPECT_EQ(gone.layer, ActiveLayer::input);
-  EXPECT_NEAR(gone.v_m_s, 0.3, 1e-9);
+    c.step(empty.data(), 0.0, 0.0);
+    if (k == ticks - 3) before_horizon = c.remembered_echoes().size();
+  }
+  EXPECT_GT(before_horizon, 0u);
+  EXPECT_EQ(c.remembered_echoes().size(), 0u);
 }
 
 TEST(EchoMemory, AddsOnlyEchoesOlderThanThisTickToARegion) {
@@ -380,6 +316,7 @@ TEST(EchoMemory, TheHorizonForgetsAPostInTheBlindRange) {
   auto run = [](int ticks) {
     ControllerParams params;
     params.memory.approach_gain_exponent = 0.0;  // the amplitudes as recorded (the gain has its own test)
+    params.memory.horizon_s = 3.0;               // 30 ticks
     return post_into_the_blind_range(params, ticks);
   };
   const auto [early, early_held] = run(20);

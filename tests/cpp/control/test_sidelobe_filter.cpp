@@ -159,35 +159,5 @@ TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {
   }
 }
 
-// The edge band and the ghost test together, in the controller, layout 1, robot standing still. Tick 1: an echo of its own (0.2) at 0.58 m, 30 deg
-// from the sonar (in the blind range's edge band), remembered. Tick 2: a strong echo (2.0) at
-// boresight at the same range puts a sidelobe (0.25, under the bound 1.5 x 0.1 x 2.0) into that
-// column and nothing else is there. The ghost test drops the cell, so the column counts as empty and
-// the band keeps the old point.
-TEST(SidelobeFilter, TheEdgeBandDoesNotCountASidelobeCell) {
-  const PolarGrid g;
-  const std::vector<SensorMount> layout = test::table1_layout(1);
-  const int row = g.nearest_range_index(0.58), c0 = column_at_deg(g, 0.0), c30 = column_at_deg(g, 30.0);
-  const Eigen::Vector2d place = layout[0].to_robot(g.range_m(row), g.azimuth_rad(c30));
-  auto held_after_two_ticks = [&] {
-    ControllerParams params;
-    params.memory.sidelobe_envelope = step_envelope();
-    LayeredController c(layout, g, params);
-    std::vector<float> img(g.size(), 0.f);
-    img[g.index(row, c30)] = 0.2f;
-    const float* one[1] = {img.data()};
-    c.step(one, 0.0, 0.0);
-    std::fill(img.begin(), img.end(), 0.f);
-    img[g.index(row, c0)] = 2.0f;
-    img[g.index(row, c30)] = 0.25f;
-    c.set_odometry(0.0, 0.0);
-    c.step(one, 0.0, 0.0);
-    return std::count_if(c.remembered_echoes().begin(), c.remembered_echoes().end(), [&](const RememberedEcho& e) {
-      return e.age_s > 0.f && (e.position_m - place).norm() < 1e-6;
-    });
-  };
-  EXPECT_EQ(held_after_two_ticks(), 1) << "the ghost test empties the column: the band keeps the point";
-}
-
 }  // namespace
 }  // namespace afnav

@@ -89,10 +89,7 @@ TEST(WorldClosedLoop, RecordedObstaclePointsAndTheirSidelobeGhosts) {
   ErtisSource source(sim, SonarMode::fast_path);
   LoopSetup setup = corridor(layout4);
   setup.loop.timeout_s = 15.0;
-  // The blind range's edge band off: it keeps points in its band whose columns the filter leaves
-  // empty (a filtered ghost is "no echo"), which is not what this test measures.
   afnav::ControllerParams unfiltered_params;
-  unfiltered_params.memory.edge_band_m = 0.0;
   afnav::LayeredController plain_controller(layout4, sim.grid(), unfiltered_params);
   LayeredPolicy plain_policy(plain_controller);
   const RunResult plain = run_closed_loop(setup, 2, &source, plain_policy);

@@ -11,10 +11,6 @@ namespace {
 // worse: docs/experiment_log.md).
 constexpr double kVisibleMargin_m = 0.02;
 constexpr double kVisibleMargin_rad = 0.035;
-// In the edge band, a live echo in the column speaks for a remembered one up to this much farther
-// [m]: 13 range cells of slack for the memory's lag of a moving reflector (docs/controller.md
-// "The blind range's edge").
-constexpr double kEdgeTolerance_m = 0.05;
 // The approach gain's largest factor [dimensionless]: keeps a remembered echo's weight finite as its
 // range goes to 0 (with the wall's n = 1: an echo seen at 0.9 m counts at most 8x once within 0.11 m).
 constexpr double kApproachGainMax = 8.0;
@@ -52,43 +48,26 @@ void EchoMemory::predict(double v_m_s, double omega_rad_s, double dt_s) {
 
 void EchoMemory::forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid) {
   for (std::size_t j = 0; j < layout.size(); ++j)
-    if (used[j]) forget_observable_by(layout[j], grid, nullptr);
+    if (used[j]) forget_observable_by(layout[j], grid);
 }
 
-void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row) {
+void EchoMemory::forget_observable_by(const SensorMount& mount, const PolarGrid& grid) {
   if (echoes_.empty()) return;
   const double r_lo = grid.r_min_m + kVisibleMargin_m, r_hi = grid.r_max_m;
-  const double r_band = r_lo + params_.edge_band_m;  // below it: the blind range's edge band
-  const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi, r2_band = r_band * r_band;
+  const double r2_lo = r_lo * r_lo, r2_hi = r_hi * r_hi;
   const double az_lo = grid.az_min_rad + kVisibleMargin_rad;
   const double az_hi = grid.az_max_rad - kVisibleMargin_rad;
   // A field of view narrower than pi is the set of directions counter-clockwise of az_lo and
   // clockwise of az_hi: two cross products instead of an atan2 per echo.
   const bool narrow = az_hi - az_lo < M_PI;
   const Eigen::Vector2d lo(std::cos(az_lo), std::sin(az_lo)), hi(std::cos(az_hi), std::sin(az_hi));
-  // In the band, the live image speaks for an echo's place only if it shows an echo in its column
-  // (+-1 bin) no farther than the remembered range + the tolerance; else its reflector may have
-  // gone into the blind range, where no echo shows it.
-  auto column_shows_echo = [&](const Eigen::Vector2d& q, double r_m) {
-    if (first_row == nullptr) return false;
-    const int k = grid.nearest_azimuth_index(std::atan2(q.y(), q.x()));
-    if (k < 0) return false;
-    for (int c = std::max(k - 1, 0); c <= std::min(k + 1, grid.n_azimuths - 1); ++c)
-      if (first_row[c] >= 0 && grid.range_m(first_row[c]) <= r_m + kEdgeTolerance_m) return true;
-    return false;
-  };
   auto observable = [&](const RememberedEcho& e) {
     if (e.age_s <= 0.f) return false;  // seen this tick
     const Eigen::Vector2d q = mount.to_sensor(e.position_m);
     const double r2 = q.squaredNorm();
     if (r2 < r2_lo || r2 > r2_hi) return false;
-    const bool in_view =
-        narrow ? (lo.x() * q.y() - lo.y() * q.x() >= 0.0 && q.x() * hi.y() - q.y() * hi.x() >= 0.0)
-               : [&] { const double az = std::atan2(q.y(), q.x()); return az >= az_lo && az <= az_hi; }();
-    if (!in_view) return false;
-    if (r2 >= r2_band) return true;
-    const double r = std::sqrt(r2);
-    return column_shows_echo(q, r);
+    return narrow ? (lo.x() * q.y() - lo.y() * q.x() >= 0.0 && q.x() * hi.y() - q.y() * hi.x() >= 0.0)
+                  : [&] { const double az = std::atan2(q.y(), q.x()); return az >= az_lo && az <= az_hi; }();
   };
   auto keep = echoes_.begin();
   for (const RememberedEcho& e : echoes_)

@@ -7,10 +7,10 @@
 // memory"). The memory keeps the robot-frame position of the nearest echo of every azimuth within
 // record_radius_m of the robot's centre and above T_OA (EchoRecorder), moves it with the robot's own motion as the
 // acoustic-flow model moves a stationary reflector, and hands it to the CA and OA regions while no
-// used sensor can observe its place. An echo is forgotten as soon
-// as a sensor can observe its place again (the live image is then the truth; at the blind range's
-// edge only if the image shows an echo there, as a reflector that moved may be just inside), when it is older
-// than the horizon, or when it is farther from the robot's centre than max_distance_m.
+// used sensor can observe its place. An echo is forgotten on evidence: as soon as a used sensor
+// can observe its place again (the live image is then the truth, and an echo still there is
+// recorded anew that tick); else only when it is older than the horizon (a fallback for reflectors
+// that moved away unseen), or farther from the robot's centre than max_distance_m.
 #include <cstddef>
 #include <vector>
 
@@ -39,12 +39,9 @@ class EchoMemory {
   void predict(double v_m_s, double omega_rad_s, double dt_s);
   // Drops the echoes older than this tick (age > 0) that the sensor at `mount` can observe: range
   // in the grid from its first range + 2 cm, azimuth 2 deg inside its edges; the live image speaks
-  // for those places. Within edge_band_m of the blind range's edge an echo is dropped only if the
-  // sensor's image shows an echo in its column (+-1 azimuth bin) no farther than its range + 5 cm:
-  // first_row[k] is the first row of column k with an echo this tick (-1: none;
-  // EchoRecorder::first_rows()). first_row == nullptr: no image, the band's echoes are kept.
-  void forget_observable_by(const SensorMount& mount, const PolarGrid& grid, const int* first_row);
-  // forget_observable_by() for every sensor flagged in `used`, without their images.
+  // for those places.
+  void forget_observable_by(const SensorMount& mount, const PolarGrid& grid);
+  // forget_observable_by() for every sensor flagged in `used`.
   void forget_observable(const std::vector<SensorMount>& layout, const bool* used, const PolarGrid& grid);
   // Remembers an echo seen now, at seen_range_m from a sensor at sensor_m (robot frame; 0: unknown,
   // no approach gain); when full, it replaces the oldest.

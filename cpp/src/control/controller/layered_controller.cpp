@@ -261,7 +261,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
     if (remember) {
       st.recorder.record(m.record, layout_[sj], e, st.memory);
       // What this sensor observes now, it speaks for: older echoes there go (this tick's just added stay).
-      st.memory.forget_observable_by(layout_[sj], grid_, st.recorder.first_rows());
+      st.memory.forget_observable_by(layout_[sj], grid_);
     }
   }
   const auto t1 = Clock::now();

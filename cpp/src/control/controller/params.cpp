@@ -68,7 +68,6 @@ void EchoMemoryParams::validate() const {
   require_positive(where, "max_distance_m", max_distance_m);
   if (!(record_radius_m <= max_distance_m))
     fail_argument(where, "record_radius_m", record_radius_m, "must be <= max_distance_m = " + detail::to_text(max_distance_m));
-  require_non_negative(where, "edge_band_m", edge_band_m);
   if (!sidelobe_envelope.empty() && sidelobe_envelope.size() % 2 == 0)
     fail_argument(where, "sidelobe_envelope length", sidelobe_envelope.size(),
                   "length must be odd (du = 0 in the middle)");

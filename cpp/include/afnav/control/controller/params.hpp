@@ -67,8 +67,8 @@ struct FlowFollowingParams {
 
 // Echo memory (an afnav addition, docs/controller.md "Echo memory"): the nearest echo of every
 // azimuth within record_radius_m and above T_OA, moved with the robot's motion, counts in CA and OA
-// while no sensor observes its place. At the blind range's edge (edge_band_m) an echo is forgotten
-// only if its column shows a live echo. The sidelobe ghost test (docs/controller.md "Sidelobe
+// while no sensor observes its place: it is forgotten when a used sensor can observe its place
+// again, or after horizon_s. The sidelobe ghost test (docs/controller.md "Sidelobe
 // ghosts") needs the sonar's envelope G(du), sampled at kSidelobeEnvelopeStep in u = sin(azimuth):
 // ErtisSimulator::sidelobe_envelope() for the simulated eRTIS (the closed loop fills it in when it
 // is empty); empty: the test is off. A remembered echo counts with its amplitude x (range when
@@ -76,11 +76,10 @@ struct FlowFollowingParams {
 inline constexpr double kSidelobeEnvelopeStep = 0.01;  // the envelope's step in u = sin(azimuth) [dimensionless]
 
 struct EchoMemoryParams {
-  double horizon_s = 3.0;                // an unobservable echo is kept this long [s]; 0: no memory (the paper)
+  double horizon_s = 10.0;               // an unobservable echo is kept at most this long [s]; 0: no memory (the paper)
   double tick_period_s = 0.1;            // time between ticks, how long the last command moved the robot [s]
   double record_radius_m = 0.9;          // echoes this close to the robot's centre are remembered [m]
   double max_distance_m = 1.6;           // echoes farther than this from the robot's centre are dropped [m]
-  double edge_band_m = 0.12;             // width of the blind range's edge band [m]; 0: off (observable = forgotten)
   std::vector<float> sidelobe_envelope;  // the sonar's G(du), odd length, du = 0 in the middle [relative amplitude]
   double ghost_margin = 1.5;             // an echo at most this x the sidelobes there is a ghost [dimensionless]; 0: off
   double approach_gain_exponent = 1.0;   // in [0, 2]; 1: a wall's 1/r growth, 0: off [dimensionless]
