@@ -181,7 +181,7 @@ TEST(EchoMemory, KeepsAnObstacleTheRobotDroveIntoTheBlindRangeUntilTheHorizon) {
   EXPECT_GT(held.ca.sums.remembered + held.oa.sums.remembered, 0);
   EXPECT_TRUE(held.layer == ActiveLayer::collision_avoidance || held.layer == ActiveLayer::obstacle_avoidance);
   EXPECT_LT(held.v_m_s, 0.3);
-  // Standing still with nothing in view, the echo is kept for the horizon (10 s) and then dropped.
+  // Standing still with nothing in view, the echo is kept for the horizon (6 s) and then dropped.
   const int ticks = static_cast<int>(std::lround(params.memory.horizon_s / params.memory.tick_period_s));
   std::size_t before_horizon = 0;
   for (int k = 0; k < ticks + 2; ++k) {

@@ -184,59 +184,114 @@ ControllerOutput LayeredController::step_profiled(const float* const* energyscap
   return step_impl<SteadyClock>(energyscapes, v_in_m_s, omega_in_rad_s, &profile);
 }
 
+// The tick (One tick in docs/controller.md): the input, the memory's prediction, the sensors
+// (fuse_sensors), the memory's points in the safety regions, the layers (select_layer), the limits
+// and the arc guard.
 template <typename Clock>
 ControllerOutput LayeredController::step_impl(const float* const* energyscapes, double v_in,
                                               double omega_in, TickProfile* profile) {
   const ControllerParams& p = params_;
   State& st = *state_;
-  const float cap = kEnergyCap;
   ControllerOutput out;
   out.n_lateral = n_lateral_;
 
   // Input: a non-finite request is treated as 0 (stop / no turn).
   out.input_sanitised = !std::isfinite(v_in) || !std::isfinite(omega_in);
-  Command input{std::isfinite(v_in) ? v_in : 0.0, std::isfinite(omega_in) ? omega_in : 0.0};
+  const Command input{std::isfinite(v_in) ? v_in : 0.0, std::isfinite(omega_in) ? omega_in : 0.0};
   out.v_in_m_s = input.v_m_s;
   out.omega_in_rad_s = input.omega_rad_s;
 
-  // Region sums and Gamma_j(d), fused over the sensors used (the paper's sum over j).
   const auto t0 = Clock::now();
-  double lines_us = 0.0;  // of the sensor loop, the flow lines' part (for the profile)
-  const int n_sensors = sensor_count();
-  std::array<bool, kMaxSensors> use{};
-  // Echo memory (echo_memory.hpp): move what it holds by the last command; below, each used sensor
-  // adds this tick's echoes and drops the older ones it can observe now.
+  // Echo memory (echo_memory.hpp): move what it holds by the last motion; fuse_sensors then lets
+  // each used sensor add this tick's echoes and drop the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
   const Command& moved = st.has_odometry ? st.odometry : st.last_command;
   if (remember) st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
   // The regions of the robot's current speed (layer_regions.hpp, kSpeedLevels).
-  const int level = speed_level(moved.v_m_s, p.limits.v_max_m_s);
-  const std::size_t lk = static_cast<std::size_t>(level);
+  const std::size_t level = static_cast<std::size_t>(speed_level(moved.v_m_s, p.limits.v_max_m_s));
+  std::uint32_t line_sanitised = 0;
+  const double lines_us = fuse_sensors<Clock>(energyscapes, level, out, line_sanitised);
+  const auto t1 = Clock::now();
+
+  // Echo memory: what it still holds (seen before this tick, unobservable now) counts in the regions
+  // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
+  // corridor, reads the live images alone.
+  if (remember) {
+    st.memory.add_to(st.regions[level].ca, out.ca.sums);
+    st.memory.add_to(st.regions[level].ca_rear, out.ca_rear.sums);
+    st.memory.add_to(st.regions[level].oa, out.oa.sums);
+  }
+  out.remembered_echoes = static_cast<int>(st.memory.size());
+  const auto t2 = Clock::now();
+
+  out.sanitised_cells = out.ca.sums.sanitised + out.ca_rear.sums.sanitised + out.oa.sums.sanitised +
+                        out.rcf.sums.sanitised + line_sanitised;
+  out.ca.active = out.ca.sums.peak > p.ca.threshold;
+  out.ca_rear.active = out.ca_rear.sums.peak > p.ca.threshold;
+  out.oa.active = out.oa.sums.peak > p.oa.threshold;
+  out.rcf.active = out.rcf.sums.peak > p.rcf.threshold;
+  out.peaks = find_wall_peaks(lateral_m_.data(), out.gamma.data(), n_lateral_);
+  out.status = out.n_sensors_missing == 0 ? StepStatus::ok : StepStatus::degraded;
+
+  LimitedCommand limited = limit_command(select_layer(out, input), p.limits);
+  out.v_unguarded_m_s = limited.command.v_m_s;
+  if (remember && out.n_sensors_used > 0) {
+    // The arc guard: V no larger than leaves guard.horizon_s of the commanded arc free of every
+    // obstacle point the memory holds (this tick's echoes included); omega is kept.
+    const GuardedSpeed g = guard_speed(st.memory.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
+                                       p.geometry.robot_radius_m, p.guard);
+    out.arc_guarded = g.limited;
+    // Within the limits again: the guard's V at its top step is v x steps / steps, which can round
+    // one ulp above v (afnav bench fuzz found V = v_max + 1 ulp); at the default 0.3 m/s it is exact.
+    limited.command.v_m_s = std::clamp(g.v_m_s, p.limits.v_min_m_s, p.limits.v_max_m_s);
+  }
+  out.v_m_s = limited.command.v_m_s;
+  out.omega_rad_s = limited.command.omega_rad_s;
+  st.last_command = limited.command;
+  st.has_odometry = false;
+  out.v_limited = limited.v_limited;
+  out.omega_limited = limited.omega_limited;
+  const auto t3 = Clock::now();
+  if (profile != nullptr) {
+    profile->regions_us += Clock::micros(t0, t1) - lines_us;
+    profile->lines_us += lines_us + Clock::micros(t1, t2);
+    profile->decide_us += Clock::micros(t2, t3);
+  }
+  return out;
+}
+
+// Region sums and Gamma_j(d) of every sensor, fused over the sensors used (the paper's sum over
+// j), with each frame's check, and the echo memory's recording and forgetting. Returns the time
+// the flow lines took [us] (0 without a clock).
+template <typename Clock>
+double LayeredController::fuse_sensors(const float* const* energyscapes, std::size_t level, ControllerOutput& out,
+                                       std::uint32_t& line_sanitised) {
+  State& st = *state_;
+  const bool remember = params_.memory.horizon_s > 0.0;
+  double lines_us = 0.0;
   std::array<double, kMaxLateralDistances> gamma_j{};
   std::array<bool, kMaxLateralDistances> visible_j{};
-  std::uint32_t line_sanitised = 0;
-  for (int j = 0; j < n_sensors; ++j) {
+  for (int j = 0; j < sensor_count(); ++j) {
     const std::size_t sj = static_cast<std::size_t>(j);
     const float* e = energyscapes != nullptr ? energyscapes[j] : nullptr;
     SensorState state = e == nullptr ? SensorState::missing : st.stale[sj] ? SensorState::stale : SensorState::used;
     RegionSums sums[4];
     std::uint32_t sensor_line_sanitised = 0;
     const SensorMasks& m = st.masks[sj];
-    const float* row_floor = st.row_floor.data();  // the clutter floor, per range row
     if (state == SensorState::used) {
-      const RegionRuns& l = m.level[lk];
+      const RegionRuns& l = m.level[level];
       const RunMask* region_masks[4] = {&l.ca, &l.ca_rear, &l.oa, &l.rcf};
-      for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, cap, row_floor);
+      for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, kEnergyCap, st.row_floor.data());
       const auto l0 = Clock::now();
-      scan_flow_lines(m.aff, e, cap, gamma_j.data(), visible_j.data(), &sensor_line_sanitised);
+      scan_flow_lines(m.aff, e, kEnergyCap, gamma_j.data(), visible_j.data(), &sensor_line_sanitised);
       lines_us += Clock::micros(l0, Clock::now());
       // Is the frame valid? A NaN or inf in any cell the tick reads makes it unusable: a broken
       // sensor must not read as free space. The region and line scans count every cell they had to
-      // clamp; a frame with none there needs only its other cells (the echo memory's) checked,
-      // otherwise every cell read is (and its negatives counted).
+      // clamp; a frame with none there needs only its other cells (the echo memory's, the other
+      // speed levels') checked, otherwise every cell read is (and its negatives counted).
       const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
                                     sensor_line_sanitised;
-      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj][lk], e);
+      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj][level], e);
       if (!c.valid()) {
         state = SensorState::invalid;
         out.sensors_invalid |= 1u << j;
@@ -247,8 +302,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       }
     }
     out.sensor_state[sj] = state;
-    use[sj] = state == SensorState::used;
-    if (!use[sj]) {
+    if (state != SensorState::used) {
       ++out.n_sensors_missing;
       continue;
     }
@@ -264,28 +318,15 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       st.memory.forget_observable_by(layout_[sj], grid_);
     }
   }
-  const auto t1 = Clock::now();
+  return lines_us;
+}
 
-  // Echo memory: what it still holds (seen before this tick, unobservable now) counts in the regions
-  // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
-  // corridor, reads the live images alone.
-  if (remember) {
-    st.memory.add_to(st.regions[lk].ca, out.ca.sums);
-    st.memory.add_to(st.regions[lk].ca_rear, out.ca_rear.sums);
-    st.memory.add_to(st.regions[lk].oa, out.oa.sums);
-  }
-  out.remembered_echoes = static_cast<int>(st.memory.size());
-  const auto t2 = Clock::now();
-
-  out.sanitised_cells = out.ca.sums.sanitised + out.ca_rear.sums.sanitised + out.oa.sums.sanitised +
-                        out.rcf.sums.sanitised + line_sanitised;
-  out.ca.active = out.ca.sums.peak > p.ca.threshold;
-  out.ca_rear.active = out.ca_rear.sums.peak > p.ca.threshold;
-  out.oa.active = out.oa.sums.peak > p.oa.threshold;
-  out.rcf.active = out.rcf.sums.peak > p.rcf.threshold;
-  out.peaks = find_wall_peaks(lateral_m_.data(), out.gamma.data(), n_lateral_);
-  out.status = out.n_sensors_missing == 0 ? StepStatus::ok : StepStatus::degraded;
-
+// The subsumption (paper): the first active layer of CA, OA, RCF, AFF corridor and AFF single wall
+// gives the command, else the input; with no usable sensor the tick is blind. Updates CA's count
+// and turn and d_p.
+Command LayeredController::select_layer(ControllerOutput& out, const Command& input) {
+  const ControllerParams& p = params_;
+  State& st = *state_;
   Command command = input;
   bool single_wall_acted = false;
   const double steer = p.steering_full_speed_m_s > 0.0
@@ -342,35 +383,9 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
       }
     }
   }
-  if (!single_wall_acted) st.has_d_p = false;
-  else st.has_d_p = true;
+  st.has_d_p = single_wall_acted;
   out.ca_consecutive = st.ca_consecutive;
-
-  LimitedCommand limited = limit_command(command, p.limits);
-  out.v_unguarded_m_s = limited.command.v_m_s;
-  if (remember && out.n_sensors_used > 0) {
-    // The arc guard: V no larger than leaves guard.horizon_s of the commanded arc free of every
-    // obstacle point the memory holds (this tick's echoes included); omega is kept.
-    const GuardedSpeed g = guard_speed(st.memory.echoes(), limited.command.v_m_s, limited.command.omega_rad_s,
-                                       p.geometry.robot_radius_m, p.guard);
-    out.arc_guarded = g.limited;
-    // Within the limits again: the guard's V at its top step is v x steps / steps, which can round
-    // one ulp above v (afnav bench fuzz found V = v_max + 1 ulp); at the default 0.3 m/s it is exact.
-    limited.command.v_m_s = std::clamp(g.v_m_s, p.limits.v_min_m_s, p.limits.v_max_m_s);
-  }
-  out.v_m_s = limited.command.v_m_s;
-  out.omega_rad_s = limited.command.omega_rad_s;
-  st.last_command = limited.command;
-  st.has_odometry = false;
-  out.v_limited = limited.v_limited;
-  out.omega_limited = limited.omega_limited;
-  const auto t3 = Clock::now();
-  if (profile != nullptr) {
-    profile->regions_us += Clock::micros(t0, t1) - lines_us;
-    profile->lines_us += lines_us + Clock::micros(t1, t2);
-    profile->decide_us += Clock::micros(t2, t3);
-  }
-  return out;
+  return command;
 }
 
 }  // namespace afnav

@@ -21,6 +21,8 @@
 
 namespace afnav {
 
+struct Command;  // a (V, omega) pair, private to the library (layer_laws.hpp)
+
 // How many cells and runs a sensor's masks have (where a tick's time goes).
 struct MaskStatistics {
   std::size_t ca_cells = 0, ca_rear_cells = 0, oa_cells = 0, rcf_cells = 0, aff_cells = 0;
@@ -87,6 +89,10 @@ class LayeredController {
   template <typename Clock>
   ControllerOutput step_impl(const float* const* energyscapes, double v_in, double omega_in,
                              TickProfile* profile);
+  template <typename Clock>
+  double fuse_sensors(const float* const* energyscapes, std::size_t level, ControllerOutput& out,
+                      std::uint32_t& line_sanitised);
+  Command select_layer(ControllerOutput& out, const Command& input);
 
   std::vector<SensorMount> layout_;
   PolarGrid grid_;

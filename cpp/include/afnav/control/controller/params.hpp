@@ -76,7 +76,7 @@ struct FlowFollowingParams {
 inline constexpr double kSidelobeEnvelopeStep = 0.01;  // the envelope's step in u = sin(azimuth) [dimensionless]
 
 struct EchoMemoryParams {
-  double horizon_s = 10.0;               // an unobservable echo is kept at most this long [s]; 0: no memory (the paper)
+  double horizon_s = 6.0;                // an unobservable echo is kept at most this long [s]; 0: no memory (the paper)
   double tick_period_s = 0.1;            // time between ticks, how long the last command moved the robot [s]
   double record_radius_m = 0.9;          // echoes this close to the robot's centre are remembered [m]
   double max_distance_m = 1.6;           // echoes farther than this from the robot's centre are dropped [m]
