@@ -146,15 +146,13 @@ void bind_layer_params(py::module_& m) {
       .def_property_readonly("lateral_distance_count", &FlowFollowingParams::lateral_distance_count);
   params_class<RegionGeometry>(m, "RegionGeometry", "The numbers the default control regions are built from [m].")
       .def_readwrite("robot_radius_m", &RegionGeometry::robot_radius_m, "the robot's radius [m]")
-      .def_readwrite("clearance_m", &RegionGeometry::clearance_m, "the lane's clearance each side at standstill [m]")
-      .def_readwrite("top_speed_clearance_m", &RegionGeometry::top_speed_clearance_m,
-                     "the lane's clearance each side at the top speed [m]")
+      .def_readwrite("clearance_m", &RegionGeometry::clearance_m, "the swept lane's clearance each side of the robot [m]")
       .def_readwrite("ca_radius_m", &RegionGeometry::ca_radius_m, "CA disc radius [m]")
       .def_readwrite("oa_length_m", &RegionGeometry::oa_length_m, "OA lane's reach ahead of the centre [m]")
       .def_readwrite("rcf_length_m", &RegionGeometry::rcf_length_m, "RCF bands' reach ahead [m]")
       .def_readwrite("rcf_outer_m", &RegionGeometry::rcf_outer_m, "RCF bands' outer edge |y| [m]")
-      .def("half_width_m", &RegionGeometry::half_width_m, py::arg("v_m_s"), py::arg("v_max_m_s"),
-           "the lane's half width at speed v of a robot with top speed v_max [m]");
+      .def_property_readonly("half_width_m", &RegionGeometry::half_width_m, "the swept lane's half width [m]")
+      .def_property_readonly("rcf_x_min_m", &RegionGeometry::rcf_x_min_m, "where the RCF bands start, 2 x radius [m]");
 }
 
 // The control regions, their defaults, and ControllerParams.
@@ -171,10 +169,8 @@ void bind_regions_and_params(py::module_& m) {
       .def_readwrite("oa", &ControllerRegions::oa)
       .def_readwrite("rcf", &ControllerRegions::rcf)
       .def("validate", &ControllerRegions::validate);
-  m.def("default_regions", &default_regions, py::arg("geometry") = RegionGeometry{}, py::arg("v_m_s") = 0.3,
-        py::arg("v_max_m_s") = 0.3,
-        "The default control regions built from a RegionGeometry, at speed v_m_s of a robot with top speed v_max_m_s [m/s].");
-  m.attr("SPEED_LEVELS") = kSpeedLevels;
+  m.def("default_regions", &default_regions, py::arg("geometry") = RegionGeometry{},
+        "The default control regions built from a RegionGeometry.");
 
   params_class<ArcGuardParams>(m, "ArcGuardParams",
                                "Arc guard: V no larger than leaves horizon_s of the commanded arc free of obstacle points.")
@@ -206,9 +202,7 @@ void bind_regions_and_params(py::module_& m) {
                      "no usable sensor: stop (else pass the input through) [on/off]")
       .def_readwrite("steering_full_speed_m_s", &ControllerParams::steering_full_speed_m_s,
                      "OA, RCF, AFF-corridor steering x clamp(V_i / this, 0, 1): none when turning on the spot [m/s]; 0: always full")
-      .def("regions", py::overload_cast<double>(&ControllerParams::regions, py::const_), py::arg("v_m_s"),
-           "The regions in effect at speed v_m_s [m/s].")
-      .def("regions", py::overload_cast<>(&ControllerParams::regions, py::const_), "The regions in effect at the top speed.")
+      .def("regions", &ControllerParams::regions, "The regions in effect.")
       .def("validate", &ControllerParams::validate, "Throws ValueError naming the field and value.");
 }
 

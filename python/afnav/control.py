@@ -46,8 +46,8 @@ _TOP_LEVEL = ("clutter_floor", "stop_when_blind", "steering_full_speed_m_s")
 
 def fields(obj) -> list[str]:
     """The data fields of a C++ parameter struct (its read/write attributes)."""
-    return [n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n))
-            and n != "lateral_distance_count"]
+    return [n for n in dir(obj) if not n.startswith("_")
+            and isinstance(attr := getattr(type(obj), n, None), property) and attr.fset is not None]
 
 
 def params_to_dict(params: ControllerParams) -> dict:

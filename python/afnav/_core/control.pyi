@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SIDELOBE_ENVELOPE_STEP', 'SPEED_LEVELS', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
+__all__: list[str] = ['ActiveLayer', 'ArcGuardParams', 'CollisionAvoidanceParams', 'ControllerOutput', 'ControllerParams', 'ControllerRegions', 'EchoMemoryParams', 'FlowFollowingParams', 'LayerReport', 'LayeredController', 'MAX_LATERAL_DISTANCES', 'MAX_SENSORS', 'ObstacleAvoidanceParams', 'ReactiveCorridorParams', 'RegionGeometry', 'RegionSums', 'RobotLimits', 'SIDELOBE_ENVELOPE_STEP', 'SensorState', 'StepStatus', 'WallPeak', 'default_regions', 'free_arc_length']
 class RobotLimits:
     """
     Command limits; every output is clamped into them.
@@ -321,10 +321,6 @@ class RegionGeometry:
         ...
     def __setstate__(self, arg0: bytes) -> None:
         ...
-    def half_width_m(self, v_m_s: typing.SupportsFloat | typing.SupportsIndex, v_max_m_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        """
-        the lane's half width at speed v of a robot with top speed v_max [m]
-        """
     def validate(self) -> None:
         """
         Throws ValueError naming the field and value.
@@ -340,11 +336,16 @@ class RegionGeometry:
     @property
     def clearance_m(self) -> float:
         """
-        the lane's clearance each side at standstill [m]
+        the swept lane's clearance each side of the robot [m]
         """
     @clearance_m.setter
     def clearance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def half_width_m(self) -> float:
+        """
+        the swept lane's half width [m]
+        """
     @property
     def oa_length_m(self) -> float:
         """
@@ -370,20 +371,17 @@ class RegionGeometry:
     def rcf_outer_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def rcf_x_min_m(self) -> float:
+        """
+        where the RCF bands start, 2 x radius [m]
+        """
+    @property
     def robot_radius_m(self) -> float:
         """
         the robot's radius [m]
         """
     @robot_radius_m.setter
     def robot_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def top_speed_clearance_m(self) -> float:
-        """
-        the lane's clearance each side at the top speed [m]
-        """
-    @top_speed_clearance_m.setter
-    def top_speed_clearance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControllerRegions:
     """
@@ -441,15 +439,9 @@ class ControllerParams:
     rcf: ReactiveCorridorParams
     def __init__(self) -> None:
         ...
-    @typing.overload
-    def regions(self, v_m_s: typing.SupportsFloat | typing.SupportsIndex) -> ControllerRegions:
-        """
-        The regions in effect at speed v_m_s [m/s].
-        """
-    @typing.overload
     def regions(self) -> ControllerRegions:
         """
-        The regions in effect at the top speed.
+        The regions in effect.
         """
     def validate(self) -> None:
         """
@@ -897,9 +889,9 @@ class LayeredController:
     @property
     def sensor_count(self) -> int:
         ...
-def default_regions(geometry: RegionGeometry = ..., v_m_s: typing.SupportsFloat | typing.SupportsIndex = 0.3, v_max_m_s: typing.SupportsFloat | typing.SupportsIndex = 0.3) -> ControllerRegions:
+def default_regions(geometry: RegionGeometry = ...) -> ControllerRegions:
     """
-    The default control regions built from a RegionGeometry, at speed v_m_s of a robot with top speed v_max_m_s [m/s].
+    The default control regions built from a RegionGeometry.
     """
 def free_arc_length(x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typing.SupportsFloat | typing.SupportsIndex, curvature_per_m: typing.SupportsFloat | typing.SupportsIndex, radius_m: typing.SupportsFloat | typing.SupportsIndex, max_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -908,4 +900,3 @@ def free_arc_length(x_m: typing.SupportsFloat | typing.SupportsIndex, y_m: typin
 MAX_LATERAL_DISTANCES: int = 128
 MAX_SENSORS: int = 8
 SIDELOBE_ENVELOPE_STEP: float = 0.01
-SPEED_LEVELS: int = 4

@@ -20,16 +20,15 @@ namespace {
 std::vector<std::uint32_t> expected_cells(const LayeredController& c, int j) {
   const PolarGrid& g = c.grid();
   const SensorMount& mount = c.layout()[static_cast<std::size_t>(j)];
+  const ControllerRegions regions = c.params().regions();
   Region record;  // the echo memory's: a disc round the robot's centre (when the memory is on)
   record.include = {Disc{c.params().memory.record_radius_m, 0.0, 0.0}};
+  const Region* none = &regions.ca;
+  const Region* memory = c.params().memory.horizon_s > 0.0 ? &record : none;
   std::vector<char> read(g.size(), 0);
-  for (int k = 0; k < kSpeedLevels; ++k) {  // the regions of every speed level
-    const ControllerRegions regions = c.params().regions(c.params().limits.v_max_m_s * k / (kSpeedLevels - 1));
-    const Region* memory = c.params().memory.horizon_s > 0.0 ? &record : &regions.ca;
-    for (const Region* r : {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf, memory}) {
-      const TernaryMask m = ternary_mask(*r, mount, g);
-      for (std::size_t q = 0; q < g.size(); ++q) read[q] |= m.values[q] != 0;
-    }
+  for (const Region* r : {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf, memory}) {
+    const TernaryMask m = ternary_mask(*r, mount, g);
+    for (std::size_t q = 0; q < g.size(); ++q) read[q] |= m.values[q] != 0;
   }
   std::vector<double> d(static_cast<std::size_t>(c.lateral_distance_count()));
   for (int n = 0; n < c.lateral_distance_count(); ++n) d[static_cast<std::size_t>(n)] = c.lateral_distance_m(n);

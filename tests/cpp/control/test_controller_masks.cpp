@@ -24,20 +24,17 @@ std::vector<std::int8_t> expand(const RunMask& m, const PolarGrid& g) {
   return v;
 }
 
-// Every speed level k holds the default regions at V = 0.3 m/s x k / 3.
 TEST(ControllerMasks, RunsReproduceTheTernaryMasksExactly) {
+  const ControllerRegions regions = default_regions();
   for (int layout : {2, 9, 10}) {
     const LayeredController c(test::table1_layout(layout));
-    for (int k = 0; k < kSpeedLevels; ++k) {
-      const ControllerRegions regions = default_regions(RegionGeometry{}, 0.3 * k / (kSpeedLevels - 1));
-      for (int j = 0; j < c.sensor_count(); ++j) {
-        const SensorMount& mount = c.layout()[static_cast<std::size_t>(j)];
-        const RegionRuns& m = c.state().masks[static_cast<std::size_t>(j)].level[static_cast<std::size_t>(k)];
-        EXPECT_EQ(expand(m.ca, c.grid()), ternary_mask(regions.ca, mount, c.grid()).values);
-        EXPECT_EQ(expand(m.ca_rear, c.grid()), ternary_mask(regions.ca_rear, mount, c.grid()).values);
-        EXPECT_EQ(expand(m.oa, c.grid()), ternary_mask(regions.oa, mount, c.grid()).values);
-        EXPECT_EQ(expand(m.rcf, c.grid()), ternary_mask(regions.rcf, mount, c.grid()).values);
-      }
+    for (int j = 0; j < c.sensor_count(); ++j) {
+      const SensorMount& mount = c.layout()[static_cast<std::size_t>(j)];
+      const SensorMasks& m = c.state().masks[static_cast<std::size_t>(j)];
+      EXPECT_EQ(expand(m.ca, c.grid()), ternary_mask(regions.ca, mount, c.grid()).values);
+      EXPECT_EQ(expand(m.ca_rear, c.grid()), ternary_mask(regions.ca_rear, mount, c.grid()).values);
+      EXPECT_EQ(expand(m.oa, c.grid()), ternary_mask(regions.oa, mount, c.grid()).values);
+      EXPECT_EQ(expand(m.rcf, c.grid()), ternary_mask(regions.rcf, mount, c.grid()).values);
     }
   }
 }
@@ -49,10 +46,8 @@ TEST(ControllerMasks, CustomRegionsWithLateralLinesUseTheTernaryMaskRule) {
   p.custom_regions = r;
   const SensorMount mount(0.0, 0.0, 0.1);
   const LayeredController c({mount}, PolarGrid{}, p);
-  for (const RegionRuns& level : c.state().masks[0].level) {  // custom regions: the same at every speed
-    EXPECT_EQ(expand(level.rcf, c.grid()), ternary_mask(r.rcf, mount, c.grid()).values);
-    EXPECT_GT(level.rcf.cells, 100u);
-  }
+  EXPECT_EQ(expand(c.state().masks[0].rcf, c.grid()), ternary_mask(r.rcf, mount, c.grid()).values);
+  EXPECT_GT(c.state().masks[0].rcf.cells, 100u);
 }
 
 TEST(ControllerMasks, FlowLinesHaveOneCellPerAzimuthOnTheExactLine) {

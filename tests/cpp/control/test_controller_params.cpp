@@ -64,8 +64,8 @@ TEST(ErrorText, NumbersReadAsWritten) {
 }
 
 TEST(ControllerParams, DefaultRegionsFollowTheGeometry) {
-  const ControllerRegions r = default_regions();  // at 0.3 m/s
-  // Swept corridor half width 0.2 + 0.15 = 0.35 m at the top speed; CA disc 0.75 m.
+  const ControllerRegions r = default_regions();
+  // Swept corridor half width 0.35 m; CA disc 0.75 m.
   EXPECT_TRUE(r.ca.contains({0.6, 0.1}));
   EXPECT_FALSE(r.ca.contains({0.6, 0.4}));    // beside the swept corridor
   EXPECT_FALSE(r.ca.contains({-0.6, 0.0}));   // behind: the rear guard's
@@ -78,33 +78,16 @@ TEST(ControllerParams, DefaultRegionsFollowTheGeometry) {
   EXPECT_TRUE(r.rcf.contains({0.5, -0.5}));
   EXPECT_FALSE(r.rcf.contains({0.5, 0.8}));
   RegionGeometry g;
-  g.robot_radius_m = 0.3;
-  EXPECT_TRUE(default_regions(g).oa.contains({1.0, 0.4}));
+  g.robot_radius_m = 0.3;  // lane half width 0.3 + 0.15; the RCF bands start at 2 x 0.3
+  EXPECT_TRUE(default_regions(g).oa.contains({1.0, 0.44}));
+  EXPECT_FALSE(default_regions(g).oa.contains({1.0, 0.46}));
+  EXPECT_FALSE(default_regions(g).rcf.contains({0.58, 0.6}));
+  EXPECT_TRUE(default_regions(g).rcf.contains({0.62, 0.6}));
+  g.clearance_m = 0.05;  // lane half width 0.35
+  EXPECT_FALSE(default_regions(g).ca.contains({0.5, 0.37}));
+  EXPECT_TRUE(default_regions(g).rcf.contains({0.7, 0.37}));
   g.rcf_outer_m = 0.3;  // inside the corridor
   EXPECT_THROW(default_regions(g), InvalidArgument);
-}
-
-// The swept lane narrows with the speed: half width 0.25 m standing, 0.35 m at 0.3 m/s, a straight
-// line in between; CA, OA and the RCF bands' inner edges follow it.
-TEST(ControllerParams, TheLaneNarrowsWithTheSpeed) {
-  const RegionGeometry g;
-  EXPECT_NEAR(g.half_width_m(0.0, 0.3), 0.25, 1e-12);
-  EXPECT_NEAR(g.half_width_m(0.15, 0.3), 0.30, 1e-12);
-  EXPECT_NEAR(g.half_width_m(0.3, 0.3), 0.35, 1e-12);
-  EXPECT_NEAR(g.half_width_m(0.5, 1.0), 0.30, 1e-12) << "the share of the top speed counts";
-  EXPECT_NEAR(g.half_width_m(-0.1, 0.3), 0.25, 1e-12) << "reversing counts as standing";
-  EXPECT_NEAR(g.half_width_m(0.4, 0.3), 0.35, 1e-12) << "never wider than at the top speed";
-  const ControllerRegions slow = default_regions(g, 0.0), fast = default_regions(g, 0.3);
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(0.6, 0.3), Eigen::Vector2d(1.2, -0.3)}) {
-    EXPECT_TRUE(fast.oa.contains(p));
-    EXPECT_FALSE(slow.oa.contains(p)) << "0.3 m aside is outside the standing lane";
-    EXPECT_TRUE(slow.rcf.contains(Eigen::Vector2d(std::min(p.x(), 0.9), p.y()))) << "and in RCF's band";
-  }
-  EXPECT_TRUE(fast.ca.contains({0.6, 0.3}));
-  EXPECT_FALSE(slow.ca.contains({0.6, 0.3}));
-  RegionGeometry narrow;
-  narrow.rcf_outer_m = 0.3;  // beyond the standing lane (0.25) but not the lane at the top speed (0.35)
-  EXPECT_THROW(narrow.validate(), InvalidArgument);
 }
 
 TEST(LayeredControllerConstruction, RejectsBadLayouts) {

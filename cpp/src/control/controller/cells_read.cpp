@@ -26,12 +26,11 @@ std::vector<std::uint32_t> LayeredController::cells_read(int sensor) const {
                   "must be in [0, " + std::to_string(sensor_count()) + ")");
   const SensorMasks& m = state_->masks[static_cast<std::size_t>(sensor)];
   std::vector<std::uint32_t> cells;
-  for (const RegionRuns& l : m.level) {
-    append_runs(l.ca, cells);
-    append_runs(l.ca_rear, cells);
-    append_runs(l.oa, cells);
-    append_runs(l.rcf, cells);
-  }
+  cells.reserve(m.ca.cells + m.ca_rear.cells + m.oa.cells + m.rcf.cells + m.aff.cell.size());
+  append_runs(m.ca, cells);
+  append_runs(m.ca_rear, cells);
+  append_runs(m.oa, cells);
+  append_runs(m.rcf, cells);
   append_runs(m.record, cells);
   cells.insert(cells.end(), m.aff.cell.begin(), m.aff.cell.end());
   // Sorted and without repeats, through a mark per grid cell (linear; a sort took most of the time).

@@ -19,10 +19,8 @@ struct LayeredController::State {
 
   std::vector<SensorMasks> masks;        // per sensor
   std::vector<CellRuns> read_runs;       // per sensor: cells_read() as runs (the frame check)
-  // Per sensor and speed level: the cells read that the level's region scans and the flow lines do not.
-  std::vector<std::array<CellRuns, kSpeedLevels>> unscanned_runs;
-  // The regions in effect per speed level (the echo memory's echoes are tested against them).
-  std::array<ControllerRegions, kSpeedLevels> regions;
+  std::vector<CellRuns> unscanned_runs;  // per sensor: those of them no region or flow-line scan reads
+  ControllerRegions regions;             // the regions in effect (the echo memory's echoes are tested against them)
   std::vector<float> row_floor;          // the clutter floor per range row [amplitude]
   EchoRecorder recorder;                 // this tick's echoes into the memory
   EchoMemory memory;

@@ -1,33 +1,24 @@
 #include "afnav/control/controller/layer_regions.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include "afnav/control/error.hpp"
 
 namespace afnav {
 
-double RegionGeometry::half_width_m(double v_m_s, double v_max_m_s) const {
-  const double share = v_max_m_s > 0.0 ? std::clamp(v_m_s / v_max_m_s, 0.0, 1.0) : 0.0;
-  return robot_radius_m + clearance_m + (top_speed_clearance_m - clearance_m) * share;
-}
-
 void RegionGeometry::validate() const {
   const char* where = "RegionGeometry";
   require_positive(where, "robot_radius_m", robot_radius_m);
   require_non_negative(where, "clearance_m", clearance_m);
-  require_non_negative(where, "top_speed_clearance_m", top_speed_clearance_m);
   require_positive(where, "ca_radius_m", ca_radius_m);
   require_positive(where, "oa_length_m", oa_length_m);
   require_finite(where, "rcf_length_m", rcf_length_m);
   if (!(rcf_length_m > rcf_x_min_m()))
     fail_argument(where, "rcf_length_m", rcf_length_m, "must be > 2 x robot_radius_m = " + detail::to_text(rcf_x_min_m()));
   require_finite(where, "rcf_outer_m", rcf_outer_m);
-  const double widest_m = robot_radius_m + std::max(clearance_m, top_speed_clearance_m);
-  if (!(rcf_outer_m > widest_m))
+  if (!(rcf_outer_m > half_width_m()))
     fail_argument(where, "rcf_outer_m", rcf_outer_m,
-                  "must be > robot_radius_m + the larger clearance = " + detail::to_text(widest_m));
+                  "must be > robot_radius_m + clearance_m = " + detail::to_text(half_width_m()));
 }
 
 void ControllerRegions::validate() const {
@@ -44,12 +35,10 @@ void ControllerRegions::validate() const {
   check(rcf, "rcf");
 }
 
-ControllerRegions default_regions(const RegionGeometry& g, double v_m_s, double v_max_m_s) {
+ControllerRegions default_regions(const RegionGeometry& g) {
   g.validate();
-  if (!std::isfinite(v_m_s)) fail_argument("default_regions", "v_m_s", v_m_s, "must be finite");
-  if (!std::isfinite(v_max_m_s)) fail_argument("default_regions", "v_max_m_s", v_max_m_s, "must be finite");
   constexpr double kFar = 1e3;  // "unbounded" for the excluding half planes [m]
-  const double w = g.half_width_m(v_m_s, v_max_m_s);
+  const double w = g.half_width_m();
   const Rectangle beyond_left{-kFar, kFar, w, kFar};
   const Rectangle beyond_right{-kFar, kFar, -kFar, -w};
   // Front: x > -1e-12 (x = 0 belongs to the front); rear: x < -1e-12.

@@ -38,15 +38,6 @@ void validate_grid_size(const PolarGrid& grid) {
 // that steers to free headings turns by more), so CA keeps the paper's rule for it.
 constexpr double kCaFollowsInputTurnMin_rad_s = 0.05;
 
-// The speed of region level k [m/s]: v_max x k / (kSpeedLevels - 1).
-double level_speed_m_s(int k, double v_max_m_s) { return v_max_m_s * k / (kSpeedLevels - 1); }
-// The smallest level whose speed is at least v (the lane never narrower than at the robot's speed).
-int speed_level(double v_m_s, double v_max_m_s) {
-  for (int k = 0; k < kSpeedLevels - 1; ++k)
-    if (v_m_s <= level_speed_m_s(k, v_max_m_s) + 1e-9) return k;
-  return kSpeedLevels - 1;
-}
-
 // No timing (the firmware path) or steady_clock timing (the benchmark path).
 struct NoClock {
   using time_point = int;
@@ -77,8 +68,7 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
     lateral_m_[static_cast<std::size_t>(per_side - 1 - q)] = -d;  // right side, ascending
     lateral_m_[static_cast<std::size_t>(per_side + q)] = d;       // left side, ascending
   }
-  for (int k = 0; k < kSpeedLevels; ++k)
-    st.regions[static_cast<std::size_t>(k)] = params_.regions(level_speed_m_s(k, params_.limits.v_max_m_s));
+  st.regions = params_.regions();
   st.masks.reserve(layout_.size());
   Region record;
   record.include = {Disc{params_.memory.record_radius_m, 0.0, 0.0}};
@@ -91,24 +81,18 @@ LayeredController::LayeredController(std::vector<SensorMount> layout, PolarGrid 
   for (int j = 0; j < sensor_count(); ++j) {
     const std::vector<std::uint32_t> read = cells_read(j);
     st.read_runs.push_back(CellRuns::from_sorted(read));
-    // Per speed level, the cells that level's region scans and the flow lines do not read (the
-    // echo memory's record disc, the other levels' cells): a frame whose scans clamped nothing
-    // needs only these checked.
+    // The cells no region or flow-line scan reads (the echo memory's record disc): a frame whose
+    // scans clamped nothing needs only these checked.
     const SensorMasks& m = st.masks[static_cast<std::size_t>(j)];
-    std::array<CellRuns, kSpeedLevels> per_level;
-    for (int k = 0; k < kSpeedLevels; ++k) {
-      const RegionRuns& l = m.level[static_cast<std::size_t>(k)];
-      std::vector<unsigned char> scanned(grid_.size(), 0);
-      for (const RunMask* r : {&l.ca, &l.ca_rear, &l.oa, &l.rcf})
-        for (const MaskRun& run : r->runs)
-          for (std::uint32_t c = 0; c < run.length; ++c) scanned[run.start + c] = 1;
-      for (std::uint32_t c : m.aff.cell) scanned[c] = 1;
-      std::vector<std::uint32_t> rest;
-      for (std::uint32_t c : read)
-        if (!scanned[c]) rest.push_back(c);
-      per_level[static_cast<std::size_t>(k)] = CellRuns::from_sorted(rest);
-    }
-    st.unscanned_runs.push_back(std::move(per_level));
+    std::vector<unsigned char> scanned(grid_.size(), 0);
+    for (const RunMask* r : {&m.ca, &m.ca_rear, &m.oa, &m.rcf})
+      for (const MaskRun& run : r->runs)
+        for (std::uint32_t c = 0; c < run.length; ++c) scanned[run.start + c] = 1;
+    for (std::uint32_t c : m.aff.cell) scanned[c] = 1;
+    std::vector<std::uint32_t> rest;
+    for (std::uint32_t c : read)
+      if (!scanned[c]) rest.push_back(c);
+    st.unscanned_runs.push_back(CellRuns::from_sorted(rest));
   }
   st.row_floor.assign(static_cast<std::size_t>(grid_.n_ranges), static_cast<float>(params_.clutter_floor));
 }
@@ -163,13 +147,12 @@ MaskStatistics LayeredController::mask_statistics(int sensor) const {
   MaskStatistics s;
   if (sensor < 0 || sensor >= sensor_count()) return s;
   const SensorMasks& m = state_->masks[static_cast<std::size_t>(sensor)];
-  const RegionRuns& l = m.level[kSpeedLevels - 1];  // at the top speed
-  s.ca_cells = l.ca.cells;
-  s.ca_rear_cells = l.ca_rear.cells;
-  s.oa_cells = l.oa.cells;
-  s.rcf_cells = l.rcf.cells;
+  s.ca_cells = m.ca.cells;
+  s.ca_rear_cells = m.ca_rear.cells;
+  s.oa_cells = m.oa.cells;
+  s.rcf_cells = m.rcf.cells;
   s.aff_cells = m.aff.cell.size();
-  s.region_runs = l.ca.runs.size() + l.ca_rear.runs.size() + l.oa.runs.size() + l.rcf.runs.size();
+  s.region_runs = m.ca.runs.size() + m.ca_rear.runs.size() + m.oa.runs.size() + m.rcf.runs.size();
   for (int n = 0; n < m.aff.lines(); ++n) s.aff_lines_seen += m.aff.count(n) > 0 ? 1 : 0;
   return s;
 }
@@ -205,21 +188,21 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
   // Echo memory (echo_memory.hpp): move what it holds by the last motion; fuse_sensors then lets
   // each used sensor add this tick's echoes and drop the older ones it can observe now.
   const bool remember = p.memory.horizon_s > 0.0;
-  const Command& moved = st.has_odometry ? st.odometry : st.last_command;
-  if (remember) st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
-  // The regions of the robot's current speed (layer_regions.hpp, kSpeedLevels).
-  const std::size_t level = static_cast<std::size_t>(speed_level(moved.v_m_s, p.limits.v_max_m_s));
+  if (remember) {
+    const Command& moved = st.has_odometry ? st.odometry : st.last_command;
+    st.memory.predict(moved.v_m_s, moved.omega_rad_s, p.memory.tick_period_s);
+  }
   std::uint32_t line_sanitised = 0;
-  const double lines_us = fuse_sensors<Clock>(energyscapes, level, out, line_sanitised);
+  const double lines_us = fuse_sensors<Clock>(energyscapes, out, line_sanitised);
   const auto t1 = Clock::now();
 
   // Echo memory: what it still holds (seen before this tick, unobservable now) counts in the regions
   // of the safety layers, CA (and its rear guard) and OA. RCF, which only aligns the robot with a
   // corridor, reads the live images alone.
   if (remember) {
-    st.memory.add_to(st.regions[level].ca, out.ca.sums);
-    st.memory.add_to(st.regions[level].ca_rear, out.ca_rear.sums);
-    st.memory.add_to(st.regions[level].oa, out.oa.sums);
+    st.memory.add_to(st.regions.ca, out.ca.sums);
+    st.memory.add_to(st.regions.ca_rear, out.ca_rear.sums);
+    st.memory.add_to(st.regions.oa, out.oa.sums);
   }
   out.remembered_echoes = static_cast<int>(st.memory.size());
   const auto t2 = Clock::now();
@@ -264,7 +247,7 @@ ControllerOutput LayeredController::step_impl(const float* const* energyscapes, 
 // j), with each frame's check, and the echo memory's recording and forgetting. Returns the time
 // the flow lines took [us] (0 without a clock).
 template <typename Clock>
-double LayeredController::fuse_sensors(const float* const* energyscapes, std::size_t level, ControllerOutput& out,
+double LayeredController::fuse_sensors(const float* const* energyscapes, ControllerOutput& out,
                                        std::uint32_t& line_sanitised) {
   State& st = *state_;
   const bool remember = params_.memory.horizon_s > 0.0;
@@ -279,19 +262,18 @@ double LayeredController::fuse_sensors(const float* const* energyscapes, std::si
     std::uint32_t sensor_line_sanitised = 0;
     const SensorMasks& m = st.masks[sj];
     if (state == SensorState::used) {
-      const RegionRuns& l = m.level[level];
-      const RunMask* region_masks[4] = {&l.ca, &l.ca_rear, &l.oa, &l.rcf};
+      const RunMask* region_masks[4] = {&m.ca, &m.ca_rear, &m.oa, &m.rcf};
       for (int q = 0; q < 4; ++q) sums[q] = scan_region(*region_masks[q], e, kEnergyCap, st.row_floor.data());
       const auto l0 = Clock::now();
       scan_flow_lines(m.aff, e, kEnergyCap, gamma_j.data(), visible_j.data(), &sensor_line_sanitised);
       lines_us += Clock::micros(l0, Clock::now());
       // Is the frame valid? A NaN or inf in any cell the tick reads makes it unusable: a broken
       // sensor must not read as free space. The region and line scans count every cell they had to
-      // clamp; a frame with none there needs only its other cells (the echo memory's, the other
-      // speed levels') checked, otherwise every cell read is (and its negatives counted).
+      // clamp; a frame with none there needs only its other cells (the echo memory's) checked,
+      // otherwise every cell read is (and its negatives counted).
       const std::uint32_t clamped = sums[0].sanitised + sums[1].sanitised + sums[2].sanitised + sums[3].sanitised +
                                     sensor_line_sanitised;
-      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj][level], e);
+      const FrameCheck c = check_frame(clamped > 0 ? st.read_runs[sj] : st.unscanned_runs[sj], e);
       if (!c.valid()) {
         state = SensorState::invalid;
         out.sensors_invalid |= 1u << j;

@@ -116,37 +116,30 @@ std::vector<TernaryMask> region_masks(const std::vector<const Region*>& regions,
 }  // namespace
 
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
-                               const std::array<ControllerRegions, kSpeedLevels>& levels, const double* d_m, int n,
+                               const ControllerRegions& regions, const double* d_m, int n,
                                const Region* record) {
   mount.validate();
   grid.validate();
-  constexpr int kPerLevel = 4;
-  std::vector<const Region*> all;
-  for (const ControllerRegions& r : levels)
-    for (const Region* q : {&r.ca, &r.ca_rear, &r.oa, &r.rcf}) all.push_back(q);
-  if (record != nullptr) all.push_back(record);
-  const int n_regions = static_cast<int>(all.size());
+  const Region empty{};
+  const int n_regions = record != nullptr ? 5 : 4;
+  const Region* all[5] = {&regions.ca, &regions.ca_rear, &regions.oa, &regions.rcf, record != nullptr ? record : &empty};
   std::vector<const Region*> fast;
   for (int i = 0; i < n_regions; ++i)
-    if (!has_lateral_line(*all[static_cast<std::size_t>(i)])) fast.push_back(all[static_cast<std::size_t>(i)]);
+    if (!has_lateral_line(*all[i])) fast.push_back(all[i]);
   const std::vector<TernaryMask> fast_masks = region_masks(fast, mount, grid);
-  std::vector<RunMask> runs(static_cast<std::size_t>(n_regions));
+  RunMask runs[5];
   std::size_t q = 0;
   for (int i = 0; i < n_regions; ++i) {
     // Regions with LateralLine primitives take ternary_mask()'s nearest-cell rule.
-    const Region& r = *all[static_cast<std::size_t>(i)];
-    runs[static_cast<std::size_t>(i)] = has_lateral_line(r) ? run_mask(ternary_mask(r, mount, grid)) : run_mask(fast_masks[q++]);
+    runs[i] = has_lateral_line(*all[i]) ? run_mask(ternary_mask(*all[i], mount, grid))
+                                        : run_mask(fast_masks[q++]);
   }
   SensorMasks m;
-  for (int k = 0; k < kSpeedLevels; ++k) {
-    RegionRuns& l = m.level[static_cast<std::size_t>(k)];
-    const std::size_t o = static_cast<std::size_t>(kPerLevel * k);
-    l.ca = std::move(runs[o]);
-    l.ca_rear = std::move(runs[o + 1]);
-    l.oa = std::move(runs[o + 2]);
-    l.rcf = std::move(runs[o + 3]);
-  }
-  if (record != nullptr) m.record = std::move(runs.back());
+  m.ca = std::move(runs[0]);
+  m.ca_rear = std::move(runs[1]);
+  m.oa = std::move(runs[2]);
+  m.rcf = std::move(runs[3]);
+  m.record = std::move(runs[4]);
   m.aff = flow_line_masks(mount, grid, d_m, n);
   return m;
 }

@@ -4,7 +4,6 @@
 //   sign, each carrying its row's 1/r^2, so a tick sums contiguous memory.
 // - LineMasks (AFF flow lines F_{d,j}): for every lateral distance d the list of its cells with
 //   their sqrt(r) weight, and |F_{d,j}|.
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -45,21 +44,15 @@ struct LineMasks {
 // line with fewer than 10 cells is left empty (the sensor barely sees it).
 LineMasks flow_line_masks(const SensorMount& mount, const PolarGrid& grid, const double* d_m, int n);
 
-// The four layer regions of one speed level, as runs.
-struct RegionRuns {
-  RunMask ca, ca_rear, oa, rcf;
-};
-
 // Everything one sensor's tick reads.
 struct SensorMasks {
-  std::array<RegionRuns, kSpeedLevels> level;  // per speed level (layer_regions.hpp)
+  RunMask ca, ca_rear, oa, rcf;
   RunMask record;       // where the echo memory takes its echoes from (empty when it is off)
   LineMasks aff;
 };
 
-// levels[k]: the regions of speed level k (kSpeedLevels of them).
 SensorMasks build_sensor_masks(const SensorMount& mount, const PolarGrid& grid,
-                               const std::array<ControllerRegions, kSpeedLevels>& levels, const double* d_m, int n,
+                               const ControllerRegions& regions, const double* d_m, int n,
                                const Region* record = nullptr);
 
 }  // namespace afnav

@@ -90,8 +90,7 @@ class LayeredController {
   ControllerOutput step_impl(const float* const* energyscapes, double v_in, double omega_in,
                              TickProfile* profile);
   template <typename Clock>
-  double fuse_sensors(const float* const* energyscapes, std::size_t level, ControllerOutput& out,
-                      std::uint32_t& line_sanitised);
+  double fuse_sensors(const float* const* energyscapes, ControllerOutput& out, std::uint32_t& line_sanitised);
   Command select_layer(ControllerOutput& out, const Command& input);
 
   std::vector<SensorMount> layout_;

@@ -112,11 +112,7 @@ struct ControllerParams {
   bool stop_when_blind = true;            // no usable sensor: stop (false: pass the input through) [on/off]
   double steering_full_speed_m_s = 0.05;  // lambda terms x clamp(V_i / this, 0, 1) [m/s]; 0: the paper's law
 
-  // The regions in effect at speed v [m/s] (custom_regions at every speed), and at the top speed.
-  ControllerRegions regions(double v_m_s) const {
-    return custom_regions ? *custom_regions : default_regions(geometry, v_m_s, limits.v_max_m_s);
-  }
-  ControllerRegions regions() const { return regions(limits.v_max_m_s); }
+  ControllerRegions regions() const { return custom_regions ? *custom_regions : default_regions(geometry); }
   void validate() const;  // every sub-struct, the regions, and CA's rates within the limits
 };
 
