@@ -1,7 +1,8 @@
 // The echo memory's sidelobe ghost test (sidelobe_filter.hpp) on hand-built images and a hand-built
 // envelope: G = 0 inside the main lobe (|du| < 0.2), 0.1 for 0.2 <= |du| < 1, 0.3 beyond; the
 // bounds follow from it by hand (margin x G x the strong cell), and the memory records a column's
-// first cell above its bound instead of the sidelobe in front of it.
+// first cell above its bound instead of the sidelobe in front of it, and none of a main lobe's
+// azimuth spread.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -131,6 +132,45 @@ TEST(SidelobeFilter, MemoryRecordsTheFirstCellAboveTheSidelobesInItsColumn) {
   EXPECT_EQ(recorded(1.5), (V{{c0, row}, {c30, row + 80}, {c60, row}}));
   // Margin 1: the sidelobe bound is 0.2 at 30 deg, so the 0.25 cell counts as an echo again.
   EXPECT_EQ(recorded(1.0), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
+}
+
+// The main lobe (|du| < 0.2 here): a strong echo (2.0) at boresight, spread into its row as a lobe
+// falling off linearly to 0 at 12 columns (12 deg) either side; the column at +5 deg has an echo of
+// its own (0.3) 80 rows farther, and the column at 25 deg (du = 0.42 from boresight, its main lobe
+// reaching in to 13.5 deg) an echo (0.5 > the sidelobe bound 1.5 x 0.1 x 2.0) in the strong echo's
+// row. With the ghost test, the lobe's cells are the strong echo's azimuth spread, not echoes: of
+// columns -11..11 deg only boresight and +5 deg (at its own echo's range) record, and 25 deg
+// records its cell. Off, every column records its first cell.
+TEST(SidelobeFilter, MemoryRecordsNoCellOfAMainLobesSpread) {
+  const PolarGrid g;
+  std::vector<float> img(g.size(), 0.f);
+  const int row = 40, c0 = column_at_deg(g, 0.0), c5 = column_at_deg(g, 5.0), c25 = column_at_deg(g, 25.0);
+  for (int k = -11; k <= 11; ++k) img[g.index(row, c0 + k)] = 2.0f * (1.0f - std::abs(k) / 12.0f);
+  img[g.index(row + 80, c5)] = 0.3f;
+  img[g.index(row, c25)] = 0.5f;
+  const RunMask mask = testing::whole_rows(300, g.n_azimuths);
+  auto recorded = [&](double margin) {
+    ControllerParams params;
+    params.clutter_floor = 0.0;
+    params.oa.threshold = 0.05;
+    params.memory.sidelobe_envelope = step_envelope();
+    params.memory.ghost_margin = margin;
+    EchoRecorder recorder(g, params);
+    EchoMemory memory{EchoMemoryParams{}};
+    recorder.record(mask, SensorMount(0.0, 0.0, 0.0), img.data(), memory);
+    std::vector<std::pair<int, int>> out;  // (column, row)
+    for (const RememberedEcho& e : memory.echoes())
+      out.emplace_back(g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x())),
+                       g.nearest_range_index(e.position_m.norm()));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  using V = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(recorded(1.5), (V{{c0, row}, {c5, row + 80}, {c25, row}}));
+  V every;
+  for (int k = -11; k <= 11; ++k) every.emplace_back(c0 + k, row);
+  every.emplace_back(c25, row);
+  EXPECT_EQ(recorded(0.0), every);
 }
 
 TEST(SidelobeFilter, ParamsRejectAMalformedEnvelope) {

@@ -1,6 +1,7 @@
 #include "control/controller/echo_recorder.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "control/controller/region_sums.hpp"
 
@@ -20,6 +21,26 @@ EchoRecorder::EchoRecorder(const PolarGrid& grid, const ControllerParams& params
   const EchoMemoryParams& m = params.memory;
   if (m.ghost_margin > 0.0 && !m.sidelobe_envelope.empty())
     ghosts_ = SidelobeFilter(m.sidelobe_envelope, kSidelobeEnvelopeStep, grid_, kGhostWindow_m, m.ghost_margin);
+  if (!ghosts_.enabled()) return;
+  // The main lobe: |du| below the first du, either side, where the envelope has a sidelobe.
+  const int n = static_cast<int>(m.sidelobe_envelope.size()), half = n / 2;
+  int lobe = half;
+  for (int j = 1; j <= half; ++j)
+    if (m.sidelobe_envelope[static_cast<std::size_t>(half + j)] > 0.f ||
+        m.sidelobe_envelope[static_cast<std::size_t>(half - j)] > 0.f) {
+      lobe = j;
+      break;
+    }
+  const double du_lobe = lobe * kSidelobeEnvelopeStep;
+  lobe_left_.assign(static_cast<std::size_t>(grid.n_azimuths), 0);
+  lobe_right_.assign(static_cast<std::size_t>(grid.n_azimuths), 0);
+  for (int az = 0; az < grid.n_azimuths; ++az) {
+    const double u = std::sin(grid.azimuth_rad(az));
+    int& left = lobe_left_[static_cast<std::size_t>(az)];
+    int& right = lobe_right_[static_cast<std::size_t>(az)];
+    while (az - left - 1 >= 0 && u - std::sin(grid.azimuth_rad(az - left - 1)) < du_lobe) ++left;
+    while (az + right + 1 < grid.n_azimuths && std::sin(grid.azimuth_rad(az + right + 1)) - u < du_lobe) ++right;
+  }
 }
 
 void EchoRecorder::record(const RunMask& mask, const SensorMount& mount, const float* energyscape,
@@ -45,6 +66,7 @@ void EchoRecorder::record(const RunMask& mask, const SensorMount& mount, const f
       const int az = az0 + c;
       if (!(e[c] > level) || first_row[az] >= 0) continue;
       if (ghosts && !(e[c] > ghosts_.bound(row, az))) continue;  // a sidelobe: look further
+      if (ghosts && !row_peak(e, c, run.length, az)) continue;    // a main lobe's spread: look further
       first_row[az] = row;
       first_amplitude[az] = above_floor(sanitise_amplitude(e[c], kEnergyCap), floor_);
     }
@@ -53,6 +75,14 @@ void EchoRecorder::record(const RunMask& mask, const SensorMount& mount, const f
     if (first_row[az] >= 0)
       memory.add(mount.to_robot(grid_.range_m(first_row[az]), grid_.azimuth_rad(az)), first_amplitude[az],
                  static_cast<float>(grid_.range_m(first_row[az])), mount.position_m());
+}
+
+bool EchoRecorder::row_peak(const float* run, int c, int length, int az) const {
+  const int lo = c - std::min(lobe_left_[static_cast<std::size_t>(az)], c);
+  const int hi = c + std::min(lobe_right_[static_cast<std::size_t>(az)], length - 1 - c);
+  for (int k = lo; k <= hi; ++k)
+    if (run[k] > run[c]) return false;
+  return true;
 }
 
 }  // namespace afnav
