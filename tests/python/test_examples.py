@@ -52,7 +52,7 @@ def test_memory_phantoms_finds_most_points_on_the_maps_surfaces():
 
 def test_contact_diagnosis_draws_one_panel_per_time_asked(tmp_path):
     png = tmp_path / "contact.png"
-    out = run_example("contact_diagnosis", "--fast", "--layout", "3", "--seed", "2", "--before", "1.5", "0",
+    out = run_example("contact_diagnosis", "--fast", "--layout", "3", "--seed", "9", "--before", "1.5", "0",
                       "--out", str(png)).stdout
     t_contact = float(re.search(r"contact with .+ at ([\d.]+) s", out).group(1))
     assert 0.0 < t_contact < 400.0
