@@ -93,41 +93,44 @@ TEST(SidelobeFilter, BoundIsMarginTimesEnvelopeTimesTheStrongCellsNearItsRange) 
   EXPECT_FALSE(SidelobeFilter(std::vector<float>(401, 0.f), kDu, g, 0.03, 1.5).enabled());
 }
 
+using Cells = std::vector<std::pair<int, int>>;  // (column, row), sorted
+
+// The cells the recorder takes from `img` (the first 300 rows of the default grid, a sensor at the
+// robot's centre) with clutter floor 0, T_OA 0.05 and the ghost test at `margin` (0: off).
+Cells recorded_cells(const std::vector<float>& img, double margin) {
+  const PolarGrid g;
+  ControllerParams params;
+  params.clutter_floor = 0.0;
+  params.oa.threshold = 0.05;
+  params.memory.sidelobe_envelope = step_envelope();
+  params.memory.ghost_margin = margin;
+  EchoRecorder recorder(g, params);
+  EchoMemory memory{EchoMemoryParams{}};
+  recorder.record(testing::whole_rows(300, g.n_azimuths), SensorMount(0.0, 0.0, 0.0), img.data(), memory);
+  Cells out;
+  for (const RememberedEcho& e : memory.echoes()) {
+    const int k = g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x()));
+    out.emplace_back(k, g.nearest_range_index(e.position_m.norm()));
+    EXPECT_EQ(recorder.first_rows()[k], out.back().second) << "first_rows() names the row recorded";
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 // EchoRecorder with the ghost test: a strong echo (2.0) at boresight; in the column at 30 deg
 // a sidelobe of it (0.25 < 0.3) one row on, and an echo of its own (0.2) 80 rows (30 cm) farther;
 // at 60 deg an echo (0.35 > 0.3) in the strong echo's row. Off: column 30 deg is recorded at the
 // sidelobe's range. On: at its own echo's range; 60 deg and the strong echo are kept.
 TEST(SidelobeFilter, MemoryRecordsTheFirstCellAboveTheSidelobesInItsColumn) {
   const PolarGrid g;
-  const int n_az = g.n_azimuths;
   std::vector<float> img(g.size(), 0.f);
   const int row = 40, c0 = column_at_deg(g, 0.0), c30 = column_at_deg(g, 30.0), c60 = column_at_deg(g, 60.0);
   img[g.index(row, c0)] = 2.0f;
   img[g.index(row + 1, c30)] = 0.25f;
   img[g.index(row + 80, c30)] = 0.2f;
   img[g.index(row, c60)] = 0.35f;
-  const RunMask mask = testing::whole_rows(300, n_az);
-  const SensorMount mount(0.0, 0.0, 0.0);
-  // The recorder with clutter floor 0, T_OA 0.05 and the ghost test at `margin` (0: off).
-  auto recorded = [&](double margin) {
-    ControllerParams params;
-    params.clutter_floor = 0.0;
-    params.oa.threshold = 0.05;
-    params.memory.sidelobe_envelope = step_envelope();
-    params.memory.ghost_margin = margin;
-    EchoRecorder recorder(g, params);
-    EchoMemory memory{EchoMemoryParams{}};
-    recorder.record(mask, mount, img.data(), memory);
-    std::vector<std::pair<int, int>> out;  // (column, row)
-    for (const RememberedEcho& e : memory.echoes()) {
-      const int k = g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x()));
-      out.emplace_back(k, g.nearest_range_index(e.position_m.norm()));
-      EXPECT_EQ(recorder.first_rows()[k], out.back().second) << "first_rows() names the row recorded";
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-  };
-  using V = std::vector<std::pair<int, int>>;
+  auto recorded = [&](double margin) { return recorded_cells(img, margin); };
+  using V = Cells;
   EXPECT_EQ(recorded(0.0), (V{{c0, row}, {c30, row + 1}, {c60, row}}));
   EXPECT_EQ(recorded(1.5), (V{{c0, row}, {c30, row + 80}, {c60, row}}));
   // Margin 1: the sidelobe bound is 0.2 at 30 deg, so the 0.25 cell counts as an echo again.
@@ -148,24 +151,8 @@ TEST(SidelobeFilter, MemoryRecordsNoCellOfAMainLobesSpread) {
   for (int k = -11; k <= 11; ++k) img[g.index(row, c0 + k)] = 2.0f * (1.0f - std::abs(k) / 12.0f);
   img[g.index(row + 80, c5)] = 0.3f;
   img[g.index(row, c25)] = 0.5f;
-  const RunMask mask = testing::whole_rows(300, g.n_azimuths);
-  auto recorded = [&](double margin) {
-    ControllerParams params;
-    params.clutter_floor = 0.0;
-    params.oa.threshold = 0.05;
-    params.memory.sidelobe_envelope = step_envelope();
-    params.memory.ghost_margin = margin;
-    EchoRecorder recorder(g, params);
-    EchoMemory memory{EchoMemoryParams{}};
-    recorder.record(mask, SensorMount(0.0, 0.0, 0.0), img.data(), memory);
-    std::vector<std::pair<int, int>> out;  // (column, row)
-    for (const RememberedEcho& e : memory.echoes())
-      out.emplace_back(g.nearest_azimuth_index(std::atan2(e.position_m.y(), e.position_m.x())),
-                       g.nearest_range_index(e.position_m.norm()));
-    std::sort(out.begin(), out.end());
-    return out;
-  };
-  using V = std::vector<std::pair<int, int>>;
+  auto recorded = [&](double margin) { return recorded_cells(img, margin); };
+  using V = Cells;
   EXPECT_EQ(recorded(1.5), (V{{c0, row}, {c5, row + 80}, {c25, row}}));
   V every;
   for (int k = -11; k <= 11; ++k) every.emplace_back(c0 + k, row);
