@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "afnav/control/controller/layer_regions.hpp"
 #include "afnav/control/error.hpp"
 #include "afnav/control/guidance/free_heading.hpp"
 #include "afnav/control/guidance/waypoint_guidance.hpp"
@@ -22,6 +23,12 @@ std::vector<Eigen::Vector2d> wall_y(double y_m, double x0_m, double x1_m, double
   return w;
 }
 }  // namespace
+
+// The slide's strip is the controller's swept lane: a heading the guidance calls free is one the
+// lane (CA, OA) does not refuse. One fact, two defaults: they must agree.
+TEST(FreeHeading, TheStripIsTheControllersSweptLane) {
+  EXPECT_DOUBLE_EQ(GuidanceParams{}.slide_half_width_m, RegionGeometry{}.half_width_m());
+}
 
 TEST(FreeHeading, AWallBesideTheRobotBlocksExactlyTheHeadingsWhoseStripReachesIt) {
   const FreeHeadingParams p;  // L = 0.9 m, w = 0.35 m

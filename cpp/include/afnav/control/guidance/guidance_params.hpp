@@ -41,7 +41,7 @@ struct GuidanceParams {
   // obstacle points round the robot, steer to the free heading nearest to the waypoint's when that
   // one is blocked.
   double slide_look_ahead_m = 0.9;  // strip length [m], >= 0; 0: off (the waypoint's heading always)
-  double slide_half_width_m = 0.35;  // strip half width [m], > 0
+  double slide_half_width_m = 0.35;  // strip half width [m], > 0: the controller's swept lane (RegionGeometry::half_width_m(), tested equal)
   double slide_step_rad = 0.0872664625997164868;  // search step (5 deg) [rad], in (0, pi/2]
   // The kept side gives way to the other when the other's free heading is nearer to the waypoint's
   // by more than this [rad], >= 0; 0: never (the side is kept while the heading stays blocked).
