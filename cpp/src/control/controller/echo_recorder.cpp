@@ -22,16 +22,7 @@ EchoRecorder::EchoRecorder(const PolarGrid& grid, const ControllerParams& params
   if (m.ghost_margin > 0.0 && !m.sidelobe_envelope.empty())
     ghosts_ = SidelobeFilter(m.sidelobe_envelope, kSidelobeEnvelopeStep, grid_, kGhostWindow_m, m.ghost_margin);
   if (!ghosts_.enabled()) return;
-  // The main lobe: |du| below the first du, either side, where the envelope has a sidelobe.
-  const int n = static_cast<int>(m.sidelobe_envelope.size()), half = n / 2;
-  int lobe = half;
-  for (int j = 1; j <= half; ++j)
-    if (m.sidelobe_envelope[static_cast<std::size_t>(half + j)] > 0.f ||
-        m.sidelobe_envelope[static_cast<std::size_t>(half - j)] > 0.f) {
-      lobe = j;
-      break;
-    }
-  const double du_lobe = lobe * kSidelobeEnvelopeStep;
+  const double du_lobe = ghosts_.main_lobe_du();  // the main lobe: |du| below its first sidelobe
   lobe_left_.assign(static_cast<std::size_t>(grid.n_azimuths), 0);
   lobe_right_.assign(static_cast<std::size_t>(grid.n_azimuths), 0);
   for (int az = 0; az < grid.n_azimuths; ++az) {

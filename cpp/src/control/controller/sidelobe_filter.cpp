@@ -10,6 +10,7 @@ namespace afnav {
 SidelobeFilter::SidelobeFilter(const std::vector<float>& envelope, double du_step, const PolarGrid& grid,
                                double window_m, double margin)
     : envelope_(envelope),
+      du_step_(du_step),
       du_inv_(static_cast<float>(1.0 / du_step)),
       half_(static_cast<int>(envelope.size() / 2)),
       margin_(static_cast<float>(margin)) {
@@ -67,6 +68,16 @@ void SidelobeFilter::begin(const RunMask& mask, const float* energyscape, float 
     }
   }
   band_offsets_[static_cast<std::size_t>(n_bands_)] = static_cast<std::uint32_t>(band_sources_.size());
+}
+
+double SidelobeFilter::main_lobe_du() const {
+  int lobe = half_;
+  for (int j = 1; j <= half_; ++j)
+    if (envelope_[static_cast<std::size_t>(half_ + j)] > 0.f || envelope_[static_cast<std::size_t>(half_ - j)] > 0.f) {
+      lobe = j;
+      break;
+    }
+  return lobe * du_step_;
 }
 
 float SidelobeFilter::bound(int row, int azimuth) {

@@ -30,6 +30,9 @@ class SidelobeFilter {
                  double margin);
 
   bool enabled() const { return !envelope_.empty() && margin_ > 0.f; }
+  // The main lobe's half width in du: the smallest |du| at which the envelope has a sidelobe (G > 0)
+  // on either side. Only when enabled().
+  double main_lobe_du() const;
   // Reads the strong cells of `mask` in `energyscape` (sanitised: NaN and negatives as 0, above
   // cap as cap): those at least min_ghost / (margin x max G), the only ones whose sidelobes can
   // reach min_ghost. Call once per energyscape before bound().
@@ -40,6 +43,7 @@ class SidelobeFilter {
 
  private:
   std::vector<float> envelope_;
+  double du_step_ = 0.0;        // the envelope's step in du
   float du_inv_ = 0.f;
   int half_ = 0;                // envelope index of du = 0
   float margin_ = 0.f;
